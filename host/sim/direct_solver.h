@@ -1,0 +1,60 @@
+#pragma once
+#include <memory>
+#include <string>
+
+#include "cl/runtime.h"
+#include "sim/force_solver.h"
+
+namespace gcstream {
+
+// Tuning of the direct-summation kernels for one device (CLBlast-style: defaults per
+// device kind, overridable).
+struct DirectKernelConfig {
+  enum class Variant { automatic, vector, tiled };
+  Variant variant = Variant::automatic;
+  unsigned vector_width = 0;      // 0: the device's preferred float width (at least 8)
+  unsigned work_group_size = 0;   // tiled variant; 0: 128 (fits every GPU we target)
+  unsigned block = 1024;          // vector variant: sources per float32 partial sum
+  // 1/sqrt: "auto" (x86 estimate + Newton step where the compiler has it, else rsqrt),
+  // "rsqrt", "native_rsqrt" or "x86".
+  std::string rsqrt = "auto";
+
+  // The concrete choice for a device (resolves `automatic` and zero sizes).
+  DirectKernelConfig resolved(const cl::DeviceInfo& device) const;
+  std::string describe() const;
+};
+
+// Exact O(N^2) softened gravity on the device: the reference solver and the fast path
+// for small N.
+class DirectSolver final : public ForceSolver {
+ public:
+  explicit DirectSolver(std::shared_ptr<cl::Runtime> runtime, DirectKernelConfig config = {});
+
+  std::string name() const override { return "direct"; }
+  const DirectKernelConfig& config() const { return config_; }
+
+  void compute(const DeviceParticles& particles, const ActiveSet& active, const Vec3& reference, double G,
+               cl::DeviceArray<cl_double4>& acc_pot) override;
+
+  // Device time of the last force kernel alone (seconds, from event profiling);
+  // waits for it to finish.
+  double last_kernel_seconds();
+
+ private:
+  void ensure_capacity(std::size_t n);
+  void build_kernels();
+  std::string options() const;
+
+  std::shared_ptr<cl::Runtime> rt_;
+  DirectKernelConfig config_;
+  ::cl::Kernel pack_;
+  ::cl::Kernel force_;
+  cl::DeviceArray<cl_float4> src_;
+  cl::DeviceArray<cl_float> src_half_eps_;
+  ::cl::Event last_force_;
+};
+
+// Rounds n up to a multiple of m.
+inline std::size_t round_up(std::size_t n, std::size_t m) { return (n + m - 1) / m * m; }
+
+}  // namespace gcstream

@@ -1,0 +1,38 @@
+#pragma once
+#include <memory>
+
+#include "sim/force_solver.h"
+#include "sim/leapfrog.h"
+
+namespace gcstream {
+
+// Kick-drift-kick leapfrog with one global step for all particles: the mode tests
+// and the isolated demo use (the block-step integrator builds on the same kernels).
+// Consecutive half kicks are merged, so a step costs one force evaluation.
+class FixedStepIntegrator {
+ public:
+  FixedStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceSolver& solver, DeviceParticles& particles, double G,
+                      Vec3 reference = {});
+
+  // Advances by `steps` steps of size dt (dt < 0 integrates backwards). State is
+  // synchronised (positions and velocities at the same time) on return.
+  void advance(long steps, double dt);
+
+  // Forces at the current positions (acc_pot holds them after the call).
+  void compute_forces();
+  const cl::DeviceArray<cl_double4>& acc_pot() const { return acc_pot_; }
+  void set_reference(const Vec3& r) { reference_ = r; }
+
+ private:
+  std::shared_ptr<cl::Runtime> rt_;
+  ForceSolver& solver_;
+  DeviceParticles& p_;
+  double G_;
+  Vec3 reference_;
+  ActiveSet all_;
+  Leapfrog leapfrog_;
+  cl::DeviceArray<cl_double4> acc_pot_;
+  bool forces_current_ = false;
+};
+
+}  // namespace gcstream

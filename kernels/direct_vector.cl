@@ -1,0 +1,113 @@
+// Softened direct summation for CPU devices: each work item owns VW target particles
+// held in explicit float vectors and streams all sources past them (one broadcast
+// load per source). PoCL turns this into full-width SIMD, which its work-item
+// vectoriser does not manage for the naive one-target-per-item loop.
+//
+// Pair softening eps_ij = (eps_i + eps_j) / 2 (Plummer). Sources carry G*m in .w and
+// half their softening, so e = h_i + h_j. A target's pair with itself is excluded by
+// index (exactly, whatever its softening); only the source blocks that can hold a
+// target pay for that test. Sums run in float32 over blocks of BLOCK sources and in
+// double across blocks.
+
+#ifndef VW
+#define VW 16
+#endif
+#ifndef BLOCK
+#define BLOCK 1024
+#endif
+
+#define GC_CAT_(a, b) a##b
+#define GC_CAT(a, b) GC_CAT_(a, b)
+#define floatv GC_CAT(float, VW)
+#define doublev GC_CAT(double, VW)
+#define uintv GC_CAT(uint, VW)
+#define vloadv GC_CAT(vload, VW)
+#define vstorev GC_CAT(vstore, VW)
+#define convert_doublev GC_CAT(convert_double, VW)
+
+// gc_twice_inv_r(r2) = 2/r; the factor 2 is removed once per block.
+#if defined(GC_X86_RSQRT)
+// x86 estimate refined by one Newton step, 2/r = y (3 - r^2 y^2), to float precision:
+// PoCL lowers rsqrt() to a full-precision sqrt and divide, which cost more than the
+// rest of the interaction. The host enables this only where the build succeeds.
+#if VW == 16 && defined(__AVX512F__)
+#define GC_RSQRT_ESTIMATE(x) __builtin_ia32_rsqrt14ps512_mask((x), (floatv)(0.0f), (ushort)0xffff)
+#elif VW == 8 && defined(__AVX__)
+#define GC_RSQRT_ESTIMATE(x) __builtin_ia32_rsqrtps256(x)
+#else
+#error "GC_X86_RSQRT needs AVX-512 with VW=16 or AVX with VW=8"
+#endif
+inline floatv gc_twice_inv_r(floatv r2) {
+  const floatv y = GC_RSQRT_ESTIMATE(r2);
+  return y * fma(-r2, y * y, 3.0f);
+}
+#else
+inline floatv gc_twice_inv_r(floatv r2) { return 2.0f * GC_RSQRT(r2); }
+#endif
+
+// One source j against the VW targets; SELF_TEST zeroes the pairs of a target with itself.
+#define GC_INTERACT(j, SELF_TEST)                                     \
+  {                                                                   \
+    const float4 s = src[j];                                          \
+    const floatv dx = s.x - xi, dy = s.y - yi, dz = s.z - zi;         \
+    const floatv e = hi + src_half_eps[j];                            \
+    const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e * e)));   \
+    floatv w = gc_twice_inv_r(r2); /* 2/r */                          \
+    SELF_TEST;                                                        \
+    const floatv mw = s.w * w;     /* 2 m/r */                        \
+    const floatv mw3 = mw * w * w; /* 8 m/r^3 */                      \
+    bx = fma(mw3, dx, bx);                                            \
+    by = fma(mw3, dy, by);                                            \
+    bz = fma(mw3, dz, bz);                                            \
+    bp -= mw;                                                         \
+  }
+#define GC_NO_TEST
+#define GC_SKIP_SELF(j) w = select(w, (floatv)(0.0f), (ti == (uintv)(j)))
+
+__kernel void direct_vector(const uint n_targets, __global const uint* target_index, const int use_index,
+                            const uint n_sources, __global const float4* src, __global const float* src_half_eps,
+                            __global double4* acc_pot) {
+  const uint first = get_global_id(0) * VW;
+  if (first >= n_targets) return;
+  const uint count = min((uint)VW, n_targets - first);
+
+  float tx[VW], ty[VW], tz[VW], th[VW];
+  uint tid[VW];
+  for (uint l = 0; l < VW; ++l) {
+    // Lanes past the end repeat the last target; their results are not stored.
+    const uint i = gc_target(target_index, use_index, first + min(l, count - 1));
+    const float4 s = src[i];
+    tid[l] = i;
+    tx[l] = s.x;
+    ty[l] = s.y;
+    tz[l] = s.z;
+    th[l] = src_half_eps[i];
+  }
+  const floatv xi = vloadv(0, tx), yi = vloadv(0, ty), zi = vloadv(0, tz), hi = vloadv(0, th);
+  const uintv ti = vloadv(0, tid);
+  // Targets of an index list can be anywhere; otherwise they are [first, first + VW).
+  const uint self_lo = use_index ? 0 : first;
+  const uint self_hi = use_index ? n_sources : first + VW;
+
+  doublev ax = 0.0, ay = 0.0, az = 0.0, pot = 0.0;
+  for (uint j0 = 0; j0 < n_sources; j0 += BLOCK) {
+    const uint j1 = min(j0 + BLOCK, n_sources);
+    floatv bx = 0.0f, by = 0.0f, bz = 0.0f, bp = 0.0f;
+    if (j1 <= self_lo || j0 >= self_hi) {
+      for (uint j = j0; j < j1; ++j) GC_INTERACT(j, GC_NO_TEST)
+    } else {
+      for (uint j = j0; j < j1; ++j) GC_INTERACT(j, GC_SKIP_SELF(j))
+    }
+    ax += convert_doublev(0.125f * bx);
+    ay += convert_doublev(0.125f * by);
+    az += convert_doublev(0.125f * bz);
+    pot += convert_doublev(0.5f * bp);
+  }
+
+  double ox[VW], oy[VW], oz[VW], op[VW];
+  vstorev(ax, 0, ox);
+  vstorev(ay, 0, oy);
+  vstorev(az, 0, oz);
+  vstorev(pot, 0, op);
+  for (uint l = 0; l < count; ++l) acc_pot[tid[l]] = (double4)(ox[l], oy[l], oz[l], op[l]);
+}

@@ -1,0 +1,67 @@
+// Program builds: embedded sources, -D options, build failures and the binary cache.
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <unistd.h>
+
+#include "cl/embedded_kernels.h"
+#include "cl/error.h"
+#include "cl/program_builder.h"
+#include "support/test_runtime.h"
+
+using namespace gcstream;
+namespace gcl = gcstream::cl;
+namespace fs = std::filesystem;
+
+TEST_CASE("every kernel file is embedded and builds on its own with default options", "[cl][program]") {
+  auto rt = test::runtime();
+  const std::string common = gcl::embedded_kernel_source("common.cl");
+  for (const auto& k : gcl::embedded_kernels()) {
+    if (std::string(k.name) == "common.cl") continue;
+    INFO(k.name);
+    CHECK_NOTHROW(gcl::build_program_from_sources(rt->context(), rt->info(), {{"common.cl", common}, {k.name, k.source}}, ""));
+  }
+  CHECK_THROWS_WITH(gcl::embedded_kernel_source("missing.cl"), Catch::Contains("missing.cl"));
+}
+
+TEST_CASE("a failed build is one line naming the kernel file and the compiler error", "[cl][program]") {
+  auto rt = test::runtime();
+  const std::string bad = "__kernel void broken(__global float* x) {\n  x[0] = undeclared_symbol;\n}\n";
+  try {
+    gcl::build_program_from_sources(rt->context(), rt->info(), {{"broken_kernel.cl", bad}}, "");
+    FAIL("the build should have failed");
+  } catch (const gcl::Error& e) {
+    const std::string msg = e.what();
+    INFO(msg);
+    CHECK(e.code() == CL_BUILD_PROGRAM_FAILURE);
+    CHECK(msg.find("broken_kernel.cl") != std::string::npos);
+    CHECK(msg.find("undeclared_symbol") != std::string::npos);
+    CHECK(msg.find('\n') == std::string::npos);
+    CHECK(msg.find("full build log") != std::string::npos);
+  }
+}
+
+TEST_CASE("build options (-D) reach the kernel and compiled binaries are cached on disk", "[cl][program]") {
+  auto rt = test::runtime();
+  const fs::path dir = fs::temp_directory_path() / ("gcstream-cache-test-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const char* old = std::getenv("GCSTREAM_CACHE_DIR");
+  const std::string saved = old ? old : "";
+  setenv("GCSTREAM_CACHE_DIR", dir.c_str(), 1);
+  const std::string src = "__kernel void fill(__global int* x) { x[get_global_id(0)] = VALUE; }\n";
+  for (int round = 0; round < 2; ++round) {  // the second round loads the cached binary
+    auto program = gcl::build_program_from_sources(rt->context(), rt->info(), {{"fill.cl", src}}, "-DVALUE=42");
+    ::cl::Kernel k(program, "fill");
+    ::cl::Buffer b(rt->context(), CL_MEM_READ_WRITE, 4 * sizeof(int));
+    k.setArg(0, b);
+    rt->queue().enqueueNDRangeKernel(k, ::cl::NullRange, ::cl::NDRange(4), ::cl::NullRange);
+    int out[4] = {0, 0, 0, 0};
+    rt->queue().enqueueReadBuffer(b, CL_TRUE, 0, sizeof out, out);
+    CHECK(out[3] == 42);
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) files += entry.path().extension() == ".clbin";
+    CHECK(files == 1);
+  }
+  old ? setenv("GCSTREAM_CACHE_DIR", saved.c_str(), 1) : unsetenv("GCSTREAM_CACHE_DIR");
+  fs::remove_all(dir);
+}

@@ -1,0 +1,110 @@
+// The gcstream program as users and scripts call it.
+#include <catch2/catch.hpp>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs `gcstream args` with an optional environment prefix; captures stdout and stderr.
+Result gcstream(const std::string& args, const std::string& env = "") {
+  const fs::path err_file = fs::temp_directory_path() / ("gcstream-e2e-" + std::to_string(::getpid()) + ".err");
+  const std::string cmd = env + " " + GCSTREAM_EXE + " " + args + " 2>" + err_file.string();
+  Result r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  REQUIRE(pipe);
+  std::array<char, 4096> buf;
+  std::size_t got;
+  while ((got = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), got);
+  const int status = ::pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  fs::remove(err_file);
+  return r;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("gcstream devices lists devices, also as JSON", "[e2e]") {
+  const auto r = gcstream("devices --json -");
+  REQUIRE(r.status == 0);
+  const auto doc = nlohmann::json::parse(r.out);
+  REQUIRE(doc.is_array());
+  REQUIRE(!doc.empty());
+  CHECK(doc[0].contains("name"));
+  CHECK(r.err.find("default") != std::string::npos);  // the table moved to stderr
+}
+
+TEST_CASE("an unknown --device is one error line and a non-zero exit", "[e2e]") {
+  const auto r = gcstream("bench direct --sizes 64 --device no-such-device");
+  CHECK(r.status != 0);
+  CHECK(lines(r.err) == 1);
+  CHECK(r.err.find("gcstream: error: unknown device 'no-such-device'") == 0);
+  const auto r2 = gcstream("run --n 16 --crossing-times 0.1", "GCSTREAM_DEVICE=bogus");
+  CHECK(r2.status != 0);
+  CHECK(lines(r2.err) == 1);
+  CHECK(r2.err.find("GCSTREAM_DEVICE") != std::string::npos);
+}
+
+TEST_CASE("no OpenCL platform is one error line and a non-zero exit", "[e2e]") {
+  const fs::path empty = fs::temp_directory_path() / "gcstream-no-icd";
+  fs::create_directories(empty);
+  const auto r = gcstream("devices", "OCL_ICD_VENDORS=" + empty.string());
+  CHECK(r.status != 0);
+  CHECK(lines(r.err) == 1);
+  CHECK(r.err.find("no OpenCL platform") != std::string::npos);
+}
+
+TEST_CASE("bench direct reports interactions per second as JSON records", "[e2e]") {
+  const auto r = gcstream("bench direct --sizes 1000,2048 --repeats 1 --warmup 0 --cpu-targets 64 --json -");
+  REQUIRE(r.status == 0);
+  const auto doc = nlohmann::json::parse(r.out);
+  REQUIRE(doc.size() == 2);
+  CHECK(doc[1]["n"] == 2048);
+  CHECK(doc[1]["interactions_per_second"].get<double>() > 0);
+  CHECK(doc[1]["cpu_loop_interactions_per_second"].get<double>() > 0);
+}
+
+TEST_CASE("run integrates the demo and writes its energy error as JSON without clobbering on failure", "[e2e]") {
+  const fs::path out = fs::temp_directory_path() / ("gcstream-run-" + std::to_string(::getpid()) + ".json");
+  const auto r = gcstream("run --n 256 --crossing-times 1 --reports 2 --json " + out.string());
+  REQUIRE(r.status == 0);
+  std::ifstream in(out);
+  const auto doc = nlohmann::json::parse(in);
+  CHECK(doc["n"] == 256);
+  CHECK(std::fabs(doc["relative_energy_error"].get<double>()) < 1e-3);
+  // A failing run leaves the existing output as it was.
+  const auto bad = gcstream("run --n 256 --device no-such-device --json " + out.string());
+  CHECK(bad.status != 0);
+  std::ifstream again(out);
+  CHECK(nlohmann::json::parse(again)["n"] == 256);
+  fs::remove(out);
+}
+
+TEST_CASE("bad options are rejected with a non-zero exit", "[e2e]") {
+  CHECK(gcstream("run --n -5").status != 0);
+  CHECK(gcstream("bench direct --sizes abc").status != 0);
+  CHECK(gcstream("no-such-command").status != 0);
+}

@@ -1,0 +1,80 @@
+#include "support/force_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "ic/rng.h"
+#include "sim/direct_reference.h"
+#include "support/test_runtime.h"
+
+namespace gcstream::test {
+
+std::string ForceErrors::summary() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "acc rel err max %.2e median %.2e p99 %.2e; pot rel err max %.2e", max_acc,
+                median_acc, p99_acc, max_pot);
+  return buf;
+}
+
+std::vector<cl_double4> device_forces(ForceSolver& solver, const Particles& p, double G,
+                                      const std::vector<std::uint32_t>& targets) {
+  auto rt = runtime();
+  DeviceParticles dp(*rt, p);
+  cl::DeviceArray<cl_double4> acc(*rt, p.size(), "test accelerations");
+  std::vector<cl_double4> zero(p.size(), cl_double4{{0, 0, 0, 0}});
+  acc.write(*rt, zero);
+  const ActiveSet active = targets.empty() ? ActiveSet::everyone(*rt, p.size()) : ActiveSet::subset(*rt, targets);
+  solver.compute(dp, active, {}, G, acc);
+  return acc.read(*rt);
+}
+
+ForceErrors compare_with_reference(ForceSolver& solver, const Particles& p, double G,
+                                   const std::vector<std::uint32_t>& targets) {
+  const auto got = device_forces(solver, p, G, targets);
+  const auto ref = direct_sum_reference(p, G, targets);
+  ForceErrors e;
+  std::vector<double> acc_err;
+  for (std::size_t k = 0; k < ref.acc.size(); ++k) {
+    const std::size_t i = targets.empty() ? k : targets[k];
+    const Vec3 a{got[i].s[0], got[i].s[1], got[i].s[2]};
+    const double aref = norm(ref.acc[k]);
+    const double da = norm(a - ref.acc[k]);
+    const double err_a = aref > 0 ? da / aref : (da == 0 ? 0.0 : INFINITY);
+    const double pref = std::fabs(ref.pot[k]);
+    const double dp = std::fabs(got[i].s[3] - ref.pot[k]);
+    const double err_p = pref > 0 ? dp / pref : (dp == 0 ? 0.0 : INFINITY);
+    acc_err.push_back(err_a);
+    e.max_pot = std::max(e.max_pot, err_p);
+  }
+  std::sort(acc_err.begin(), acc_err.end());
+  if (!acc_err.empty()) {
+    e.max_acc = acc_err.back();
+    e.median_acc = acc_err[acc_err.size() / 2];
+    e.p99_acc = acc_err[std::min(acc_err.size() - 1, static_cast<std::size_t>(0.99 * acc_err.size()))];
+  }
+  return e;
+}
+
+Particles mixed_particles(std::size_t n, std::uint64_t seed) {
+  Particles p;
+  p.resize(n);
+  const Vec3 centres[3] = {{0, 0, 0}, {0.3, -0.1, 0.05}, {-0.2, 0.25, -0.1}};
+  const double scales[3] = {0.05, 0.2, 0.5};
+  for (std::size_t i = 0; i < n; ++i) {
+    Rng rng(seed, i);
+    const int c = static_cast<int>(rng.uniform() * 3) % 3;
+    // Plummer-like radius from the inverse cumulative mass, random direction.
+    const double m = 0.98 * rng.uniform_open();
+    const double r = scales[c] / std::sqrt(std::pow(m, -2.0 / 3.0) - 1.0);
+    const double cz = 2 * rng.uniform() - 1, ph = 2 * M_PI * rng.uniform();
+    const double sz = std::sqrt(1 - cz * cz);
+    p.pos[i] = centres[c] + Vec3{r * sz * std::cos(ph), r * sz * std::sin(ph), r * cz};
+    p.vel[i] = {0, 0, 0};
+    p.mass[i] = 1.0 + 999.0 * rng.uniform();
+    p.softening[i] = rng.uniform() < 0.5 ? 0.002 : 0.02;
+  }
+  return p;
+}
+
+}  // namespace gcstream::test

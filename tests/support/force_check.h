@@ -1,0 +1,31 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/force_solver.h"
+#include "sim/particles.h"
+
+namespace gcstream::test {
+
+// How far a device force solver is from the double-precision host reference.
+struct ForceErrors {
+  double max_acc = 0, median_acc = 0, p99_acc = 0;  // |a - a_ref| / |a_ref|
+  double max_pot = 0;                               // |Phi - Phi_ref| / |Phi_ref|
+  std::string summary() const;
+};
+
+// Runs `solver` on `p` for `targets` (all when empty) and compares with direct_sum_reference.
+// Particles with a zero reference acceleration (a lone particle) must get exactly zero.
+ForceErrors compare_with_reference(ForceSolver& solver, const Particles& p, double G,
+                                   const std::vector<std::uint32_t>& targets = {});
+
+// Device accelerations and potentials of all particles, read back.
+std::vector<cl_double4> device_forces(ForceSolver& solver, const Particles& p, double G,
+                                      const std::vector<std::uint32_t>& targets = {});
+
+// N particles in a clumpy, mixed-species configuration: random masses (1-1000),
+// softening 2 pc or 20 pc, positions from a few overlapping Plummer-like clumps.
+Particles mixed_particles(std::size_t n, std::uint64_t seed);
+
+}  // namespace gcstream::test

@@ -1,0 +1,40 @@
+// gcstream bench <name>: benchmark programs that print their figures (and JSON).
+#include "cli/bench_direct.h"
+#include "cli/commands.h"
+
+namespace gcstream::cli {
+namespace {
+
+void add_common(CLI::App* sub, BenchCommon& c) {
+  sub->add_option("--device", c.device, "OpenCL device: index or name substring (default $GCSTREAM_DEVICE, GPU, PoCL)");
+  sub->add_option("--json", c.json, "Also write the results as JSON to FILE ('-' for stdout)");
+  sub->add_option("--repeats", c.repeats, "Timed runs per case (the median is reported)")->check(CLI::PositiveNumber);
+  sub->add_option("--warmup", c.warmup, "Untimed runs before timing")->check(CLI::NonNegativeNumber);
+}
+
+}  // namespace
+
+Action add_bench_command(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "Benchmarks: throughput on the chosen device");
+  bench->require_subcommand(1);
+
+  auto direct = std::make_shared<BenchDirectOptions>();
+  auto* d = bench->add_subcommand("direct", "Direct-summation forces: interactions/s vs a single-threaded C++ loop");
+  add_common(d, direct->common);
+  d->add_option("--sizes", direct->sizes, "Particle numbers N (comma-separated)")->delimiter(',')->check(CLI::PositiveNumber);
+  d->add_option("--cpu-targets", direct->cpu_targets, "Targets timed in the C++ loop (0 skips it)");
+  d->add_option("--variant", direct->variant, "Kernel: auto, vector (CPU) or tiled (GPU)")
+      ->check(CLI::IsMember({"auto", "vector", "tiled"}));
+  d->add_option("--vector-width", direct->vector_width, "Vector kernel: targets per work item (4, 8, 16)");
+  d->add_option("--work-group-size", direct->work_group_size, "Tiled kernel: work-group size");
+  d->add_option("--rsqrt", direct->rsqrt, "Reciprocal square root: auto, rsqrt, native_rsqrt or x86")
+      ->check(CLI::IsMember({"auto", "rsqrt", "native_rsqrt", "x86"}));
+
+  return [bench, d, direct] {
+    if (d->parsed()) return run_bench_direct(*direct);
+    (void)bench;
+    return 2;
+  };
+}
+
+}  // namespace gcstream::cli

@@ -1,0 +1,14 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace gcstream::cli {
+
+// Each subcommand registers its options on the app and returns the action to run
+// once parsing succeeded.
+using Action = std::function<int()>;
+
+Action add_devices_command(CLI::App& app);
+Action add_bench_command(CLI::App& app);
+Action add_run_command(CLI::App& app);
+
+}  // namespace gcstream::cli

@@ -1,0 +1,15 @@
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace gcstream::cli {
+
+// Writes `doc` to `path`, or to stdout when path is "-". A file is written to a
+// temporary name and renamed, so an existing output is never left half-written.
+void write_json(const std::string& path, const nlohmann::json& doc);
+
+// Where human-readable tables go: stderr when the JSON goes to stdout, else stdout.
+std::FILE* table_stream(const std::string& json_path);
+
+}  // namespace gcstream::cli

@@ -1,0 +1,34 @@
+// gcstream: N-body simulations of globular-cluster streams in dark-matter subhalos.
+// One program, one subcommand per task; errors are one line on stderr and exit 1.
+#include <cstdio>
+#include <exception>
+#include <map>
+
+#include "cli/commands.h"
+#include "gcstream_version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"gcstream: GPU N-body engine for globular-cluster streams in dark-matter subhalos"};
+  app.set_version_flag("--version", GCSTREAM_VERSION);
+  app.require_subcommand(1);
+  std::map<CLI::App*, gcstream::cli::Action> actions;
+  using namespace gcstream::cli;
+  for (auto add : {add_devices_command, add_bench_command, add_run_command}) {
+    const std::size_t before = app.get_subcommands({}).size();
+    Action action = add(app);
+    actions[app.get_subcommands({})[before]] = action;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (auto* sub : app.get_subcommands())
+      if (auto it = actions.find(sub); it != actions.end()) return it->second();
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gcstream: error: %s\n", e.what());
+    return 1;
+  }
+}
