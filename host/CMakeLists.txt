@@ -19,6 +19,7 @@ add_library(gcstream_core STATIC
   sim/leapfrog.cpp
   sim/fixed_step.cpp
   ic/plummer.cpp
+  potential/potential.cpp
 )
 target_include_directories(gcstream_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(gcstream_core PUBLIC CL_TARGET_OPENCL_VERSION=300)
