@@ -4,23 +4,9 @@
 file(GLOB GCSTREAM_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl)
 gcstream_embed_kernels(${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp ${GCSTREAM_KERNEL_SOURCES})
 
-add_library(gcstream_core STATIC
-  cl/error.cpp
-  cl/device.cpp
-  cl/runtime.cpp
-  cl/binary_cache.cpp
-  cl/program_builder.cpp
-  cl/device_array.cpp
-  cl/embedded_kernels.cpp
-  ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp
-  sim/device_particles.cpp
-  sim/direct_solver.cpp
-  sim/direct_reference.cpp
-  sim/leapfrog.cpp
-  sim/fixed_step.cpp
-  ic/plummer.cpp
-  potential/potential.cpp
-)
+# Every .cpp below host/ belongs to the engine library (one concern per file).
+file(GLOB_RECURSE GCSTREAM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(gcstream_core STATIC ${GCSTREAM_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 target_include_directories(gcstream_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(gcstream_core PUBLIC CL_TARGET_OPENCL_VERSION=300)
 target_link_libraries(gcstream_core PUBLIC OpenCL::OpenCL Threads::Threads)

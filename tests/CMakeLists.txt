@@ -13,9 +13,13 @@ function(gcstream_test name)
   catch_discover_tests(${name} PROPERTIES ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache")
 endfunction()
 
-gcstream_test(test_cl cl/test_device.cpp cl/test_program.cpp)
-gcstream_test(test_kernels kernels/test_direct.cpp kernels/test_leapfrog.cpp)
-gcstream_test(test_sim sim/test_kepler.cpp sim/test_plummer.cpp)
+# One test program per folder: tests/<area>/*.cpp -> test_<area>.
+foreach(area cl kernels sim potential orbit)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(sources)
+    gcstream_test(test_${area} ${sources})
+  endif()
+endforeach()
 
 gcstream_test(test_e2e e2e/test_cli.cpp)
 target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
