@@ -10,5 +10,6 @@ using Action = std::function<int()>;
 Action add_devices_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_run_command(CLI::App& app);
+Action add_potential_command(CLI::App& app);
 
 }  // namespace gcstream::cli
