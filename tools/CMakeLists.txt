@@ -4,6 +4,7 @@ add_library(gcstream_cli STATIC
   cli/cmd_devices.cpp
   cli/cmd_bench.cpp
   cli/bench_direct.cpp
+  cli/bench_host_field.cpp
   cli/cmd_run.cpp
   cli/cmd_potential.cpp
 )

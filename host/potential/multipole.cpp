@@ -154,11 +154,12 @@ void Multipole::solve(double G) {
   }
 }
 
-double Multipole::eval_polar(double r, double x, double* dphi_dr, double* dphi_dx) const {
+double Multipole::eval_polar(double r, double x, double* dphi_dr, double* dphi_dx, double* d2phi_drdx) const {
   const int n_l = grid_.l_max / 2 + 1;
   std::vector<double> p, dp;
-  legendre_even(grid_.l_max, x, p, dphi_dx ? &dp : nullptr);
-  double phi = 0, dr = 0, dx = 0;
+  const bool want_dx = dphi_dx || d2phi_drdx;
+  legendre_even(grid_.l_max, x, p, want_dx ? &dp : nullptr);
+  double phi = 0, dr = 0, dx = 0, drdx = 0;
   const std::size_t n = u_.size();
   const double u = std::log(r);
   if (u <= u_.front()) {
@@ -178,7 +179,7 @@ double Multipole::eval_polar(double r, double x, double* dphi_dr, double* dphi_d
       }
       phi += f * p[j];
       dr += fr * p[j];
-      if (dphi_dx) dx += f * dp[j];
+      if (want_dx) dx += f * dp[j], drdx += fr * dp[j];
     }
   } else if (u >= u_.back()) {
     const Node& nd = nodes_.back();
@@ -188,7 +189,7 @@ double Multipole::eval_polar(double r, double x, double* dphi_dr, double* dphi_d
       const double f = nd.f[j] * std::pow(s, l + 1);
       phi += f * p[j];
       dr += -(l + 1) * f / r * p[j];
-      if (dphi_dx) dx += f * dp[j];
+      if (want_dx) dx += f * dp[j], drdx += -(l + 1) * f / r * dp[j];
     }
   } else {
     const std::size_t k = std::min(n - 2, static_cast<std::size_t>((u - u_.front()) / du_));
@@ -203,11 +204,12 @@ double Multipole::eval_polar(double r, double x, double* dphi_dr, double* dphi_d
                         h * (a.fuu[j] * H.dh[2] + b.fuu[j] * H.dh[5]);
       phi += f * p[j];
       dr += fu / r * p[j];
-      if (dphi_dx) dx += f * dp[j];
+      if (want_dx) dx += f * dp[j], drdx += fu / r * dp[j];
     }
   }
   if (dphi_dr) *dphi_dr = dr;
   if (dphi_dx) *dphi_dx = dx;
+  if (d2phi_drdx) *d2phi_drdx = drdx;
   return phi;
 }
 

@@ -33,8 +33,9 @@ class Multipole final : public Potential {
   std::string name() const override { return label_; }
   const MultipoleGrid& grid() const { return grid_; }
 
-  // Phi at spherical radius r and x = cos(theta); optionally dPhi/dr and dPhi/dx.
-  double eval_polar(double r, double x, double* dphi_dr, double* dphi_dx) const;
+  // Phi at spherical radius r and x = cos(theta); optionally dPhi/dr, dPhi/dx and
+  // d2Phi/dr dx (the last one for interpolation tables).
+  double eval_polar(double r, double x, double* dphi_dr, double* dphi_dx, double* d2phi_drdx = nullptr) const;
 
  protected:
   double eval_impl(const Vec3& x, Vec3* acc) const override;

@@ -1,6 +1,7 @@
 #pragma once
 #include <memory>
 
+#include "sim/external_field.h"
 #include "sim/force_solver.h"
 #include "sim/leapfrog.h"
 
@@ -8,19 +9,21 @@ namespace gcstream {
 
 // Kick-drift-kick leapfrog with one global step for all particles: the mode tests
 // and the isolated demo use (the block-step integrator builds on the same kernels).
-// Consecutive half kicks are merged, so a step costs one force evaluation.
+// Consecutive half kicks are merged, so a step costs one force evaluation. An optional
+// external field (the host galaxy) is added in every kick.
 class FixedStepIntegrator {
  public:
   FixedStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceSolver& solver, DeviceParticles& particles, double G,
-                      Vec3 reference = {});
+                      Vec3 reference = {}, ExternalField* external = nullptr);
 
   // Advances by `steps` steps of size dt (dt < 0 integrates backwards). State is
   // synchronised (positions and velocities at the same time) on return.
   void advance(long steps, double dt);
 
-  // Forces at the current positions (acc_pot holds them after the call).
+  // Forces at the current positions (acc_pot and external_acc hold them after the call).
   void compute_forces();
   const cl::DeviceArray<cl_double4>& acc_pot() const { return acc_pot_; }
+  const cl::DeviceArray<cl_double4>& external_acc() const { return ext_; }
   void set_reference(const Vec3& r) { reference_ = r; }
 
  private:
@@ -32,6 +35,8 @@ class FixedStepIntegrator {
   ActiveSet all_;
   Leapfrog leapfrog_;
   cl::DeviceArray<cl_double4> acc_pot_;
+  ExternalField* external_;
+  cl::DeviceArray<cl_double4> ext_;
   bool forces_current_ = false;
 };
 

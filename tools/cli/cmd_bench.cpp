@@ -1,5 +1,6 @@
 // gcstream bench <name>: benchmark programs that print their figures (and JSON).
 #include "cli/bench_direct.h"
+#include "cli/bench_host_field.h"
 #include "cli/commands.h"
 
 namespace gcstream::cli {
@@ -30,9 +31,15 @@ Action add_bench_command(CLI::App& app) {
   d->add_option("--rsqrt", direct->rsqrt, "Reciprocal square root: auto, rsqrt, native_rsqrt or x86")
       ->check(CLI::IsMember({"auto", "rsqrt", "native_rsqrt", "x86"}));
 
-  return [bench, d, direct] {
+  auto field = std::make_shared<BenchHostFieldOptions>();
+  auto* h = bench->add_subcommand("host-field", "Host-galaxy field: evaluations/s on the device");
+  add_common(h, field->common);
+  h->add_option("--sizes", field->sizes, "Particle numbers N (comma-separated)")->delimiter(',')->check(CLI::PositiveNumber);
+  h->add_option("--model", field->model, "GalPot parameter file (default: built-in DB98 model 1)")->check(CLI::ExistingFile);
+
+  return [d, direct, h, field] {
     if (d->parsed()) return run_bench_direct(*direct);
-    (void)bench;
+    if (h->parsed()) return run_bench_host_field(*field);
     return 2;
   };
 }

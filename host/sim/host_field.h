@@ -1,0 +1,31 @@
+#pragma once
+#include <memory>
+
+#include "cl/runtime.h"
+#include "potential/device_table.h"
+#include "sim/external_field.h"
+
+namespace gcstream {
+
+// The host galaxy on the device, from a FieldTable (kernels/host_field.cl).
+class DeviceHostField final : public ExternalField {
+ public:
+  DeviceHostField(std::shared_ptr<cl::Runtime> runtime, const potential::FieldTable& table);
+
+  std::string name() const override { return "host field table"; }
+  void evaluate(const DeviceParticles& particles, const ActiveSet& active, cl::DeviceArray<cl_double4>& ext) override;
+
+  // Device time of the last evaluation (seconds); waits for it.
+  double last_kernel_seconds();
+
+ private:
+  std::shared_ptr<cl::Runtime> rt_;
+  potential::FieldTable table_;
+  ::cl::Kernel kernel_;
+  cl::DeviceArray<cl_double4> nodes_;
+  cl::DeviceArray<cl_double8> disks_;
+  ::cl::Event last_;
+  unsigned vector_width_ = 1;  // particles per work item
+};
+
+}  // namespace gcstream
