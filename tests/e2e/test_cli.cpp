@@ -108,3 +108,52 @@ TEST_CASE("bad options are rejected with a non-zero exit", "[e2e]") {
   CHECK(gcstream("bench direct --sizes abc").status != 0);
   CHECK(gcstream("no-such-command").status != 0);
 }
+
+TEST_CASE("potential evaluates the host at given points and reports its rotation curve", "[e2e][potential]") {
+  const fs::path pts = fs::temp_directory_path() / ("gcstream-points-" + std::to_string(::getpid()) + ".txt");
+  {
+    std::ofstream out(pts);
+    out << "# R z\n8 0\n8.0 1.0\n60 0\n";
+  }
+  const auto r = gcstream("potential --points " + pts.string() + " --json -");
+  REQUIRE(r.status == 0);
+  const auto doc = nlohmann::json::parse(r.out);
+  REQUIRE(doc.size() == 3);
+  for (const char* key : {"R", "z", "Phi", "aR", "az"}) CHECK(doc[0].contains(key));
+  CHECK(doc[0]["v_c"].get<double>() == Approx(222.0).margin(0.5));
+  CHECK(doc[1]["az"].get<double>() < 0);  // pulled back to the plane
+  const auto rc = gcstream("potential --json -");
+  REQUIRE(rc.status == 0);
+  CHECK(nlohmann::json::parse(rc.out)["rotation_curve"].size() == 9);
+  fs::remove(pts);
+}
+
+TEST_CASE("a bad GalPot file or points file is one error line naming the file and line", "[e2e][potential]") {
+  const fs::path model = fs::temp_directory_path() / ("gcstream-bad-" + std::to_string(::getpid()) + ".Tpot");
+  {
+    std::ofstream out(model);
+    out << "1\n1e9 -2 0.3 0 0\n0\n";
+  }
+  const auto r = gcstream("potential --model " + model.string());
+  CHECK(r.status != 0);
+  CHECK(lines(r.err) == 1);
+  CHECK(r.err.find(model.string() + ":2: disk scale length R_d must be > 0") != std::string::npos);
+  {
+    std::ofstream out(model);
+    out << "8 0\n8 zero\n";
+  }
+  const auto p = gcstream("potential --points " + model.string());
+  CHECK(p.status != 0);
+  CHECK(lines(p.err) == 1);
+  CHECK(p.err.find(":2: expected two numbers") != std::string::npos);
+  fs::remove(model);
+}
+
+TEST_CASE("bench host-field reports evaluations per second as JSON records", "[e2e][potential]") {
+  const auto r = gcstream("bench host-field --sizes 1000,5000 --repeats 1 --warmup 0 --json -");
+  REQUIRE(r.status == 0);
+  const auto doc = nlohmann::json::parse(r.out);
+  REQUIRE(doc.size() == 2);
+  CHECK(doc[1]["n"] == 5000);
+  CHECK(doc[1]["evaluations_per_second"].get<double>() > 0);
+}
