@@ -1,6 +1,7 @@
 // gcstream bench <name>: benchmark programs that print their figures (and JSON).
 #include "cli/bench_direct.h"
 #include "cli/bench_host_field.h"
+#include "cli/bench_sample.h"
 #include "cli/commands.h"
 
 namespace gcstream::cli {
@@ -37,9 +38,19 @@ Action add_bench_command(CLI::App& app) {
   h->add_option("--sizes", field->sizes, "Particle numbers N (comma-separated)")->delimiter(',')->check(CLI::PositiveNumber);
   h->add_option("--model", field->model, "GalPot parameter file (default: built-in DB98 model 1)")->check(CLI::ExistingFile);
 
-  return [d, direct, h, field] {
+  auto sample = std::make_shared<BenchSampleOptions>();
+  auto* s = bench->add_subcommand("sample", "Initial conditions: seconds to sample a Dehnen subhalo (default LCo)");
+  s->add_option("--json", sample->common.json, "Also write the results as JSON to FILE ('-' for stdout)");
+  s->add_option("--repeats", sample->common.repeats, "Timed runs (the median is reported)")->check(CLI::PositiveNumber);
+  s->add_option("--mass", sample->mass, "M0 [Msun]");
+  s->add_option("--r0", sample->r0, "r0 [kpc]");
+  s->add_option("--gamma", sample->gamma, "inner slope gamma");
+  s->add_option("--particle-mass", sample->particle_mass, "particle mass [Msun]");
+
+  return [d, direct, h, field, s, sample] {
     if (d->parsed()) return run_bench_direct(*direct);
     if (h->parsed()) return run_bench_host_field(*field);
+    if (s->parsed()) return run_bench_sample(*sample);
     return 2;
   };
 }
