@@ -44,24 +44,25 @@ double DiskAnsatz::density(double R, double z) const {
   return surface(R).s * vertical(z).h;
 }
 
-double DiskAnsatz::ansatz_density(double R, double z) const {
+DiskAnsatz::Terms DiskAnsatz::terms(double R, double z) const {
   const double r = std::hypot(R, z);
   const Surface S = surface(r);
   const Vertical V = vertical(z);
   const double lap_s = r > 0 ? S.d2s + 2 * S.ds / r : 0.0;
   const double cross = r > 0 ? 2 * S.ds * V.dH * z / r : 0.0;
-  return S.s * V.h + V.H * lap_s + cross;
+  return {S.s, V.h, V.H * lap_s + cross};
+}
+
+double DiskAnsatz::ansatz_density(double R, double z) const {
+  const Terms t = terms(R, z);
+  return t.sigma_r * t.h + t.rest;
 }
 
 double DiskAnsatz::residual_density(double R, double z) const {
-  // Written out so that the large terms Sigma(R) h - Sigma(r) h cancel accurately.
-  const double r = std::hypot(R, z);
-  const Surface S = surface(r);
-  const Vertical V = vertical(z);
-  const double lap_s = r > 0 ? S.d2s + 2 * S.ds / r : 0.0;
-  const double cross = r > 0 ? 2 * S.ds * V.dH * z / r : 0.0;
-  const double sheet = p_.z_d == 0 ? 0.0 : (surface(R).s - S.s) * V.h;
-  return sheet - V.H * lap_s - cross;
+  // Sigma(R) h - Sigma(r) h is formed first, so the two large terms cancel accurately.
+  const Terms t = terms(R, z);
+  const double sheet = p_.z_d == 0 ? 0.0 : (surface(R).s - t.sigma_r) * t.h;
+  return sheet - t.rest;
 }
 
 double DiskAnsatz::potential(double R, double z, double* aR, double* az) const {

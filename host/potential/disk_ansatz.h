@@ -26,6 +26,9 @@ class DiskAnsatz {
  private:
   struct Surface { double s, ds, d2s; };  // Sigma and its r-derivatives
   struct Vertical { double h, H, dH; };   // h, H and H'
+  // Laplacian of the ansatz over 4 pi G = sigma_r * h + rest (r spherical).
+  struct Terms { double sigma_r, h, rest; };
+  Terms terms(double R, double z) const;
   Surface surface(double r) const;
   Vertical vertical(double z) const;
 
