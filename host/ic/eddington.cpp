@@ -21,12 +21,13 @@ double interp(const std::vector<double>& x, const std::vector<double>& y, double
 }  // namespace
 
 ErgodicDF::ErgodicDF(Profile rho, std::vector<potential::SphericalPtr> potentials, double scale, Profile enclosed_mass,
-                     Grid grid)
-    : rho_(std::move(rho)), mass_(std::move(enclosed_mass)), pots_(std::move(potentials)) {
+                     Grid grid, double extent)
+    : rho_(std::move(rho)), mass_(std::move(enclosed_mass)), pots_(std::move(potentials)), extent_(extent) {
   if (pots_.empty()) throw std::invalid_argument("Eddington inversion needs a potential");
   if (!(scale > 0) || grid.nodes < 100) throw std::invalid_argument("Eddington inversion needs scale > 0 and >= 100 nodes");
   const std::size_t n = grid.nodes;
-  const double lr0 = std::log(grid.r_min * scale), dlr = std::log(grid.r_max / grid.r_min) / static_cast<double>(n - 1);
+  const double r_end = std::min(grid.r_max * scale, extent * (1 - 1e-9));
+  const double lr0 = std::log(grid.r_min * scale), dlr = std::log(r_end / (grid.r_min * scale)) / static_cast<double>(n - 1);
   std::vector<double> r(n), ps(n), g(n);  // radius, Psi, drho/dPsi
   const double h = 1e-3;                  // step in ln r for drho/dln r
   for (std::size_t k = 0; k < n; ++k) {
@@ -82,10 +83,11 @@ ErgodicDF::ErgodicDF(Profile rho, std::vector<potential::SphericalPtr> potential
     const double d = (-h1 / (h0 * (h0 + h1))) * F[k + 1] + ((h1 - h0) / (h0 * h1)) * F[k] + (h0 / (h1 * (h0 + h1))) * F[k - 1];
     f[k] = d / (std::sqrt(8.0) * M_PI * M_PI);
   }
-  // Keep the positive, ascending-energy part of the table.
+  // Keep the positive, ascending-energy part of the table, in eps - psi_edge.
+  psi_edge_ = std::isfinite(extent_) ? ps[n - 1] : 0.0;
   for (std::size_t k = n - 2; k >= 1; --k) {
-    if (f[k] > 0 && (ln_eps_.empty() || std::log(ps[k]) > ln_eps_.back())) {
-      ln_eps_.push_back(std::log(ps[k]));
+    if (f[k] > 0 && ps[k] > psi_edge_ && (ln_eps_.empty() || std::log(ps[k] - psi_edge_) > ln_eps_.back())) {
+      ln_eps_.push_back(std::log(ps[k] - psi_edge_));
       ln_f_.push_back(std::log(f[k]));
     }
   }
@@ -112,8 +114,8 @@ double ErgodicDF::psi(double r) const {
 }
 
 double ErgodicDF::f(double eps) const {
-  if (!(eps > 0)) return 0.0;
-  return std::exp(interp(ln_eps_, ln_f_, std::log(eps)));
+  if (!(eps > psi_edge_)) return 0.0;
+  return std::exp(interp(ln_eps_, ln_f_, std::log(eps - psi_edge_)));
 }
 
 double ErgodicDF::enclosed_mass(double r) const {
@@ -123,7 +125,8 @@ double ErgodicDF::enclosed_mass(double r) const {
 }
 
 double ErgodicDF::radius_enclosing(double mass) const {
-  if (!(mass > 0) || !(mass < m_total_)) throw std::invalid_argument("radius_enclosing: mass must be in (0, M)");
+  if (!(mass > 0) || !(mass <= m_total_)) throw std::invalid_argument("radius_enclosing: mass must be in (0, M]");
+  if (mass == m_total_ && std::isfinite(extent_)) return extent_;
   if (!mass_) return std::exp(interp(ln_m_, ln_r_, std::log(mass)));
   // Closed-form M(<r): bisection in ln r to full precision.
   double lo = ln_r_.front() - 10, hi = ln_r_.back() + 10;
@@ -135,7 +138,8 @@ double ErgodicDF::radius_enclosing(double mass) const {
 }
 
 double ErgodicDF::cumulative_f(double eps) const {
-  const double le = std::log(eps);
+  // In x = eps - psi_edge: the table's variable.
+  const double le = std::log(eps - psi_edge_);
   std::size_t k = std::upper_bound(ln_eps_.begin(), ln_eps_.end(), le) - ln_eps_.begin();
   if (k == 0) {
     const double b = (ln_f_[1] - ln_f_[0]) / (ln_eps_[1] - ln_eps_[0]);
@@ -144,29 +148,32 @@ double ErgodicDF::cumulative_f(double eps) const {
   k = std::min(k, ln_eps_.size() - 1);
   const double b = (ln_f_[k] - ln_f_[k - 1]) / (ln_eps_[k] - ln_eps_[k - 1]);
   const double e0 = std::exp(ln_eps_[k - 1]), f0 = std::exp(ln_f_[k - 1]);
-  const double x = eps / e0;
+  const double x = (eps - psi_edge_) / e0;
   return cum_f_[k - 1] + (std::fabs(b + 1) > 1e-12 ? f0 * e0 * (std::pow(x, b + 1) - 1) / (b + 1) : f0 * e0 * std::log(x));
 }
 
 double ErgodicDF::draw_energy(double eps_max, double u) const {
   // Invert cumulative_f by bisection in ln eps (monotone), to 1e-13.
+  if (!(eps_max > psi_edge_)) return eps_max;  // no bound orbit here (outside a finite model)
   const double target = u * cumulative_f(eps_max);
-  double lo = ln_eps_.front() - 60, hi = std::log(eps_max);
+  double lo = ln_eps_.front() - 60, hi = std::log(eps_max - psi_edge_);
   for (int it = 0; it < 200 && hi - lo > 1e-13; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (cumulative_f(std::exp(mid)) < target ? lo : hi) = mid;
+    (cumulative_f(psi_edge_ + std::exp(mid)) < target ? lo : hi) = mid;
   }
-  return std::exp(0.5 * (lo + hi));
+  return psi_edge_ + std::exp(0.5 * (lo + hi));
 }
 
 SampledSystem sample_ergodic(const ErgodicDF& df, const SampleOptions& o) {
   if (o.n == 0) throw std::invalid_argument("sampling needs at least one particle");
-  if (!(o.mass_fraction > 0 && o.mass_fraction <= 0.9999))
-    throw std::invalid_argument("mass_fraction must be in (0, 0.9999], got " + std::to_string(o.mass_fraction));
+  const bool finite = std::isfinite(df.extent());
+  if (!(o.mass_fraction > 0 && o.mass_fraction <= (finite ? 1.0 : 0.9999)))
+    throw std::invalid_argument(std::string("mass_fraction must be in (0, ") + (finite ? "1" : "0.9999") + "], got " +
+                                std::to_string(o.mass_fraction));
   SampledSystem out;
   out.mass_fraction = o.mass_fraction;
   out.sampled_mass = o.mass_fraction * df.total_mass();
-  out.truncation_radius = df.radius_enclosing(out.sampled_mass);
+  out.truncation_radius = o.mass_fraction == 1 ? df.extent() : df.radius_enclosing(out.sampled_mass);
   Particles& p = out.particles;
   p.resize(o.n);
   const double m = out.sampled_mass / static_cast<double>(o.n);

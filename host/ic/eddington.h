@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -28,14 +29,18 @@ class ErgodicDF {
   // rho: tracer density; potentials: components of the total potential (summed);
   // enclosed_mass: the tracer's M(<r) if known in closed form (else integrated);
   // scale: a characteristic radius of the tracer (the grid is relative to it).
+  // extent: radius beyond which rho = 0 (a King model's r_t), infinity if none; f then
+  // vanishes for eps <= Psi(extent) and is tabulated in eps - Psi(extent).
   ErgodicDF(Profile rho, std::vector<potential::SphericalPtr> potentials, double scale, Profile enclosed_mass = {},
-            Grid grid = Grid());
+            Grid grid = Grid(), double extent = INFINITY);
 
   double f(double eps) const;               // 0 for eps <= 0
   double psi(double r) const;               // relative potential -Phi_total(r)
   double enclosed_mass(double r) const;     // tracer mass within r
   double total_mass() const { return m_total_; }
   double radius_enclosing(double mass) const;
+
+  double extent() const { return extent_; }
 
   // Relative energy drawn from the density f(eps) on (0, eps_max), exactly for the
   // log-log-linear f; u is uniform in [0, 1).
@@ -47,13 +52,15 @@ class ErgodicDF {
   Profile rho_, mass_;
   std::vector<potential::SphericalPtr> pots_;
   std::vector<double> ln_r_, ln_m_;             // tracer M(<r) table
-  std::vector<double> ln_eps_, ln_f_, cum_f_;  // ascending in eps
+  std::vector<double> ln_eps_, ln_f_, cum_f_;  // ln(eps - psi_edge), ascending
   double m_total_ = 0;
+  double extent_ = INFINITY;
+  double psi_edge_ = 0;  // Psi at the edge of a finite model, 0 otherwise
 };
 
 struct SampleOptions {
   std::size_t n = 0;            // number of particles
-  double mass_fraction = 0.995;  // sample the tracer inside the radius enclosing this fraction
+  double mass_fraction = 0.995;  // sample inside the radius enclosing this fraction (1: all, finite models)
   double softening = 0;         // kpc
   std::uint64_t seed = 1;
   unsigned threads = 0;         // 0: hardware concurrency; results do not depend on it

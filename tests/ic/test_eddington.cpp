@@ -7,6 +7,9 @@
 
 #include "analysis/energy.h"
 #include "ic/dehnen_sphere.h"
+#include "ic/jeans.h"
+#include "ic/stellar_component.h"
+#include "potential/analytic.h"
 #include "units.h"
 
 using namespace gcstream;
@@ -41,6 +44,7 @@ TEST_CASE("Eddington DF matches Dehnen's closed forms for gamma = 0 and 1 to < 1
     p.mass = 1e8;
     p.r0 = 0.75;
     p.gamma = gamma;
+    p.softening = 0;  // the closed forms are for the unsoftened potential
     const ErgodicDF df = dehnen_df(p);
     const double e_unit = units::G * p.mass / p.r0;
     const double f_unit = p.mass / std::pow(units::G * p.mass * p.r0, 1.5);
@@ -145,4 +149,42 @@ TEST_CASE("impossible Dehnen parameters are refused naming the parameter", "[ic]
   p.r0 = 0.75;
   p.particle_mass = 0;
   CHECK_THROWS_WITH(sample_dehnen_sphere(p, 1, 10), Catch::Contains("particle_mass"));
+}
+
+TEST_CASE("the stellar component inside the subhalo follows its density and the two-component Jeans dispersion",
+          "[ic][eddington]") {
+  ic::StellarComponentParams stars;  // 1e5 Msun, 0.5 kpc, gamma = 0
+  ic::DehnenSphereParams halo;       // SCu
+  const auto s = ic::sample_stellar_component(stars, halo, 31, 40000);
+  const auto df = ic::stellar_component_df(stars, halo);
+  std::vector<double> r;
+  for (const auto& x : s.particles.pos) r.push_back(norm(x));
+  std::sort(r.begin(), r.end());
+  double D = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const double c = std::min(1.0, df.enclosed_mass(r[i]) / s.sampled_mass);
+    D = std::max({D, std::fabs(c - double(i) / r.size()), std::fabs(c - double(i + 1) / r.size())});
+  }
+  // Velocity dispersion in shells against the isotropic Jeans equation in the total potential.
+  const potential::Dehnen star_pot(stars.mass, stars.r0, stars.gamma), halo_pot(halo.mass, halo.r0, halo.gamma);
+  double worst = 0;
+  for (double rs : {0.2, 0.5, 1.0, 2.0}) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      const double ri = norm(s.particles.pos[i]);
+      if (ri > 0.85 * rs && ri < 1.15 * rs) sum += dot(s.particles.vel[i], s.particles.vel[i]) / 3, ++n;
+    }
+    const double jeans = ic::jeans_sigma_r([&](double x) { return star_pot.density_r(x); },
+                                           [&](double x) { return star_pot.dphi_dr(x) + halo_pot.dphi_dr(x); }, rs);
+    const double ratio = std::sqrt(sum / n) / jeans;
+    const double noise = 1 / std::sqrt(2.0 * n);  // relative error of a dispersion from n stars
+    std::printf("stellar component: r = %.1f kpc, %d stars, sigma %.3f km/s vs Jeans %.3f (ratio %.4f +- %.4f)\n", rs, n,
+                std::sqrt(sum / n), jeans, ratio, noise);
+    worst = std::max(worst, std::fabs(ratio - 1) / noise);
+  }
+  std::printf("stellar component: KS D = %.4f (1%% critical %.4f), worst dispersion deviation %.2f sigma\n", D,
+              1.63 / std::sqrt(double(r.size())), worst);
+  CHECK(D < 1.63 / std::sqrt(double(r.size())));
+  CHECK(worst < 4);
 }
