@@ -9,4 +9,5 @@ file(GLOB_RECURSE GCSTREAM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_library(gcstream_core STATIC ${GCSTREAM_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 target_include_directories(gcstream_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(gcstream_core PUBLIC CL_TARGET_OPENCL_VERSION=300)
-target_link_libraries(gcstream_core PUBLIC OpenCL::OpenCL Threads::Threads)
+target_include_directories(gcstream_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(gcstream_core PUBLIC OpenCL::OpenCL Threads::Threads ${HDF5_C_LIBRARIES} yaml-cpp)

@@ -22,3 +22,35 @@ __kernel void drift(const uint n, __global const uint* index, const int use_inde
   const uint i = gc_target(index, use_index, k);
   pos[i].xyz += dt * vel[i].xyz;
 }
+
+// Block-step kick: v += factor * (dt_max / 2^level[i]) * (a_self + a_ext) for the
+// listed particles (factor 0.5 for the half kicks of KDK).
+__kernel void kick_levels(const uint n, __global const uint* index, const int use_index, __global double4* vel,
+                          __global const double4* acc_pot, __global const double4* ext_acc, const int use_ext,
+                          __global const uchar* level, const double dt_max, const double factor) {
+  const uint k = get_global_id(0);
+  if (k >= n) return;
+  const uint i = gc_target(index, use_index, k);
+  double4 a = acc_pot[i];
+  a.w = 0.0;
+  if (use_ext) a.xyz += ext_acc[i].xyz;
+  vel[i] += (factor * dt_max / (double)(1u << level[i])) * a;
+}
+
+// The level each listed particle wants: the smallest k with dt_max / 2^k <= eta sqrt(eps / |a|),
+// clamped to [0, max_level] (|a| includes the external field).
+__kernel void desired_levels(const uint n, __global const uint* index, const int use_index,
+                             __global const double4* acc_pot, __global const double4* ext_acc, const int use_ext,
+                             __global const float* softening, const double eta, const double dt_max,
+                             const uint max_level, __global uchar* desired) {
+  const uint k = get_global_id(0);
+  if (k >= n) return;
+  const uint i = gc_target(index, use_index, k);
+  double3 a = acc_pot[i].xyz;
+  if (use_ext) a += ext_acc[i].xyz;
+  const double amag = length(a);
+  const double dt = amag > 0.0 ? eta * sqrt((double)softening[i] / amag) : dt_max;
+  uint level = 0;
+  while (level < max_level && dt_max / (double)(1u << level) > dt) ++level;
+  desired[k] = (uchar)level;
+}

@@ -1,5 +1,6 @@
 #include "sim/device_particles.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace gcstream {
@@ -61,6 +62,18 @@ ActiveSet ActiveSet::subset(cl::Runtime& rt, const std::vector<std::uint32_t>& i
   a.index = cl::DeviceArray<cl_uint>(rt, indices.size(), "active index list");
   a.index.write(rt, indices.data(), indices.size());
   return a;
+}
+
+}  // namespace gcstream
+
+namespace gcstream {
+
+void ActiveSet::assign(cl::Runtime& rt, const std::vector<std::uint32_t>& indices) {
+  if (index.size() < indices.size() || index.size() == 0)
+    index = cl::DeviceArray<cl_uint>(rt, std::max<std::size_t>(indices.size(), 1), "active index list");
+  index.write(rt, indices.data(), indices.size());
+  count = indices.size();
+  all = false;
 }
 
 }  // namespace gcstream

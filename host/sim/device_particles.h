@@ -32,6 +32,8 @@ struct ActiveSet {
 
   static ActiveSet everyone(cl::Runtime& rt, std::size_t n);
   static ActiveSet subset(cl::Runtime& rt, const std::vector<std::uint32_t>& indices);
+  // Makes this the given subset, reusing the device buffer when it is large enough.
+  void assign(cl::Runtime& rt, const std::vector<std::uint32_t>& indices);
 };
 
 }  // namespace gcstream

@@ -1,0 +1,150 @@
+#include "sim/block_step.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "cl/error.h"
+#include "sim/direct_solver.h"
+
+namespace gcstream {
+
+BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceSolver& solver,
+                                         DeviceParticles& particles, double G, BlockStepConfig config,
+                                         ExternalField* external)
+    : rt_(rt),
+      solver_(solver),
+      p_(particles),
+      G_(G),
+      config_(config),
+      external_(external),
+      leapfrog_(rt),
+      acc_pot_(*rt, particles.n, "accelerations and potentials"),
+      ext_(*rt, particles.n, "external-field accelerations"),
+      level_buf_(*rt, particles.n, "block levels"),
+      desired_buf_(*rt, particles.n, "desired block levels"),
+      levels_(particles.n, 0),
+      all_(ActiveSet::everyone(*rt, particles.n)) {
+  if (!(config_.dt_max > 0) || config_.max_level > 30 || !(config_.eta > 0))
+    throw std::invalid_argument("block steps need dt_max > 0, eta > 0 and at most 30 levels");
+  ticks_per_step_ = std::uint64_t{1} << config_.max_level;
+  tick_dt_ = config_.dt_max / static_cast<double>(ticks_per_step_);
+  const auto& program = rt_->program({"common.cl", "leapfrog.cl"}, "");
+  cl::checked("creating the block-step kernels", [&] {
+    kick_levels_ = ::cl::Kernel(program, "kick_levels");
+    desired_levels_ = ::cl::Kernel(program, "desired_levels");
+  });
+  // Zero the external accelerations so a run without a host field adds nothing.
+  ext_.write(*rt_, std::vector<cl_double4>(particles.n, cl_double4{{0, 0, 0, 0}}));
+}
+
+void BlockStepIntegrator::forces(const ActiveSet& active) {
+  solver_.compute(p_, active, reference_, G_, acc_pot_);
+  if (external_) external_->evaluate(p_, active, ext_);
+  evaluations_ += active.count;
+}
+
+void BlockStepIntegrator::kick(const ActiveSet& active, double factor) {
+  cl::checked("running the block-step kick", [&] {
+    int a = 0;
+    kick_levels_.setArg(a++, static_cast<cl_uint>(active.count));
+    kick_levels_.setArg(a++, active.index.buffer());
+    kick_levels_.setArg(a++, static_cast<cl_int>(active.all ? 0 : 1));
+    kick_levels_.setArg(a++, p_.vel.buffer());
+    kick_levels_.setArg(a++, acc_pot_.buffer());
+    kick_levels_.setArg(a++, ext_.buffer());
+    kick_levels_.setArg(a++, static_cast<cl_int>(external_ ? 1 : 0));
+    kick_levels_.setArg(a++, level_buf_.buffer());
+    kick_levels_.setArg(a++, config_.dt_max);
+    kick_levels_.setArg(a++, factor);
+    rt_->queue().enqueueNDRangeKernel(kick_levels_, ::cl::NullRange, ::cl::NDRange(round_up(active.count, 64)),
+                                      ::cl::NullRange);
+  });
+}
+
+void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vector<std::uint32_t>& indices,
+                                        bool free_choice) {
+  cl::checked("running the time-step criterion", [&] {
+    int a = 0;
+    desired_levels_.setArg(a++, static_cast<cl_uint>(active.count));
+    desired_levels_.setArg(a++, active.index.buffer());
+    desired_levels_.setArg(a++, static_cast<cl_int>(active.all ? 0 : 1));
+    desired_levels_.setArg(a++, acc_pot_.buffer());
+    desired_levels_.setArg(a++, ext_.buffer());
+    desired_levels_.setArg(a++, static_cast<cl_int>(external_ ? 1 : 0));
+    desired_levels_.setArg(a++, p_.softening.buffer());
+    desired_levels_.setArg(a++, config_.eta);
+    desired_levels_.setArg(a++, config_.dt_max);
+    desired_levels_.setArg(a++, static_cast<cl_uint>(config_.max_level));
+    desired_levels_.setArg(a++, desired_buf_.buffer());
+    rt_->queue().enqueueNDRangeKernel(desired_levels_, ::cl::NullRange,
+                                      ::cl::NDRange(round_up(active.count, 64)), ::cl::NullRange);
+  });
+  std::vector<cl_uchar> desired(active.count);
+  desired_buf_.read(*rt_, desired.data(), active.count);
+  // The coarsest level whose step the current tick is a multiple of.
+  unsigned aligned = 0;
+  while (aligned < config_.max_level && tick_ % (ticks_per_step_ >> aligned) != 0) ++aligned;
+  for (std::size_t k = 0; k < active.count; ++k) {
+    const std::size_t i = active.all ? k : indices[k];
+    unsigned level = desired[k];
+    if (!free_choice) level = std::max<unsigned>(level, levels_[i] > 0 ? levels_[i] - 1u : 0u);
+    levels_[i] = static_cast<std::uint8_t>(std::max(level, aligned));
+  }
+  level_buf_.write(*rt_, levels_);
+}
+
+void BlockStepIntegrator::start() {
+  forces(all_);
+  choose_levels(all_, {}, true);
+  opening_pending_ = true;
+  started_ = true;
+}
+
+void BlockStepIntegrator::restore(std::uint64_t tick, const std::vector<std::uint8_t>& levels) {
+  if (levels.size() != p_.n) throw std::invalid_argument("restore: one block level per particle needed");
+  if (tick % ticks_per_step_ != 0) throw std::invalid_argument("restore: checkpoints are taken at full steps");
+  tick_ = tick;
+  levels_ = levels;
+  level_buf_.write(*rt_, levels_);
+  forces(all_);
+  opening_pending_ = true;
+  started_ = true;
+}
+
+void BlockStepIntegrator::advance(long steps) {
+  if (steps <= 0) return;
+  if (!started_) start();
+  std::vector<std::uint32_t> indices;
+  indices.reserve(p_.n);
+  const std::uint64_t end = tick_ + static_cast<std::uint64_t>(steps) * ticks_per_step_;
+  if (opening_pending_) {
+    kick(all_, 0.5);
+    opening_pending_ = false;
+  }
+  while (tick_ < end) {
+    unsigned finest = 0;
+    for (auto l : levels_) finest = std::max<unsigned>(finest, l);
+    const std::uint64_t step = ticks_per_step_ >> finest;
+    const std::uint64_t next = (tick_ / step + 1) * step;
+    leapfrog_.drift(p_, all_, static_cast<double>(next - tick_) * tick_dt_);
+    tick_ = next;
+    ++substeps_;
+    indices.clear();
+    for (std::uint32_t i = 0; i < p_.n; ++i)
+      if (tick_ % (ticks_per_step_ >> levels_[i]) == 0) indices.push_back(i);
+    const bool everyone = indices.size() == p_.n;
+    if (!everyone) subset_.assign(*rt_, indices);
+    const ActiveSet& active = everyone ? all_ : subset_;
+    forces(active);
+    kick(active, 0.5);  // close the step with the old levels
+    if (tick_ == end && everyone) break;  // synchronised: the opening kicks wait for the next call
+    choose_levels(active, indices, false);
+    kick(active, 0.5);  // open the next step with the new levels
+  }
+  // At the end every particle is active (end is a multiple of every step).
+  choose_levels(all_, {}, false);
+  opening_pending_ = true;
+  rt_->finish();
+}
+
+}  // namespace gcstream

@@ -1,0 +1,77 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sim/external_field.h"
+#include "sim/force_solver.h"
+#include "sim/leapfrog.h"
+
+namespace gcstream {
+
+struct BlockStepConfig {
+  double dt_max = 1e-3;     // internal time units (kpc/(km/s))
+  unsigned max_level = 6;   // finest step dt_max / 2^max_level
+  double eta = 0.02;        // dt_i = eta sqrt(eps_i / |a_i|)
+};
+
+// Kick-drift-kick leapfrog with hierarchical block time steps (dt_k = dt_max / 2^k).
+// Time runs in integer ticks of the finest step; every substep drifts all particles
+// to the next tick at which some level ends, computes forces (self-gravity from all
+// particles, external field) for the particles whose step ends there, closes their
+// step with a half kick, picks their new level (only a step that the current tick is
+// a multiple of, and at most one level coarser than before), and opens the next step
+// with a half kick. At multiples of dt_max every particle is synchronised. The
+// integrator owns time and levels, not physics.
+class BlockStepIntegrator {
+ public:
+  BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceSolver& solver, DeviceParticles& particles, double G,
+                      BlockStepConfig config, ExternalField* external = nullptr);
+
+  // Advances by `steps` steps of dt_max; on return positions and velocities are
+  // synchronised and acc_pot/external_acc hold the forces at that time for everyone.
+  void advance(long steps);
+
+  double time() const { return static_cast<double>(tick_) * tick_dt_; }
+  std::uint64_t tick() const { return tick_; }
+  const BlockStepConfig& config() const { return config_; }
+  const std::vector<std::uint8_t>& levels() const { return levels_; }
+  void set_reference(const Vec3& r) { reference_ = r; }
+
+  // Work done so far: force evaluations (active particles summed over substeps) and substeps.
+  std::uint64_t particle_force_evaluations() const { return evaluations_; }
+  std::uint64_t substeps() const { return substeps_; }
+
+  const cl::DeviceArray<cl_double4>& acc_pot() const { return acc_pot_; }
+  const cl::DeviceArray<cl_double4>& external_acc() const { return ext_; }
+
+  // Restart support: the levels and the time, as a checkpoint stores them.
+  void restore(std::uint64_t tick, const std::vector<std::uint8_t>& levels);
+
+ private:
+  void forces(const ActiveSet& active);
+  void kick(const ActiveSet& active, double factor);
+  void choose_levels(const ActiveSet& active, const std::vector<std::uint32_t>& indices, bool free_choice);
+  void start();
+
+  std::shared_ptr<cl::Runtime> rt_;
+  ForceSolver& solver_;
+  DeviceParticles& p_;
+  double G_;
+  BlockStepConfig config_;
+  ExternalField* external_;
+  Leapfrog leapfrog_;
+  ::cl::Kernel kick_levels_, desired_levels_;
+  cl::DeviceArray<cl_double4> acc_pot_, ext_;
+  cl::DeviceArray<cl_uchar> level_buf_, desired_buf_;
+  std::vector<std::uint8_t> levels_;
+  ActiveSet all_, subset_;
+  Vec3 reference_;
+  std::uint64_t tick_ = 0, ticks_per_step_ = 1;
+  double tick_dt_ = 0;
+  bool started_ = false;
+  bool opening_pending_ = false;  // at a sync point, the opening half kicks are still to do
+  std::uint64_t evaluations_ = 0, substeps_ = 0;
+};
+
+}  // namespace gcstream
