@@ -14,7 +14,7 @@ function(gcstream_test name)
 endfunction()
 
 # One test program per folder: tests/<area>/*.cpp -> test_<area>.
-foreach(area cl kernels sim potential orbit ic tree)
+foreach(area cl kernels sim potential orbit ic tree io)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     gcstream_test(test_${area} ${sources})

@@ -1,0 +1,31 @@
+# In-situ GC, eccentric orbit (paper Sec. 5A): the GC of
+# insitu-circular.yaml launched at apocentre 60 kpc with eccentricity
+# e = (r_apo - r_peri) / (r_apo + r_peri) = 0.5, so pericentre 20 kpc. Snapshots every 0.5 Gyr.
+# 8 Gyr with a fixed 0.25 Myr step (gyrfalcON's reference run used 0.24 Myr; 0.25 puts
+# every 0.5 Gyr snapshot on a step), direct summation.
+HostGalaxy:
+  model: DB98
+Subhalo:
+  model: none
+Cluster:
+  enabled: true
+  W0: 2.5
+  tidal_radius: 0.1
+  mass: 5e4
+  particle_mass: 5
+  softening: 0.002
+Orbit:
+  radius: 60
+  eccentricity: 0.5
+Integration:
+  t_end: 8
+  dt_max: 0.25
+  fixed_step: true
+Gravity:
+  solver: direct
+Output:
+  directory: run-insitu-eccentric
+  snapshot_interval: 0.5
+  diagnostics_interval: 10
+Seed:
+  value: 1
