@@ -1,0 +1,70 @@
+#pragma once
+// Snapshots in the GADGET-4 HDF5 layout (architecture.md, "Conventions users expect"),
+// so that h5py, pynbody and yt open them without arguments.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/particles.h"
+
+namespace gcstream::io {
+
+// What a particle belongs to. The value is the GADGET particle type it is written as:
+//   PartType1  dark matter of the subhalo (GADGET's "halo" type),
+//   PartType3  the dwarf's extended stellar component: GADGET-2 called type 3 "bulge"
+//              and GADGET-4 leaves it free, so it is the one collisionless stellar
+//              type that neither clashes with the GC stars nor with gas (0) or
+//              black holes (5); the code's own `stellar_halo` is therefore type 3,
+//   PartType4  the globular-cluster stars (GADGET's "stars").
+// Files from other codes may hold types 0, 2 and 5; they are read as Component{0/2/5}
+// (the raw type number) and written back to the same type.
+enum class Component : std::uint8_t { dark_matter = 1, stellar_halo = 3, cluster = 4 };
+
+inline constexpr int num_part_types = 6;  // GADGET's PartType0..5
+
+struct Snapshot {
+  Particles particles;
+  std::vector<std::uint64_t> ids;
+  std::vector<Component> components;
+  double time = 0;  // internal units, kpc/(km/s)
+  std::vector<std::pair<std::string, std::string>> parameters;  // "Section:key" -> value
+  // Filled by read_snapshot: one line per assumption it made (units taken as
+  // internal, softening missing, ...). Not written.
+  std::vector<std::string> notes;
+};
+
+// Writes `s` to `path` via a temporary file in the same directory and a rename, so a
+// reader never sees a half-written file and an existing `path` is replaced only by a
+// complete one. The file is built in memory first (HDF5 core driver; about twice the
+// file size, ~100 MB per million particles, held briefly), so disk errors come back
+// as errno messages. Particles are grouped by type (stable within a type), so a snapshot
+// reads back identically when it is already ordered by component. Throws
+// std::runtime_error with one line naming the file and what failed.
+void write_snapshot(const std::string& path, const Snapshot& s);
+
+// Reads a snapshot in the GADGET-4/SWIFT HDF5 layout (this code's or another's):
+//  - every PartType0..5 group present, ordered by type then file order;
+//  - Coordinates/Velocities in float or double, ParticleIDs of 32 or 64 bits;
+//  - Masses from the dataset, or from Header/MassTable when the dataset is absent;
+//  - Softening (or SWIFT's Softenings) when present; otherwise a per-type default from
+//    the Parameters group (GADGET-4 SofteningClassOfPartTypeN -> SofteningMaxPhysClassK,
+//    or SWIFT Gravity:max_physical_DM_softening / ..._baryon_softening), otherwise 0,
+//    with a line in `notes` either way (0 means "let the config decide");
+//  - ComponentID when present, otherwise the part type;
+//  - units converted to kpc, km/s, Msun from the Units group (GADGET or SWIFT names)
+//    or the GADGET-4 Parameters; without either, values are taken as internal (noted).
+//    No cosmological (a, h) scaling is applied.
+// Errors (missing file, not HDF5, no particles, inconsistent lengths, NaN/inf values)
+// throw std::runtime_error with one line naming the file and the problem.
+Snapshot read_snapshot(const std::string& path);
+
+namespace detail {
+// For checkpoint.cpp: write_snapshot that lets `extra` add groups to the open HDF5 file
+// (its hid_t, passed as int64_t to keep hdf5.h out of this header) before the file
+// is written out.
+void write_snapshot_with(const std::string& path, const Snapshot& s, const std::function<void(std::int64_t)>& extra);
+}  // namespace detail
+
+}  // namespace gcstream::io

@@ -1,0 +1,386 @@
+// Snapshots (GADGET-4 HDF5 layout) and checkpoints: round trips, atomic replacement,
+// files from other codes, error messages, and the layout as h5py sees it.
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <string>
+
+#include "gcstream_version.h"
+#include "io/checkpoint.h"
+#include "io/snapshot.h"
+#include "units.h"
+
+namespace fs = std::filesystem;
+using namespace gcstream;
+using io::Component;
+
+namespace {
+
+// A fresh directory, removed at the end of the test.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    static int counter = 0;
+    path = fs::temp_directory_path() /
+           ("gcstream-io-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::permissions(path, fs::perms::owner_all, ec);
+    fs::remove_all(path, ec);
+  }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+// Values that only survive a bitwise-exact round trip: thirds, tiny and signed zeros.
+io::Snapshot make_snapshot(std::size_t n_dm, std::size_t n_halo, std::size_t n_gc) {
+  io::Snapshot s;
+  auto add = [&](std::size_t n, Component k, double m, double eps) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = static_cast<double>(s.ids.size() + 1);
+      s.particles.push_back({a / 3.0, -a / 7.0, i == 0 ? -0.0 : 1e-300 * a}, {a * 0.1, std::sqrt(a), -a / 11.0},
+                            m * (1 + a / 13.0), eps);
+      s.ids.push_back(1000 * static_cast<std::uint64_t>(k) + i + (std::uint64_t(1) << 40));
+      s.components.push_back(k);
+    }
+  };
+  add(n_dm, Component::dark_matter, 3.3e4, 0.1);
+  add(n_halo, Component::stellar_halo, 17.0 / 3.0, 0.03);
+  add(n_gc, Component::cluster, 2.0 / 3.0, 1e-3);
+  s.time = 8.0 / 0.977792;
+  s.parameters = {{"Subhalo:model", "SCu"}, {"Orbit:r_p", "0.5"}, {"Integration:eta", "0.025"}, {"Seed:seed", "42"}};
+  return s;
+}
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+void require_identical(const io::Snapshot& a, const io::Snapshot& b) {
+  REQUIRE(same_bytes(a.particles.pos, b.particles.pos));
+  REQUIRE(same_bytes(a.particles.vel, b.particles.vel));
+  REQUIRE(same_bytes(a.particles.mass, b.particles.mass));
+  REQUIRE(same_bytes(a.particles.softening, b.particles.softening));
+  REQUIRE(a.ids == b.ids);
+  REQUIRE(a.components == b.components);
+  REQUIRE(std::memcmp(&a.time, &b.time, sizeof(double)) == 0);
+  REQUIRE(a.parameters == b.parameters);
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// --- a small HDF5 writer for "another code's" files -----------------------------
+
+void attr(hid_t obj, const char* name, hid_t type, const void* v, hsize_t n = 0) {
+  hid_t space = n ? H5Screate_simple(1, &n, nullptr) : H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  REQUIRE(a >= 0);
+  REQUIRE(H5Awrite(a, type, v) >= 0);
+  H5Aclose(a);
+  H5Sclose(space);
+}
+
+void dataset(hid_t g, const char* name, hid_t type, const void* v, hsize_t n, hsize_t cols) {
+  hsize_t dims[2] = {n, cols};
+  hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
+  hid_t d = H5Dcreate2(g, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  REQUIRE(d >= 0);
+  REQUIRE(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >= 0);
+  H5Dclose(d);
+  H5Sclose(space);
+}
+
+// GADGET-style: float32 coordinates and velocities, uint32 IDs, PartType1 masses in
+// the MassTable, no Softening; masses in 1e10 Msun; GADGET-4 softening parameters.
+// `n_vel1` != 4 makes the PartType1 lengths inconsistent.
+void write_gadget_file(const std::string& path, hsize_t n_vel1 = 4) {
+  hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  hid_t h = H5Gcreate2(f, "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const std::int32_t npart[6] = {0, 4, 0, 0, 3, 0};
+  const double mass_table[6] = {0, 2e-5, 0, 0, 0, 0};
+  const double time = 0.5;
+  const std::int32_t one = 1;
+  attr(h, "NumPart_ThisFile", H5T_NATIVE_INT32, npart, 6);
+  attr(h, "NumPart_Total", H5T_NATIVE_INT32, npart, 6);
+  attr(h, "MassTable", H5T_NATIVE_DOUBLE, mass_table, 6);
+  attr(h, "Time", H5T_NATIVE_DOUBLE, &time);
+  attr(h, "NumFilesPerSnapshot", H5T_NATIVE_INT32, &one);
+  H5Gclose(h);
+
+  hid_t p = H5Gcreate2(f, "Parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const double L = units::length_in_cm, M = 1e10 * units::mass_in_g, V = 1e5, eps0 = 0.05;
+  const std::int32_t cls = 0;
+  attr(p, "UnitLength_in_cm", H5T_NATIVE_DOUBLE, &L);
+  attr(p, "UnitMass_in_g", H5T_NATIVE_DOUBLE, &M);
+  attr(p, "UnitVelocity_in_cm_per_s", H5T_NATIVE_DOUBLE, &V);
+  attr(p, "SofteningClassOfPartType1", H5T_NATIVE_INT32, &cls);
+  attr(p, "SofteningMaxPhysClass0", H5T_NATIVE_DOUBLE, &eps0);
+  H5Gclose(p);
+
+  const float x1[12] = {1.5f, 2, 3, -1, 0.25f, 7, 8, 9, 10, 11, 12, 13};
+  const std::uint32_t id1[4] = {11, 12, 13, 4000000000u};
+  hid_t g1 = H5Gcreate2(f, "PartType1", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  dataset(g1, "Coordinates", H5T_NATIVE_FLOAT, x1, 4, 3);
+  dataset(g1, "Velocities", H5T_NATIVE_FLOAT, x1, n_vel1, 3);
+  dataset(g1, "ParticleIDs", H5T_NATIVE_UINT32, id1, 4, 1);
+  H5Gclose(g1);
+
+  const float x4[9] = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f, 0.8f, 0.9f};
+  const float m4[3] = {1e-10f, 2e-10f, 3e-10f};
+  const std::uint32_t id4[3] = {1, 2, 3};
+  hid_t g4 = H5Gcreate2(f, "PartType4", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  dataset(g4, "Coordinates", H5T_NATIVE_FLOAT, x4, 3, 3);
+  dataset(g4, "Velocities", H5T_NATIVE_FLOAT, x4, 3, 3);
+  dataset(g4, "Masses", H5T_NATIVE_FLOAT, m4, 3, 1);
+  dataset(g4, "ParticleIDs", H5T_NATIVE_UINT32, id4, 3, 1);
+  H5Gclose(g4);
+  REQUIRE(H5Fclose(f) >= 0);
+}
+
+bool has_attribute(hid_t file, const char* group, const char* name) {
+  hid_t g = H5Gopen2(file, group, H5P_DEFAULT);
+  if (g < 0) return false;
+  const bool yes = H5Aexists(g, name) > 0;
+  H5Gclose(g);
+  return yes;
+}
+
+std::vector<std::string> leftovers(const fs::path& dir, const std::string& keep) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != keep) names.push_back(e.path().filename().string());
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("snapshot round trip is bitwise identical", "[io][snapshot]") {
+  TempDir dir;
+  for (auto [n_dm, n_halo, n_gc] : {std::array<std::size_t, 3>{5, 0, 7}, {3, 4, 2}, {0, 0, 9}}) {
+    INFO("N = " << n_dm << ", " << n_halo << ", " << n_gc);
+    const io::Snapshot s = make_snapshot(n_dm, n_halo, n_gc);
+    const std::string path = dir / "snap.h5";
+    io::write_snapshot(path, s);
+    const io::Snapshot r = io::read_snapshot(path);
+    require_identical(s, r);
+    CHECK(r.notes.empty());
+
+    hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    REQUIRE(f >= 0);
+    // Groups only for present types (an empty type is written as no group, count 0).
+    CHECK((H5Lexists(f, "PartType1", H5P_DEFAULT) > 0) == (n_dm > 0));
+    CHECK((H5Lexists(f, "PartType3", H5P_DEFAULT) > 0) == (n_halo > 0));
+    CHECK((H5Lexists(f, "PartType4", H5P_DEFAULT) > 0) == (n_gc > 0));
+    for (const char* a : {"NumPart_ThisFile", "NumPart_Total", "NumPart_Total_HighWord", "MassTable", "Time", "Time_Gyr",
+                          "Redshift", "BoxSize", "NumFilesPerSnapshot", "Omega0", "OmegaLambda", "HubbleParam",
+                          "Flag_DoublePrecision"})
+      CHECK(has_attribute(f, "Header", a));
+    for (const char* a : {"UnitLength_in_cm", "UnitMass_in_g", "UnitVelocity_in_cm_per_s", "UnitTime_in_s"})
+      CHECK(has_attribute(f, "Units", a));
+    for (const char* a : {"Code", "CodeVersion", "G", "Subhalo:model"}) CHECK(has_attribute(f, "Parameters", a));
+    H5Fclose(f);
+  }
+}
+
+TEST_CASE("snapshot replaces an existing file only when complete", "[io][snapshot]") {
+  TempDir dir;
+  const std::string path = dir / "snap.h5";
+  io::write_snapshot(path, make_snapshot(3, 0, 2));
+  const std::string before = file_bytes(path);
+
+  SECTION("invalid snapshot") {
+    io::Snapshot bad = make_snapshot(3, 0, 2);
+    bad.ids.pop_back();
+    const std::string msg = error_of([&] { io::write_snapshot(path, bad); });
+    CHECK_THAT(msg, Catch::Contains(path) && Catch::Contains("inconsistent lengths"));
+  }
+  SECTION("write fails half-way (file size limit, works as root too)") {
+    rlimit old{};
+    REQUIRE(::getrlimit(RLIMIT_FSIZE, &old) == 0);
+    auto old_handler = ::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of a signal
+    rlimit small = old;
+    small.rlim_cur = 64 * 1024;
+    REQUIRE(::setrlimit(RLIMIT_FSIZE, &small) == 0);
+    std::string msg = error_of([&] { io::write_snapshot(path, make_snapshot(20000, 0, 100)); });
+    ::setrlimit(RLIMIT_FSIZE, &old);
+    ::signal(SIGXFSZ, old_handler);
+    CHECK_THAT(msg, Catch::Contains("cannot write snapshot '" + path + "'"));
+    CHECK(msg.find('\n') == std::string::npos);
+  }
+  SECTION("unwritable directory") {
+    if (::geteuid() == 0) {
+      WARN("running as root: directory permissions do not stop writes; covered by the size-limit section");
+    } else {
+      fs::permissions(dir.path, fs::perms::owner_read | fs::perms::owner_exec);
+      const std::string msg = error_of([&] { io::write_snapshot(path, make_snapshot(4, 0, 4)); });
+      fs::permissions(dir.path, fs::perms::owner_all);
+      CHECK_THAT(msg, Catch::Contains("not writable"));
+    }
+  }
+  CHECK(file_bytes(path) == before);
+  CHECK(leftovers(dir.path, "snap.h5").empty());  // no temporary left behind
+
+  // And a successful write does replace it.
+  io::write_snapshot(path, make_snapshot(1, 1, 1));
+  CHECK(io::read_snapshot(path).ids.size() == 3);
+}
+
+TEST_CASE("snapshot reads a GADGET-style file from another code", "[io][snapshot]") {
+  TempDir dir;
+  const std::string path = dir / "gadget.hdf5";
+  write_gadget_file(path);
+  const io::Snapshot s = io::read_snapshot(path);
+  REQUIRE(s.particles.size() == 7);
+  // PartType1 first, then PartType4, file order within each.
+  CHECK(s.ids == std::vector<std::uint64_t>{11, 12, 13, 4000000000u, 1, 2, 3});
+  const Component dm = Component::dark_matter, gc = Component::cluster;
+  CHECK(s.components == std::vector<Component>{dm, dm, dm, dm, gc, gc, gc});
+  CHECK(s.particles.pos[0].x == 1.5);
+  CHECK(s.particles.pos[1].y == 0.25);
+  CHECK(s.particles.pos[4].x == static_cast<double>(0.1f));
+  CHECK(s.particles.vel[3].z == 13.0);
+  CHECK(s.particles.mass[0] == Approx(2e5));                       // MassTable * 1e10 Msun
+  CHECK(s.particles.mass[6] == Approx(3.0).epsilon(1e-6));        // float Masses * 1e10 Msun
+  CHECK(s.particles.softening[0] == Approx(0.05));                  // SofteningMaxPhysClass0
+  CHECK(s.particles.softening[5] == 0.0);                           // no default for type 4
+  CHECK(s.time == Approx(0.5));
+  CHECK(s.notes.size() == 2);
+  for (const auto& [key, value] : s.parameters)
+    if (key == "SofteningClassOfPartType1") CHECK(value == "0");
+}
+
+TEST_CASE("snapshot errors are one line naming the file and the problem", "[io][snapshot]") {
+  TempDir dir;
+  auto check_message = [](const std::string& msg, const std::string& path, const std::string& problem) {
+    INFO(msg);
+    CHECK_THAT(msg, Catch::Contains("'" + path + "'") && Catch::Contains(problem));
+    CHECK(msg.find('\n') == std::string::npos);
+  };
+  const std::string missing = dir / "missing.h5";
+  check_message(error_of([&] { io::read_snapshot(missing); }), missing, "No such file");
+
+  const std::string text = dir / "notes.txt";
+  std::ofstream(text) << "not a snapshot\n";
+  check_message(error_of([&] { io::read_snapshot(text); }), text, "not an HDF5 file");
+
+  const std::string nan = dir / "nan.h5";
+  io::Snapshot s = make_snapshot(2, 0, 3);
+  s.particles.pos[3].y = std::numeric_limits<double>::quiet_NaN();
+  io::write_snapshot(nan, s);
+  check_message(error_of([&] { io::read_snapshot(nan); }), nan, "PartType4/Coordinates has a NaN");
+
+  const std::string bad = dir / "lengths.h5";
+  write_gadget_file(bad, 3);
+  check_message(error_of([&] { io::read_snapshot(bad); }), bad, "inconsistent dataset lengths in PartType1");
+
+  const std::string empty = dir / "empty.h5";
+  hid_t f = H5Fcreate(empty.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  H5Gclose(H5Gcreate2(f, "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  H5Fclose(f);
+  check_message(error_of([&] { io::read_snapshot(empty); }), empty, "no particles");
+}
+
+TEST_CASE("checkpoint round trip keeps the run's order and falls back to the previous one", "[io][snapshot]") {
+  TempDir dir;
+  // Particles deliberately not grouped by type: the restart must restore this order.
+  io::Snapshot s = make_snapshot(4, 2, 5);
+  std::swap(s.components[0], s.components[9]);
+  std::swap(s.ids[0], s.ids[9]);
+  io::Checkpoint cp;
+  cp.state = s;
+  cp.step = 123456789012LL;
+  for (std::size_t i = 0; i < s.ids.size(); ++i) cp.levels.push_back(static_cast<std::uint8_t>(i % 7));
+  cp.next_snapshot_time = 1.0 / 3.0;
+  cp.next_diagnostics_time = 2.0 / 7.0;
+  cp.snapshot_count = 17;
+  cp.config_yaml = "Orbit:\n  r_p: 0.5\n  v_t: -19.6\n";
+
+  io::write_checkpoint(dir.path.string(), cp);
+  io::Checkpoint r = io::read_latest_checkpoint(dir.path.string());
+  require_identical(cp.state, r.state);
+  CHECK(r.step == cp.step);
+  CHECK(r.levels == cp.levels);
+  CHECK(std::memcmp(&r.next_snapshot_time, &cp.next_snapshot_time, sizeof(double)) == 0);
+  CHECK(std::memcmp(&r.next_diagnostics_time, &cp.next_diagnostics_time, sizeof(double)) == 0);
+  CHECK(r.snapshot_count == 17);
+  CHECK(r.config_yaml == cp.config_yaml);
+  CHECK(r.note.empty());
+  CHECK(!fs::exists(dir.path / "checkpoint.prev.h5"));
+
+  // A second checkpoint keeps the first as checkpoint.prev.h5.
+  io::Checkpoint later = cp;
+  later.step += 100;
+  later.state.particles.pos[2].x += 1.0;
+  io::write_checkpoint(dir.path.string(), later);
+  CHECK(fs::exists(dir.path / "checkpoint.prev.h5"));
+  CHECK(!fs::exists(dir.path / "checkpoint.h5.tmp"));
+  CHECK(io::read_latest_checkpoint(dir.path.string()).step == later.step);
+
+  // Newest truncated (killed mid-copy, disk trouble): the previous one is used, with a note.
+  const fs::path newest = dir.path / "checkpoint.h5";
+  fs::resize_file(newest, fs::file_size(newest) / 2);
+  r = io::read_latest_checkpoint(dir.path.string());
+  CHECK(r.step == cp.step);
+  require_identical(cp.state, r.state);
+  CHECK_THAT(r.note, Catch::Contains("checkpoint.prev.h5") && Catch::Contains("checkpoint.h5'"));
+
+  // Neither readable: one error naming both.
+  fs::resize_file(dir.path / "checkpoint.prev.h5", 100);
+  const std::string msg = error_of([&] { io::read_latest_checkpoint(dir.path.string()); });
+  CHECK_THAT(msg, Catch::Contains("no readable checkpoint") && Catch::Contains("checkpoint.prev.h5"));
+}
+
+TEST_CASE("h5py finds the GADGET layout (check_snapshot_layout.py)", "[io][snapshot]") {
+  const char* python = "/usr/bin/python3";
+  if (::access(python, X_OK) != 0)
+    FAIL("/usr/bin/python3 is missing: run tools/setup (it installs python3-h5py)");
+  if (std::system("/usr/bin/python3 -c 'import h5py, numpy' >/dev/null 2>&1") != 0)
+    FAIL("h5py is missing for /usr/bin/python3: run tools/setup (it installs python3-h5py)");
+
+  // The script sits next to this source file, so no build-system help is needed.
+  const fs::path script = fs::path(__FILE__).parent_path() / "check_snapshot_layout.py";
+  REQUIRE(fs::exists(script));
+  TempDir dir;
+  const std::string path = dir / "snap.h5";
+  io::write_snapshot(path, make_snapshot(6, 3, 8));
+  const std::string cmd = std::string(python) + " '" + script.string() + "' '" + path + "'";
+  const int rc = std::system(cmd.c_str());
+  INFO(cmd);
+  CHECK(rc == 0);
+
+  // And the script does catch a broken layout.
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  REQUIRE(H5Ldelete(f, "PartType4/Softening", H5P_DEFAULT) >= 0);
+  H5Fclose(f);
+  CHECK(std::system((cmd + " >/dev/null").c_str()) != 0);
+}
