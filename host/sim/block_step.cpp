@@ -100,6 +100,10 @@ void BlockStepIntegrator::start() {
   started_ = true;
 }
 
+void BlockStepIntegrator::prepare() {
+  if (!started_) start();
+}
+
 void BlockStepIntegrator::restore(std::uint64_t tick, const std::vector<std::uint8_t>& levels) {
   if (levels.size() != p_.n) throw std::invalid_argument("restore: one block level per particle needed");
   if (tick % ticks_per_step_ != 0) throw std::invalid_argument("restore: checkpoints are taken at full steps");

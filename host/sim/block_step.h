@@ -28,6 +28,10 @@ class BlockStepIntegrator {
   BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceSolver& solver, DeviceParticles& particles, double G,
                       BlockStepConfig config, ExternalField* external = nullptr);
 
+  // Forces and levels at the current (synchronised) state, so acc_pot/external_acc are
+  // valid before the first step; advance() does this itself when needed.
+  void prepare();
+
   // Advances by `steps` steps of dt_max; on return positions and velocities are
   // synchronised and acc_pot/external_acc hold the forces at that time for everyone.
   void advance(long steps);

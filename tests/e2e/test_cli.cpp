@@ -62,7 +62,7 @@ TEST_CASE("an unknown --device is one error line and a non-zero exit", "[e2e]") 
   CHECK(r.status != 0);
   CHECK(lines(r.err) == 1);
   CHECK(r.err.find("gcstream: error: unknown device 'no-such-device'") == 0);
-  const auto r2 = gcstream("run --n 16 --crossing-times 0.1", "GCSTREAM_DEVICE=bogus");
+  const auto r2 = gcstream("bench direct --sizes 64", "GCSTREAM_DEVICE=bogus");
   CHECK(r2.status != 0);
   CHECK(lines(r2.err) == 1);
   CHECK(r2.err.find("GCSTREAM_DEVICE") != std::string::npos);
@@ -87,24 +87,47 @@ TEST_CASE("bench direct reports interactions per second as JSON records", "[e2e]
   CHECK(doc[1]["cpu_loop_interactions_per_second"].get<double>() > 0);
 }
 
-TEST_CASE("run integrates the demo and writes its energy error as JSON without clobbering on failure", "[e2e]") {
-  const fs::path out = fs::temp_directory_path() / ("gcstream-run-" + std::to_string(::getpid()) + ".json");
-  const auto r = gcstream("run --n 256 --crossing-times 1 --reports 2 --json " + out.string());
+TEST_CASE("run (the quick demo, shortened) writes snapshots, diagnostics and used parameters", "[e2e][run]") {
+  const fs::path dir = fs::temp_directory_path() / ("gcstream-run-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const auto r = gcstream("run -P Integration:t_end=0.02 -P Output:snapshot_interval=0.01 --out " + dir.string() +
+                          " --json -");
+  INFO(r.err);
   REQUIRE(r.status == 0);
-  std::ifstream in(out);
-  const auto doc = nlohmann::json::parse(in);
-  CHECK(doc["n"] == 256);
-  CHECK(std::fabs(doc["relative_energy_error"].get<double>()) < 1e-3);
-  // A failing run leaves the existing output as it was.
-  const auto bad = gcstream("run --n 256 --device no-such-device --json " + out.string());
+  const auto doc = nlohmann::json::parse(r.out);
+  CHECK(doc["particles"] == 10000);
+  CHECK(doc["snapshots"] == 3);
+  CHECK(std::fabs(doc["energy_drift"].get<double>()) < 1e-6);
+  for (const char* f : {"used_parameters.yaml", "diagnostics.csv", "snapshot_000.hdf5", "snapshot_002.hdf5", "checkpoint.h5"})
+    CHECK(fs::exists(dir / f));
+  // A second run into the same directory is refused and leaves the first one intact.
+  const auto size = fs::file_size(dir / "snapshot_002.hdf5");
+  const auto again = gcstream("run -P Integration:t_end=0.02 --out " + dir.string());
+  CHECK(again.status != 0);
+  CHECK(lines(again.err) == 1);
+  CHECK(again.err.find("already holds a run") != std::string::npos);
+  CHECK(fs::file_size(dir / "snapshot_002.hdf5") == size);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("run refuses a missing config, a bad parameter and an unknown device with one line", "[e2e][run]") {
+  const auto missing = gcstream("run /no/such/config.yaml");
+  CHECK(missing.status != 0);
+  CHECK(lines(missing.err) == 1);
+  CHECK(missing.err.find("/no/such/config.yaml") != std::string::npos);
+  const auto bad = gcstream("run -P Cluster:W0=20");
   CHECK(bad.status != 0);
-  std::ifstream again(out);
-  CHECK(nlohmann::json::parse(again)["n"] == 256);
-  fs::remove(out);
+  CHECK(lines(bad.err) == 1);
+  CHECK(bad.err.find("Cluster:W0") != std::string::npos);
+  const fs::path dir = fs::temp_directory_path() / ("gcstream-run-dev-" + std::to_string(::getpid()));
+  const auto dev = gcstream("run --device no-such-device --out " + dir.string());
+  CHECK(dev.status != 0);
+  CHECK(dev.err.find("unknown device 'no-such-device'") != std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST_CASE("bad options are rejected with a non-zero exit", "[e2e]") {
-  CHECK(gcstream("run --n -5").status != 0);
+  CHECK(gcstream("run --no-such-option").status != 0);
   CHECK(gcstream("bench direct --sizes abc").status != 0);
   CHECK(gcstream("no-such-command").status != 0);
 }

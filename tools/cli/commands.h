@@ -11,6 +11,7 @@ Action add_devices_command(CLI::App& app);
 Action add_bench_command(CLI::App& app);
 Action add_run_command(CLI::App& app);
 Action add_potential_command(CLI::App& app);
+Action add_ic_command(CLI::App& app);
 Action add_table1_command(CLI::App& app);
 
 }  // namespace gcstream::cli

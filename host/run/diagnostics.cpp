@@ -1,0 +1,111 @@
+#include "run/diagnostics.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/centre.h"
+#include "analysis/energy.h"
+#include "sim/direct_solver.h"
+#include "units.h"
+
+namespace gcstream::run {
+namespace {
+
+Particles select(const io::Snapshot& s, io::Component c) {
+  Particles p;
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    if (s.components[i] == c) p.push_back(s.particles.pos[i], s.particles.vel[i], s.particles.mass[i], s.particles.softening[i]);
+  return p;
+}
+
+}  // namespace
+
+Diagnostics::Diagnostics(std::shared_ptr<cl::Runtime> rt, double G) : rt_(std::move(rt)), G_(G) {}
+
+double Diagnostics::bound_fraction(const Particles& p, const Vec3& centre, int iterations) {
+  // Iterative unbinding: the bound set's own potential, velocities relative to its
+  // mean, particles with positive energy removed, until nothing changes.
+  std::vector<std::uint32_t> bound;
+  for (std::uint32_t i = 0; i < p.size(); ++i) bound.push_back(i);
+  DirectSolver solver(rt_);
+  for (int it = 0; it < iterations && !bound.empty(); ++it) {
+    Particles b;
+    for (auto i : bound) b.push_back(p.pos[i], p.vel[i], p.mass[i], p.softening[i]);
+    DeviceParticles dp(*rt_, b);
+    cl::DeviceArray<cl_double4> acc(*rt_, b.size(), "unbinding potentials");
+    solver.compute(dp, ActiveSet::everyone(*rt_, b.size()), centre, G_, acc);
+    const auto phi = acc.read(*rt_);
+    Vec3 v0;
+    double m = 0;
+    for (std::size_t k = 0; k < b.size(); ++k) v0 += b.mass[k] * b.vel[k], m += b.mass[k];
+    v0 *= 1 / m;
+    std::vector<std::uint32_t> next;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      const Vec3 dv = b.vel[k] - v0;
+      if (0.5 * dot(dv, dv) + phi[k].s[3] < 0) next.push_back(bound[k]);
+    }
+    const bool done = next.size() == bound.size();
+    bound.swap(next);
+    if (done) break;
+  }
+  return static_cast<double>(bound.size()) / static_cast<double>(p.size());
+}
+
+DiagnosticsRow Diagnostics::measure(const io::Snapshot& s, const std::vector<double>& phi_self,
+                                    const std::vector<double>& phi_ext, bool with_subhalo_unbinding) {
+  DiagnosticsRow row;
+  row.time_gyr = s.time * units::time_unit_gyr;
+  const auto k = analysis::kinematic_budget(s.particles);
+  double w_self = 0, w_ext = 0;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    w_self += 0.5 * s.particles.mass[i] * phi_self[i];
+    if (!phi_ext.empty()) w_ext += s.particles.mass[i] * phi_ext[i];
+  }
+  row.energy = k.kinetic + w_self + w_ext;
+  if (!have_e0_) e0_ = row.energy, have_e0_ = true;
+  row.energy_drift = (row.energy - e0_) / std::fabs(e0_);
+
+  const Particles gc = select(s, io::Component::cluster);
+  const Particles dm = select(s, io::Component::dark_matter);
+  if (gc.size() > 0) {
+    row.gc_centre = analysis::shrinking_sphere_centre(gc, 0.9, std::max<std::size_t>(50, gc.size() / 20));
+    row.gc_bound_fraction = bound_fraction(gc, row.gc_centre, 8);
+  }
+  if (dm.size() > 0) {
+    row.subhalo_centre = analysis::shrinking_sphere_centre(dm, 0.9, std::max<std::size_t>(100, dm.size() / 100));
+    double m3 = 0;
+    for (std::size_t i = 0; i < dm.size(); ++i)
+      if (norm(dm.pos[i] - row.subhalo_centre) < 3.0) m3 += dm.mass[i];
+    row.subhalo_mass_3kpc = m3;
+    if (with_subhalo_unbinding) {
+      double m = 0;
+      for (double x : dm.mass) m += x;
+      row.subhalo_bound_mass = bound_fraction(dm, row.subhalo_centre, 6) * m;
+    }
+    if (gc.size() > 0) row.r_com = norm(row.gc_centre - row.subhalo_centre);
+  }
+  return row;
+}
+
+DiagnosticsCsv::DiagnosticsCsv(const std::string& path, bool append) {
+  f_ = std::fopen(path.c_str(), append ? "a" : "w");
+  if (!f_) throw std::runtime_error("cannot write the diagnostics file " + path);
+  if (!append)
+    std::fprintf(f_, "time_gyr,energy,energy_drift,gc_x,gc_y,gc_z,gc_bound_fraction,subhalo_x,subhalo_y,subhalo_z,"
+                     "subhalo_mass_3kpc,subhalo_bound_mass,r_com_kpc,wall_seconds\n");
+  std::fflush(f_);
+}
+
+DiagnosticsCsv::~DiagnosticsCsv() {
+  if (f_) std::fclose(f_);
+}
+
+void DiagnosticsCsv::write(const DiagnosticsRow& r) {
+  std::fprintf(f_, "%.6f,%.10g,%.4e,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%.6g,%.6f,%.2f\n", r.time_gyr, r.energy,
+               r.energy_drift, r.gc_centre.x, r.gc_centre.y, r.gc_centre.z, r.gc_bound_fraction, r.subhalo_centre.x,
+               r.subhalo_centre.y, r.subhalo_centre.z, r.subhalo_mass_3kpc, r.subhalo_bound_mass, r.r_com,
+               r.wall_seconds);
+  std::fflush(f_);
+}
+
+}  // namespace gcstream::run

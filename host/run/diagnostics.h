@@ -1,0 +1,54 @@
+#pragma once
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cl/runtime.h"
+#include "io/snapshot.h"
+#include "sim/force_solver.h"
+
+namespace gcstream::run {
+
+// One row of the run's diagnostics (physics.md section 7). NaN where a component is absent
+// (or the self-bound subhalo mass, which is computed only at snapshot times).
+struct DiagnosticsRow {
+  double time_gyr = 0;
+  double energy = 0, energy_drift = 0;  // total incl. the host field; (E - E0)/|E0|
+  Vec3 gc_centre, subhalo_centre;
+  double gc_bound_fraction = NAN;
+  double subhalo_mass_3kpc = NAN, subhalo_bound_mass = NAN;
+  double r_com = NAN;  // GC centre to subhalo centre, kpc
+  double wall_seconds = 0;
+};
+
+// Computes the rows from synchronised particles and their potentials. Bound fractions
+// come from iterative unbinding with the direct kernel on the component alone.
+class Diagnostics {
+ public:
+  Diagnostics(std::shared_ptr<cl::Runtime> rt, double G);
+
+  // phi_self / phi_ext: per-particle self-gravity and host potentials.
+  DiagnosticsRow measure(const io::Snapshot& state, const std::vector<double>& phi_self,
+                         const std::vector<double>& phi_ext, bool with_subhalo_unbinding);
+
+ private:
+  double bound_fraction(const Particles& p, const Vec3& centre, int iterations);
+  std::shared_ptr<cl::Runtime> rt_;
+  double G_;
+  double e0_ = 0;
+  bool have_e0_ = false;
+};
+
+// The diagnostics CSV: header once, one flushed row per call, so `tail -f` works.
+class DiagnosticsCsv {
+ public:
+  explicit DiagnosticsCsv(const std::string& path, bool append);
+  ~DiagnosticsCsv();
+  void write(const DiagnosticsRow& row);
+
+ private:
+  std::FILE* f_ = nullptr;
+};
+
+}  // namespace gcstream::run

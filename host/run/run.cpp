@@ -1,0 +1,217 @@
+#include "run/run.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "cl/runtime.h"
+#include "io/checkpoint.h"
+#include "io/config.h"
+#include "potential/device_table.h"
+#include "run/diagnostics.h"
+#include "run/output_dir.h"
+#include "run/progress.h"
+#include "run/scenario.h"
+#include "run/stop_signal.h"
+#include "sim/block_step.h"
+#include "sim/direct_solver.h"
+#include "sim/host_field.h"
+#include "units.h"
+
+namespace gcstream::run {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string snapshot_name(const std::string& dir, std::size_t k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "snapshot_%03zu.hdf5", k);
+  return (std::filesystem::path(dir) / buf).string();
+}
+
+std::unique_ptr<ForceSolver> make_solver(const io::RunConfig& cfg, std::shared_ptr<cl::Runtime> rt, std::size_t n) {
+  const std::string choice = cfg.string("Gravity", "solver");
+  const auto limit = static_cast<std::size_t>(cfg.integer("Gravity", "direct_max_particles"));
+  if (choice == "tree" || (choice == "auto" && n > limit))
+    throw std::runtime_error("Gravity:solver " + choice + " needs the tree code for " + std::to_string(n) +
+                             " particles, which this build does not have yet; set -P Gravity:solver=direct");
+  return std::make_unique<DirectSolver>(rt);
+}
+
+// Positions, velocities and both potentials of the synchronised state, downloaded.
+struct Synced {
+  std::vector<double> phi_self, phi_ext;
+};
+
+Synced download(cl::Runtime& rt, const DeviceParticles& dp, const BlockStepIntegrator& integ, bool has_host,
+                io::Snapshot& state) {
+  dp.download(rt, state.particles);
+  Synced s;
+  const auto a = integ.acc_pot().read(rt);
+  s.phi_self.resize(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) s.phi_self[i] = a[i].s[3];
+  if (has_host) {
+    const auto e = integ.external_acc().read(rt);
+    s.phi_ext.resize(e.size());
+    for (std::size_t i = 0; i < e.size(); ++i) s.phi_ext[i] = e[i].s[3];
+  }
+  return s;
+}
+
+bool finite_state(const Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!std::isfinite(p.pos[i].x + p.pos[i].y + p.pos[i].z + p.vel[i].x + p.vel[i].y + p.vel[i].z)) return false;
+  return true;
+}
+
+}  // namespace
+
+RunSummary run_simulation(const RunRequest& req) {
+  const auto wall0 = Clock::now();
+  const bool restart = !req.restart_dir.empty();
+  io::Checkpoint cp;
+  io::RunConfig cfg;
+  std::string dir;
+  if (restart) {
+    dir = req.restart_dir;
+    cp = io::read_latest_checkpoint(dir);
+    if (!cp.note.empty()) std::fprintf(req.log, "%s\n", cp.note.c_str());
+    cfg = io::RunConfig::from_yaml(cp.config_yaml, dir + "/used_parameters.yaml", req.overrides);
+  } else {
+    cfg = req.config_path.empty() ? io::RunConfig::quick_demo() : io::RunConfig::load(req.config_path, req.overrides);
+    if (req.config_path.empty()) cfg.apply_overrides(req.overrides);
+    dir = req.out_dir.empty() ? cfg.string("Output", "directory") : req.out_dir;
+    prepare_output_directory(dir, cfg.boolean("Output", "overwrite"));
+  }
+  const std::string used = cfg.to_yaml(true);
+  write_text_atomically(dir + "/used_parameters.yaml", used);
+
+  // Initial state: the checkpoint, or the scenario.
+  Scenario sc;
+  if (restart) {
+    sc.host = make_host(cfg);
+    sc.initial = cp.state;
+  } else {
+    sc = build_scenario(cfg);
+    for (const auto& line : sc.log) std::fprintf(req.log, "%s\n", line.c_str());
+  }
+  io::Snapshot state = sc.initial;
+  state.parameters = cfg.flat();
+  const std::size_t n = state.particles.size();
+
+  auto rt = cl::Runtime::open(req.device);
+  std::fprintf(req.log, "device: %s (%s); %zu particles; output in %s\n", rt->info().name.c_str(), rt->info().platform.c_str(), n,
+              dir.c_str());
+  DeviceParticles dp(*rt, state.particles);
+  auto solver = make_solver(cfg, rt, n);
+  std::unique_ptr<DeviceHostField> field;
+  if (sc.host) field = std::make_unique<DeviceHostField>(rt, potential::FieldTable::from_galpot(*sc.host));
+
+  BlockStepConfig bc;
+  bc.dt_max = cfg.real("Integration", "dt_max") / units::time_unit_myr;
+  bc.max_level = cfg.boolean("Integration", "fixed_step") ? 0 : static_cast<unsigned>(cfg.integer("Integration", "levels"));
+  bc.eta = cfg.real("Integration", "eta");
+  BlockStepIntegrator integ(rt, *solver, dp, units::G, bc, field.get());
+
+  // The float32 force arithmetic uses positions relative to a particle of the GC (or the
+  // subhalo), refreshed every step.
+  std::size_t anchor = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (state.components[i] == io::Component::cluster) {
+      anchor = i;
+      break;
+    }
+  auto refresh_reference = [&] {
+    cl_double4 x;
+    dp.pos.read(*rt, &x, 1, anchor);
+    integ.set_reference({x.s[0], x.s[1], x.s[2]});
+  };
+  refresh_reference();
+
+  const double t_end = cfg.real("Integration", "t_end") / units::time_unit_gyr;
+  const long total_steps = std::max(1L, std::lround(t_end / bc.dt_max));
+  const long snap_every = std::max(1L, std::lround(cfg.real("Output", "snapshot_interval") / units::time_unit_gyr / bc.dt_max));
+  const long diag_every = std::max(1L, std::lround(cfg.real("Output", "diagnostics_interval") / units::time_unit_myr / bc.dt_max));
+  const double checkpoint_every_s = 60 * cfg.real("Output", "checkpoint_interval");
+
+  long step = 0;
+  std::size_t snapshots = restart ? cp.snapshot_count : 0;
+  if (restart) {
+    step = cp.step;
+    integ.restore(static_cast<std::uint64_t>(step) << bc.max_level, cp.levels);
+  }
+  Diagnostics diagnostics(rt, units::G);
+  DiagnosticsCsv csv(dir + "/diagnostics.csv", restart);
+  auto checkpoint = [&] {
+    io::Checkpoint c;
+    c.state = state;
+    c.state.time = step * bc.dt_max;
+    c.step = step;
+    c.levels = integ.levels();
+    c.snapshot_count = static_cast<std::uint32_t>(snapshots);
+    c.config_yaml = used;
+    io::write_checkpoint(dir, c);
+  };
+  double last_drift = 0;
+  auto observe = [&](bool diag, bool snap) {
+    state.time = step * bc.dt_max;
+    const Synced s = download(*rt, dp, integ, field != nullptr, state);
+    if (!finite_state(state.particles))
+      throw std::runtime_error("the run produced NaN or infinite positions at t = " +
+                               std::to_string(state.time * units::time_unit_gyr) +
+                               " Gyr; the last good checkpoint and snapshots are kept in " + dir);
+    if (diag || snap) {
+      auto row = diagnostics.measure(state, s.phi_self, s.phi_ext, snap);
+      row.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+      csv.write(row);
+      last_drift = row.energy_drift;
+    }
+    if (snap) io::write_snapshot(snapshot_name(dir, snapshots++), state);
+  };
+
+  install_stop_handlers();
+  integ.prepare();
+  if (!restart) observe(true, true);
+  Progress progress(t_end * units::time_unit_gyr, req.log);
+  auto last_checkpoint = Clock::now();
+  bool interrupted = false;
+  const long first_step = step;
+  while (step < total_steps) {
+    integ.advance(1);
+    ++step;
+    refresh_reference();
+    const bool snap = step % snap_every == 0 || step == total_steps;
+    const bool diag = step % diag_every == 0;
+    if (diag || snap || stop_requested()) observe(diag, snap);
+    progress.update(step * bc.dt_max * units::time_unit_gyr, step - first_step);
+    const bool due = std::chrono::duration<double>(Clock::now() - last_checkpoint).count() > checkpoint_every_s;
+    if (stop_requested() || due) {
+      if (!(diag || snap)) observe(false, false);
+      checkpoint();
+      last_checkpoint = Clock::now();
+      if (stop_requested()) {
+        interrupted = true;
+        break;
+      }
+    }
+  }
+  progress.finish();
+  if (!interrupted) checkpoint();
+  RunSummary sum;
+  sum.directory = dir;
+  sum.particles = n;
+  sum.t_end_gyr = step * bc.dt_max * units::time_unit_gyr;
+  sum.steps = step;
+  sum.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  sum.energy_drift = last_drift;
+  sum.snapshots = snapshots;
+  sum.interrupted = interrupted;
+  return sum;
+}
+
+}  // namespace gcstream::run

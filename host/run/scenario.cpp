@@ -1,0 +1,128 @@
+#include "run/scenario.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "ic/dehnen_sphere.h"
+#include "ic/placement.h"
+#include "ic/softened_king.h"
+#include "ic/stellar_component.h"
+#include "potential/analytic.h"
+#include "units.h"
+
+namespace gcstream::run {
+namespace {
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
+  return buf;
+}
+
+void append(io::Snapshot& s, const Particles& p, io::Component c) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    s.particles.push_back(p.pos[i], p.vel[i], p.mass[i], p.softening[i]);
+    s.ids.push_back(s.ids.size() + 1);
+    s.components.push_back(c);
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const potential::GalPot> make_host(const io::RunConfig& cfg) {
+  const std::string model = cfg.string("HostGalaxy", "model");
+  if (model == "none") return nullptr;
+  const auto params = model == "galpot" ? potential::read_galpot_file(cfg.string("HostGalaxy", "galpot_file"))
+                                        : potential::db98_model1();
+  return std::make_shared<potential::GalPot>(params);
+}
+
+Scenario build_scenario(const io::RunConfig& cfg) {
+  Scenario sc;
+  sc.host = make_host(cfg);
+  sc.log.push_back(sc.host ? "host galaxy: " + sc.host->name() : "host galaxy: none (isolated run)");
+  const std::string ic_file = cfg.string("InitialConditions", "file");
+  if (!ic_file.empty()) {
+    sc.initial = io::read_snapshot(ic_file);
+    sc.initial.time = 0;
+    sc.log.push_back("initial conditions read from " + ic_file + " (" + std::to_string(sc.initial.particles.size()) +
+                     " particles)");
+    return sc;
+  }
+  const std::uint64_t seed = static_cast<std::uint64_t>(cfg.integer("Seed", "value"));
+  const bool subhalo = cfg.has_subhalo();
+  const bool cluster = cfg.boolean("Cluster", "enabled");
+
+  // Where the system that orbits the host starts (subhalo, or the GC itself).
+  orbit::PhaseSpace orbit_start{};
+  if (sc.host) {
+    const auto dir_seed = cfg.integer("Orbit", "direction_seed");
+    ic::HostOrbitSpec spec{cfg.real("Orbit", "radius"), cfg.real("Orbit", "eccentricity"),
+                           dir_seed != 0 ? static_cast<std::uint64_t>(dir_seed) : seed};
+    orbit_start = ic::host_orbit_start(*sc.host, spec);
+    sc.log.push_back(fmt("host orbit: start at r = %.3f kpc with |v| = %.3f km/s, eccentricity %.2f",
+                         norm(orbit_start.x), norm(orbit_start.v), spec.eccentricity));
+  }
+  const Vec3 plane_normal = sc.host ? cross(orbit_start.x, orbit_start.v) : Vec3{0, 0, 1};
+
+  io::Snapshot& s = sc.initial;
+  if (subhalo) {
+    ic::DehnenSphereParams h;
+    h.mass = cfg.real("Subhalo", "mass");
+    h.r0 = cfg.real("Subhalo", "r0");
+    h.gamma = cfg.real("Subhalo", "gamma");
+    h.particle_mass = cfg.real("Subhalo", "particle_mass");
+    h.softening = cfg.real("Subhalo", "softening");
+    h.mass_fraction = cfg.real("Subhalo", "mass_fraction");
+    auto dm = ic::sample_dehnen_sphere(h, seed);
+    sc.log.push_back(fmt("subhalo: Dehnen M0 = %.3g Msun, r0 = %.3g kpc, gamma = %.2g, %.0f particles", h.mass, h.r0,
+                         h.gamma, static_cast<double>(dm.particles.size())) +
+                     fmt(", sampled to r = %.1f kpc (%.2f%% of M0)", dm.truncation_radius, 100 * dm.mass_fraction));
+    Particles stars_halo;
+    if (cfg.boolean("StellarHalo", "enabled")) {
+      ic::StellarComponentParams st;
+      st.mass = cfg.real("StellarHalo", "mass");
+      st.r0 = cfg.real("StellarHalo", "r0");
+      st.gamma = cfg.real("StellarHalo", "gamma");
+      st.particle_mass = cfg.real("StellarHalo", "particle_mass");
+      st.softening = cfg.real("StellarHalo", "softening");
+      stars_halo = ic::sample_stellar_component(st, h, seed + 1).particles;
+      sc.log.push_back(fmt("stellar component: Dehnen M = %.3g Msun, r0 = %.3g kpc, %.0f particles", st.mass, st.r0,
+                           static_cast<double>(stars_halo.size())));
+    }
+    Particles gc;
+    if (cluster) {
+      ic::KingParams k{cfg.real("Cluster", "W0"), cfg.real("Cluster", "tidal_radius"), cfg.real("Cluster", "mass"),
+                       cfg.real("Cluster", "particle_mass"), cfg.real("Cluster", "softening")};
+      gc = ic::sample_king_softened(ic::KingModel(k), seed + 2);
+      const potential::Dehnen halo_pot(h.mass, h.r0, h.gamma);
+      const auto rel = ic::cluster_start_in_subhalo(halo_pot, cfg.real("Cluster", "r_p"), cfg.real("Cluster", "v_t"),
+                                                    plane_normal, dm.truncation_radius, seed + 3);
+      ic::shift_to(gc, {orbit_start.x + rel.x, orbit_start.v + rel.v});
+      sc.log.push_back(fmt("cluster: King W0 = %.2g, r_t = %.3g kpc, %.0f stars at r_p = %.3g kpc", k.W0, k.r_t,
+                           static_cast<double>(gc.size()), cfg.real("Cluster", "r_p")) +
+                       fmt(", v_t = %+.2f km/s (", cfg.real("Cluster", "v_t")) +
+                       (cfg.real("Cluster", "v_t") >= 0 ? "prograde)" : "retrograde)"));
+    }
+    // The dwarf (DM + its stars) moves as one system: remove the DM's mean motion from both.
+    ic::shift_to(dm.particles, orbit_start);
+    if (!stars_halo.pos.empty()) ic::shift_to(stars_halo, orbit_start);
+    append(s, dm.particles, io::Component::dark_matter);
+    append(s, stars_halo, io::Component::stellar_halo);
+    append(s, gc, io::Component::cluster);
+  } else if (cluster) {
+    ic::KingParams k{cfg.real("Cluster", "W0"), cfg.real("Cluster", "tidal_radius"), cfg.real("Cluster", "mass"),
+                     cfg.real("Cluster", "particle_mass"), cfg.real("Cluster", "softening")};
+    Particles gc = ic::sample_king_softened(ic::KingModel(k), seed + 2);
+    ic::shift_to(gc, orbit_start);
+    sc.log.push_back(fmt("cluster (in situ): King W0 = %.2g, r_t = %.3g kpc, M = %.3g Msun, %.0f stars", k.W0, k.r_t,
+                         k.mass, static_cast<double>(gc.size())));
+    append(s, gc, io::Component::cluster);
+  }
+  if (s.particles.size() == 0) throw std::invalid_argument("the configuration has nothing to simulate");
+  s.parameters = cfg.flat();
+  return sc;
+}
+
+}  // namespace gcstream::run
