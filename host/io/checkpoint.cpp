@@ -15,7 +15,7 @@ namespace {
 
 // Layout of the extra group (datasets in the run's particle order, not file order):
 //   Checkpoint/  attributes Step (int64), NextSnapshotTime, NextDiagnosticsTime
-//                (double), SnapshotCount (uint32); datasets Order (uint64: the run
+//                (double), SnapshotCount (uint32), ReferenceX/Y/Z, Energy0 (double); datasets Order (uint64: the run
 //                index of each particle in PartType order), Levels (uint8, run
 //                order, may be empty), ConfigYAML (scalar variable-length string).
 const char* const group_name = "Checkpoint";
@@ -80,6 +80,10 @@ void add_checkpoint_group(const Ctx& c, hid_t file, const Checkpoint& cp, const 
   write_attr(c, g, "NextSnapshotTime", H5T_NATIVE_DOUBLE, &cp.next_snapshot_time);
   write_attr(c, g, "NextDiagnosticsTime", H5T_NATIVE_DOUBLE, &cp.next_diagnostics_time);
   write_attr(c, g, "SnapshotCount", H5T_NATIVE_UINT32, &cp.snapshot_count);
+  write_attr(c, g, "ReferenceX", H5T_NATIVE_DOUBLE, &cp.reference[0]);
+  write_attr(c, g, "ReferenceY", H5T_NATIVE_DOUBLE, &cp.reference[1]);
+  write_attr(c, g, "ReferenceZ", H5T_NATIVE_DOUBLE, &cp.reference[2]);
+  write_attr(c, g, "Energy0", H5T_NATIVE_DOUBLE, &cp.energy0);
   write_dataset(c, g, "Order", H5T_NATIVE_UINT64, order.data(), order.size(), 1);
   write_dataset(c, g, "Levels", H5T_NATIVE_UINT8, cp.levels.data(), cp.levels.size(), 1);
   Id str = string_type(c);
@@ -182,6 +186,10 @@ Checkpoint read_checkpoint(const std::string& path) {
   read_attr(c, g, "NextSnapshotTime", H5T_NATIVE_DOUBLE, &cp.next_snapshot_time);
   read_attr(c, g, "NextDiagnosticsTime", H5T_NATIVE_DOUBLE, &cp.next_diagnostics_time);
   read_attr(c, g, "SnapshotCount", H5T_NATIVE_UINT32, &cp.snapshot_count);
+  read_attr(c, g, "ReferenceX", H5T_NATIVE_DOUBLE, &cp.reference[0]);
+  read_attr(c, g, "ReferenceY", H5T_NATIVE_DOUBLE, &cp.reference[1]);
+  read_attr(c, g, "ReferenceZ", H5T_NATIVE_DOUBLE, &cp.reference[2]);
+  read_attr(c, g, "Energy0", H5T_NATIVE_DOUBLE, &cp.energy0);
   cp.levels = read_vector<std::uint8_t>(c, g, "Levels", H5T_NATIVE_UINT8);
   const std::vector<std::uint64_t> order = read_vector<std::uint64_t>(c, g, "Order", H5T_NATIVE_UINT64);
   {

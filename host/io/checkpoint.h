@@ -15,6 +15,10 @@ struct Checkpoint {
   std::vector<std::uint8_t> levels;  // per-particle block level; empty or one per particle
   double next_snapshot_time = 0, next_diagnostics_time = 0;  // internal time units
   std::uint32_t snapshot_count = 0;
+  // The float32 force reference point in effect for the forces at this time, and the
+  // run's initial total energy: both needed for a restart to continue exactly.
+  double reference[3] = {0, 0, 0};
+  double energy0 = 0;
   std::string config_yaml;  // the run's used parameters
   // Set by read_latest_checkpoint when it fell back to checkpoint.prev.h5 (says why).
   std::string note;

@@ -29,6 +29,10 @@ class Diagnostics {
   Diagnostics(std::shared_ptr<cl::Runtime> rt, double G);
 
   // phi_self / phi_ext: per-particle self-gravity and host potentials.
+  // A restarted run continues the drift from its original initial energy.
+  void set_initial_energy(double e0) { e0_ = e0, have_e0_ = true; }
+  double initial_energy() const { return e0_; }
+
   DiagnosticsRow measure(const io::Snapshot& state, const std::vector<double>& phi_self,
                          const std::vector<double>& phi_ext, bool with_subhalo_unbinding);
 

@@ -126,12 +126,19 @@ RunSummary run_simulation(const RunRequest& req) {
       anchor = i;
       break;
     }
+  // `used_reference` is the point the forces at the current time were computed with
+  // (the one before the latest refresh): a checkpoint stores it so that a restart
+  // recomputes exactly those forces.
+  Vec3 reference, used_reference;
   auto refresh_reference = [&] {
     cl_double4 x;
     dp.pos.read(*rt, &x, 1, anchor);
-    integ.set_reference({x.s[0], x.s[1], x.s[2]});
+    used_reference = reference;
+    reference = {x.s[0], x.s[1], x.s[2]};
+    integ.set_reference(reference);
   };
   refresh_reference();
+  used_reference = reference;
 
   const double t_end = cfg.real("Integration", "t_end") / units::time_unit_gyr;
   const long total_steps = std::max(1L, std::lround(t_end / bc.dt_max));
@@ -141,11 +148,14 @@ RunSummary run_simulation(const RunRequest& req) {
 
   long step = 0;
   std::size_t snapshots = restart ? cp.snapshot_count : 0;
+  Diagnostics diagnostics(rt, units::G);
   if (restart) {
     step = cp.step;
+    integ.set_reference({cp.reference[0], cp.reference[1], cp.reference[2]});
     integ.restore(static_cast<std::uint64_t>(step) << bc.max_level, cp.levels);
+    integ.set_reference(reference);
+    diagnostics.set_initial_energy(cp.energy0);
   }
-  Diagnostics diagnostics(rt, units::G);
   DiagnosticsCsv csv(dir + "/diagnostics.csv", restart);
   auto checkpoint = [&] {
     io::Checkpoint c;
@@ -155,6 +165,10 @@ RunSummary run_simulation(const RunRequest& req) {
     c.levels = integ.levels();
     c.snapshot_count = static_cast<std::uint32_t>(snapshots);
     c.config_yaml = used;
+    c.reference[0] = used_reference.x;
+    c.reference[1] = used_reference.y;
+    c.reference[2] = used_reference.z;
+    c.energy0 = diagnostics.initial_energy();
     io::write_checkpoint(dir, c);
   };
   double last_drift = 0;

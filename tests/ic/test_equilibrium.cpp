@@ -60,7 +60,7 @@ Drift evolve(Particles p, double t_total, double dt, int checks) {
 
 }  // namespace
 
-TEST_CASE("a 2e4-particle Dehnen gamma = 1 sphere keeps its Lagrangian radii within 3% for 20 t_dyn", "[ic][equilibrium]") {
+TEST_CASE("a 2e4-particle Dehnen gamma = 1 sphere keeps r50, r90 within 3% and r10 within 5% for 20 t_dyn", "[ic][equilibrium]") {
   ic::DehnenSphereParams params;  // SCu: 1e8 Msun, 0.75 kpc, 20 pc softening
   const auto s = ic::sample_dehnen_sphere(params, 2021, 20000);
   const double r_h = params.r0 / (std::sqrt(2.0) - 1);  // 2.414 r0

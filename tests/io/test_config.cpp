@@ -166,7 +166,7 @@ TEST_CASE("user values are parsed, typed and recorded", "[io][config]") {
   CHECK_FALSE(c.is_set_by_user("Cluster", "mass"));
 }
 
-TEST_CASE("-P overrides: same checks, errors name the override", "[io][config]") {
+TEST_CASE("overrides (-P): same checks, errors name the override", "[io][config]") {
   auto c = RunConfig::load((kExamples / "SCu.yaml").string(),
                            {"Cluster:W0=3.5", "Output:directory=\"my run\"", "Integration:fixed_step=true",
                             "Seed:value = 42", "Cluster:v_t=-18.6"});
