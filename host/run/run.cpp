@@ -20,6 +20,7 @@
 #include "run/stop_signal.h"
 #include "sim/block_step.h"
 #include "sim/direct_solver.h"
+#include "sim/force_solver_choice.h"
 #include "sim/host_field.h"
 #include "units.h"
 
@@ -35,12 +36,14 @@ std::string snapshot_name(const std::string& dir, std::size_t k) {
 }
 
 std::unique_ptr<ForceSolver> make_solver(const io::RunConfig& cfg, std::shared_ptr<cl::Runtime> rt, std::size_t n) {
-  const std::string choice = cfg.string("Gravity", "solver");
-  const auto limit = static_cast<std::size_t>(cfg.integer("Gravity", "direct_max_particles"));
-  if (choice == "tree" || (choice == "auto" && n > limit))
-    throw std::runtime_error("Gravity:solver " + choice + " needs the tree code for " + std::to_string(n) +
-                             " particles, which this build does not have yet; set -P Gravity:solver=direct");
-  return std::make_unique<DirectSolver>(rt);
+  TreeConfig tree;
+  tree.theta = cfg.real("Gravity", "theta");
+  SolverKind kind = parse_solver_kind(cfg.string("Gravity", "solver"));
+  // Gravity:direct_max_particles decides "auto".
+  if (kind == SolverKind::automatic)
+    kind = n > static_cast<std::size_t>(cfg.integer("Gravity", "direct_max_particles")) ? SolverKind::tree
+                                                                                      : SolverKind::direct;
+  return make_force_solver(rt, kind, n, tree);
 }
 
 // Positions, velocities and both potentials of the synchronised state, downloaded.
@@ -105,10 +108,10 @@ RunSummary run_simulation(const RunRequest& req) {
   const std::size_t n = state.particles.size();
 
   auto rt = cl::Runtime::open(req.device);
-  std::fprintf(req.log, "device: %s (%s); %zu particles; output in %s\n", rt->info().name.c_str(), rt->info().platform.c_str(), n,
-              dir.c_str());
   DeviceParticles dp(*rt, state.particles);
   auto solver = make_solver(cfg, rt, n);
+  std::fprintf(req.log, "device: %s (%s); %zu particles, %s gravity; output in %s\n", rt->info().name.c_str(),
+               rt->info().platform.c_str(), n, solver->name().c_str(), dir.c_str());
   std::unique_ptr<DeviceHostField> field;
   if (sc.host) field = std::make_unique<DeviceHostField>(rt, potential::FieldTable::from_galpot(*sc.host));
 

@@ -2,6 +2,7 @@
 #include "cli/bench_direct.h"
 #include "cli/bench_host_field.h"
 #include "cli/bench_sample.h"
+#include "cli/bench_tree.h"
 #include "cli/commands.h"
 
 namespace gcstream::cli {
@@ -47,7 +48,22 @@ Action add_bench_command(CLI::App& app) {
   s->add_option("--gamma", sample->gamma, "inner slope gamma");
   s->add_option("--particle-mass", sample->particle_mass, "particle mass [Msun]");
 
-  return [d, direct, h, field, s, sample] {
+  auto tree = std::make_shared<BenchTreeOptions>();
+  auto* t = bench->add_subcommand("tree", "Tree-code forces on the standard GC-in-subhalo bodies: time and error per theta");
+  add_common(t, tree->common);
+  t->add_option("--sizes", tree->sizes, "Subhalo masses M0 [Msun] of the bodies (1e8: 1.43e5 particles, 1e9: 1.34e6)")
+      ->delimiter(',')->check(CLI::PositiveNumber);
+  t->add_option("--thetas", tree->thetas, "Opening angles (comma-separated)")->delimiter(',')->check(CLI::Range(0.0, 1.0));
+  t->add_option("--sample", tree->sample, "Particles checked against the double-precision direct sum")
+      ->check(CLI::PositiveNumber);
+  t->add_option("--leaf-size", tree->leaf_size, "Particles per leaf (default: the solver's)");
+  t->add_option("--group-vectors", tree->group_vectors, "Target vectors sharing one walk (default: the solver's)");
+  t->add_option("--vector-width", tree->vector_width, "SIMD lanes per target vector: 4, 8 or 16 (default: the device's)");
+  t->add_flag("--bmax-opening", tree->bmax_opening, "Opening radius from the cells' particle extent (faster, less robust)");
+  t->add_option("--soft-open", tree->soft_open, "Open cells within this many pair softenings (default: the solver's)");
+
+  return [d, direct, h, field, s, sample, t, tree] {
+    if (t->parsed()) return run_bench_tree(*tree);
     if (d->parsed()) return run_bench_direct(*direct);
     if (h->parsed()) return run_bench_host_field(*field);
     if (s->parsed()) return run_bench_sample(*sample);

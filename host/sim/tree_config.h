@@ -1,0 +1,35 @@
+#pragma once
+#include <string>
+
+#include "cl/device.h"
+
+namespace gcstream {
+
+// Accuracy and tuning of the tree code. The defaults give a median relative acceleration
+// error of ~2.5e-4 and a 99th percentile of ~2e-3 on the standard GC-in-subhalo body
+// (gcstream bench tree; tests/tree check <= 1e-3 and <= 1e-2).
+struct TreeConfig {
+  // Barnes-Hut tolerance: a cell of side l whose centre of mass is offset by delta from
+  // its geometric centre is accepted when the target group's bounding box is farther
+  // than l/theta + delta from the centre of mass. 0 opens every cell (direct summation
+  // through the tree).
+  double theta = 0.7;
+  // Opening radius 2 b_max / (sqrt(3) theta) instead (Gasoline/PKDGRAV; b_max the
+  // largest particle distance from the centre of mass): ~20% faster at equal theta on
+  // the GC-in-subhalo body, but a thin disk's 99th-percentile error grows 15x.
+  bool bmax_opening = false;
+  unsigned leaf_size = 16;  // a node with more particles is split (unless at the deepest level)
+  // Cells nearer than soft_open * (h_group + h_cell), h = eps/2 the largest half-softening
+  // of the targets and of the cell, are opened and summed with the exact pair softening.
+  double soft_open = 2.0;
+  unsigned vector_width = 0;  // SIMD lanes; 0: 16 on CPUs (AVX-512), 8 elsewhere
+  unsigned group_vectors = 2; // a walk serves group_vectors x vector_width targets
+  std::string rsqrt = "auto"; // as DirectKernelConfig::rsqrt
+  unsigned sort_chunks = 0;   // radix sort work items; 0: 16 on CPUs, 1024 on GPUs
+
+  // Validated, with device defaults filled in; throws std::invalid_argument.
+  TreeConfig resolved(const cl::DeviceInfo& device) const;
+  std::string describe() const;
+};
+
+}  // namespace gcstream

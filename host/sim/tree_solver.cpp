@@ -1,0 +1,141 @@
+#include "sim/tree_solver.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "cl/error.h"
+
+namespace gcstream {
+namespace {
+
+std::size_t round_to(std::size_t n, std::size_t m) { return (n + m - 1) / m * m; }
+
+}  // namespace
+
+TreeSolver::TreeSolver(std::shared_ptr<cl::Runtime> runtime, TreeConfig config)
+    : rt_(std::move(runtime)),
+      config_(config.resolved(rt_->info())),
+      builder_(rt_, config_.sort_chunks) {
+  if (!rt_->info().fp64)
+    throw std::runtime_error("device " + rt_->info().name + " lacks cl_khr_fp64, which gcstream needs for particle state");
+  if (config_.rsqrt == "auto" && !rt_->info().is_cpu) config_.rsqrt = "rsqrt";
+  if (config_.rsqrt == "auto") {
+    // As in DirectSolver: the x86 estimate where PoCL's compiler has the builtins.
+    config_.rsqrt = "x86";
+    try {
+      build_walk_kernels();
+      return;
+    } catch (const cl::Error&) {
+      config_.rsqrt = "rsqrt";
+    }
+  }
+  build_walk_kernels();
+}
+
+void TreeSolver::build_walk_kernels() {
+  std::string options = config_.rsqrt == "x86" ? "-DGC_X86_RSQRT" : "-DGC_RSQRT=" + config_.rsqrt;
+  options += " -DVW=" + std::to_string(config_.vector_width) + " -DNV=" + std::to_string(config_.group_vectors);
+  const auto& program = rt_->program({"common.cl", "tree_targets.cl", "tree_walk.cl"}, options);
+  cl::checked("creating the tree walk kernels", [&] {
+    mark_ = ::cl::Kernel(program, "tree_mark_targets");
+    compact_ = ::cl::Kernel(program, "tree_compact_groups");
+    walk_ = ::cl::Kernel(program, "tree_walk");
+  });
+  if (group_total_.size() == 0) group_total_ = cl::DeviceArray<cl_uint>(*rt_, 1, "tree active group count");
+}
+
+std::size_t TreeSolver::group_size() const {
+  return std::size_t(config_.vector_width) * config_.group_vectors;
+}
+
+void TreeSolver::compute(const DeviceParticles& p, const ActiveSet& active, const Vec3& reference, double G,
+                         cl::DeviceArray<cl_double4>& acc_pot) {
+  if (p.n == 0 || active.count == 0) return;
+  if (acc_pot.size() < p.n) throw std::logic_error("TreeSolver: acceleration buffer smaller than the particle set");
+  builder_.build(p, reference, G, config_.leaf_size, config_.theta, config_.bmax_opening, tree_);
+  const std::size_t n_groups = (p.n + group_size() - 1) / group_size();
+  walk(active.all ? n_groups : select_groups(active), !active.all, acc_pot);
+}
+
+std::size_t TreeSolver::select_groups(const ActiveSet& active) {
+  const std::size_t n = tree_.n, n_groups = (n + group_size() - 1) / group_size();
+  if (active_flag_.size() < n) active_flag_ = cl::DeviceArray<cl_uint>(*rt_, n, "tree active flags");
+  if (group_flag_.size() < n_groups) {
+    group_flag_ = cl::DeviceArray<cl_uint>(*rt_, n_groups, "tree group flags");
+    group_list_ = cl::DeviceArray<cl_uint>(*rt_, n_groups, "tree active groups");
+  }
+  cl::checked("selecting the tree groups of the active particles", [&] {
+    auto& q = rt_->queue();
+    q.enqueueFillBuffer(active_flag_.buffer(), cl_uint(0), 0, n * sizeof(cl_uint));
+    q.enqueueFillBuffer(group_flag_.buffer(), cl_uint(0), 0, n_groups * sizeof(cl_uint));
+    mark_.setArg(0, static_cast<cl_uint>(active.count));
+    mark_.setArg(1, active.index.buffer());
+    mark_.setArg(2, tree_.rank.buffer());
+    mark_.setArg(3, static_cast<cl_uint>(group_size()));
+    mark_.setArg(4, active_flag_.buffer());
+    mark_.setArg(5, group_flag_.buffer());
+    q.enqueueNDRangeKernel(mark_, ::cl::NullRange, ::cl::NDRange(round_to(active.count, 64)), ::cl::NullRange);
+  });
+  // The group flags become offsets in place; each flagged group goes to its offset.
+  builder_.primitives().exclusive_scan(group_flag_, n_groups, group_total_);
+  cl::checked("selecting the tree groups of the active particles", [&] {
+    compact_.setArg(0, static_cast<cl_uint>(n_groups));
+    compact_.setArg(1, group_flag_.buffer());
+    compact_.setArg(2, group_total_.buffer());
+    compact_.setArg(3, group_list_.buffer());
+    rt_->queue().enqueueNDRangeKernel(compact_, ::cl::NullRange, ::cl::NDRange(round_to(n_groups, 64)),
+                                      ::cl::NullRange);
+  });
+  cl_uint total = 0;
+  group_total_.read(*rt_, &total, 1);
+  return total;
+}
+
+void TreeSolver::walk(std::size_t items, bool use_list, cl::DeviceArray<cl_double4>& acc_pot) {
+  if (stats_.size() < items) stats_ = cl::DeviceArray<cl_uint4>(*rt_, items, "tree walk statistics");
+  last_items_ = items;
+  if (items == 0) return;
+  const bool cpu = rt_->info().is_cpu;
+  cl::checked("running the tree walk", [&] {
+    walk_.setArg(0, static_cast<cl_uint>(tree_.n));
+    walk_.setArg(1, use_list ? group_list_.buffer() : tree_.order.buffer());
+    walk_.setArg(2, cl_int(use_list ? 1 : 0));
+    walk_.setArg(3, use_list ? active_flag_.buffer() : tree_.order.buffer());
+    walk_.setArg(4, tree_.src.buffer());
+    walk_.setArg(5, tree_.src_half_eps.buffer());
+    walk_.setArg(6, tree_.order.buffer());
+    walk_.setArg(7, tree_.cell_walk.buffer());
+    walk_.setArg(8, tree_.cell_quad.buffer());
+    walk_.setArg(9, static_cast<cl_float>(config_.soft_open));
+    walk_.setArg(10, acc_pot.buffer());
+    walk_.setArg(11, stats_.buffer());
+    walk_.setArg(12, static_cast<cl_uint>(items));
+    // CPU: one group per work item and per task (no barriers); GPU: independent items.
+    if (cpu)
+      rt_->queue().enqueueNDRangeKernel(walk_, ::cl::NullRange, ::cl::NDRange(items), ::cl::NDRange(1));
+    else
+      rt_->queue().enqueueNDRangeKernel(walk_, ::cl::NullRange, ::cl::NDRange(round_to(items, 64)),
+                                        ::cl::NDRange(64));
+  });
+}
+
+TreeStats TreeSolver::last_stats() {
+  TreeStats s;
+  s.nodes = tree_.n_nodes;
+  s.levels = tree_.level_first.size();
+  if (last_items_ == 0) return s;
+  std::vector<cl_uint4> g(last_items_);
+  stats_.read(*rt_, g.data(), last_items_);
+  double pp = 0, pc = 0, targets = 0;
+  for (const auto& k : g) {
+    pp += double(k.s[2]) * k.s[0];
+    pc += double(k.s[2]) * k.s[1];
+    targets += k.s[2];
+  }
+  s.targets = static_cast<std::size_t>(targets);
+  s.particle_interactions = targets > 0 ? pp / targets : 0;
+  s.cell_interactions = targets > 0 ? pc / targets : 0;
+  return s;
+}
+
+}  // namespace gcstream

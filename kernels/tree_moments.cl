@@ -1,0 +1,123 @@
+// Tree build, step 3: mass, centre of mass, second moments and softening statistics of
+// every node (double precision, one level at a time from the deepest), then the
+// float32 cell records the walk reads.
+//
+// Second moments S_ij = sum m (x - com)_i (x - com)_j are kept in full (not only their
+// traceless part): with Plummer softening the trace contributes at order eps^2.
+// Softening enters through the mass-weighted mean of h = eps/2 and of h^2, so that the
+// cell's e^2 = h_t^2 + 2 h_t <h> + <h^2> matches sum m (h_t + h_j)^2 / M exactly.
+
+#ifndef TREE_KEY_BITS
+#define TREE_KEY_BITS 21
+#endif
+
+// com_m: (com relative to the reference, mass); second: (Sxx, Syy, Szz, Sxy, Sxz, Syz, <h>, <h^2>).
+__kernel void tree_moments(const uint first, const uint count, __global const uint4* node,
+                           __global const double4* src_double, __global const float* src_half_eps,
+                           __global double4* com_m, __global double8* second, __global float* h_max,
+                           __global double* b_max) {
+  const uint j = get_global_id(0);
+  if (j >= count) return;
+  const uint k = first + j;
+  const uint4 nd = node[k];
+  const uint nchild = nd.w >> 8;
+  double m = 0.0;
+  double3 mx = (double3)(0.0);
+  double8 s = (double8)(0.0);
+  float hm = 0.0f;
+  double b = 0.0;  // the largest distance of a particle from the centre of mass (bound)
+  if (nchild == 0) {
+    for (uint i = nd.x; i < nd.x + nd.y; ++i) {
+      const double4 p = src_double[i];
+      m += p.w;
+      mx += p.w * p.xyz;
+    }
+    const double3 c = m > 0.0 ? mx / m : src_double[nd.x].xyz;
+    for (uint i = nd.x; i < nd.x + nd.y; ++i) {
+      const double4 p = src_double[i];
+      const double3 d = p.xyz - c;
+      const double h = src_half_eps[i];
+      s += p.w * (double8)(d.x * d.x, d.y * d.y, d.z * d.z, d.x * d.y, d.x * d.z, d.y * d.z, h, h * h);
+      hm = fmax(hm, (float)h);
+      b = fmax(b, length(d));
+    }
+    com_m[k] = (double4)(c, m);
+  } else {
+    for (uint c = nd.z; c < nd.z + nchild; ++c) {
+      const double4 cm = com_m[c];
+      m += cm.w;
+      mx += cm.w * cm.xyz;
+    }
+    const double3 c = m > 0.0 ? mx / m : com_m[nd.z].xyz;
+    for (uint ch = nd.z; ch < nd.z + nchild; ++ch) {
+      const double4 cm = com_m[ch];
+      const double3 d = cm.xyz - c;
+      const double8 sc = second[ch];
+      // Parallel axes; the softening means are carried as mass-weighted sums.
+      s += (double8)(sc.s0123, sc.s45, 0.0, 0.0) +
+           cm.w * (double8)(d.x * d.x, d.y * d.y, d.z * d.z, d.x * d.y, d.x * d.z, d.y * d.z, sc.s6, sc.s7);
+      hm = fmax(hm, h_max[ch]);
+      b = fmax(b, length(d) + b_max[ch]);
+    }
+    com_m[k] = (double4)(c, m);
+  }
+  if (m > 0.0) {
+    s.s6 /= m;
+    s.s7 /= m;
+  } else {
+    s.s67 = (double2)(hm, hm * hm);
+  }
+  second[k] = s;
+  h_max[k] = hm;
+  b_max[k] = b;
+}
+
+inline uint tree_compact_bits(ulong x) {
+  x &= 0x1249249249249249UL;
+  x = (x ^ (x >> 2)) & 0x10c30c30c30c30c3UL;
+  x = (x ^ (x >> 4)) & 0x100f00f00f00f00fUL;
+  x = (x ^ (x >> 8)) & 0x1f0000ff0000ffUL;
+  x = (x ^ (x >> 16)) & 0x1f00000000ffffUL;
+  x = (x ^ (x >> 32)) & 0x1fffffUL;
+  return (uint)x;
+}
+
+// Opening radius (use_bmax = 0, the default): side/theta plus the distance of the centre
+// of mass from the cell's geometric centre (the guard for an off-centre centre of mass;
+// it also keeps every cell open for targets inside it when theta < 1.15).
+// use_bmax = 1: as Gasoline/PKDGRAV, 2 b_max / (sqrt(3) theta) with b_max the largest
+// distance of the cell's particles from its centre of mass (side/theta for a cube
+// filled to its corners, smaller for sparse cells): ~20% faster at equal theta on the
+// GC-in-subhalo body, but 15x larger 99th-percentile errors on a thin disk.
+//
+// The walk's records: walk = (com, G M, opening radius, max h, start, count << 4 | nchild)
+// with start the first child (internal node) or first particle (leaf), one 32-byte
+// record per node so that a visit touches one cache line; quad = (G S, <h>, <h^2>),
+// read only for accepted cells. The opening radius is side/theta plus the distance of the centre of
+// mass from the cell's geometric centre (the guard for an off-centre centre of mass,
+// which also keeps every cell open for targets inside it when theta < 1.15).
+__kernel void tree_pack(const uint n_nodes, __global const uint4* node, __global const ulong* keys,
+                        __global const double4* com_m, __global const double8* second, __global const float* h_max,
+                        __global const double* b_max, const int use_bmax,
+                        const double4 box_lo, const double box_side, const double inv_theta, const double G,
+                        __global float8* walk, __global float8* quad) {
+  const uint k = get_global_id(0);
+  if (k >= n_nodes) return;
+  const uint4 nd = node[k];
+  const uint level = nd.w & 255u;
+  const ulong key = keys[nd.x];
+  const uint shift = TREE_KEY_BITS - level;
+  const double side = box_side / (double)(1u << level);
+  const double3 cell = (double3)(tree_compact_bits(key >> 2) >> shift, tree_compact_bits(key >> 1) >> shift,
+                                 tree_compact_bits(key) >> shift);
+  const double3 centre = box_lo.xyz + (cell + 0.5) * side;
+  const double4 cm = com_m[k];
+  const double8 s = second[k];
+  const double r_open =
+      use_bmax ? 1.1547005383792515 * b_max[k] * inv_theta : side * inv_theta + length(cm.xyz - centre);
+  const uint nchild = nd.w >> 8;
+  walk[k] = (float8)((float)cm.x, (float)cm.y, (float)cm.z, (float)(G * cm.w), (float)r_open,
+                     h_max[k], as_float(nchild ? nd.z : nd.x), as_float(nd.y << 4 | nchild));
+  quad[k] = (float8)((float)(G * s.s0), (float)(G * s.s1), (float)(G * s.s2), (float)(G * s.s3), (float)(G * s.s4),
+                     (float)(G * s.s5), (float)s.s6, (float)s.s7);
+}

@@ -1,0 +1,79 @@
+// The tree and direct solvers against the double-precision host sum on the test bodies:
+// the direct kernel to float precision, the tree to the percentiles
+// (median <= 1e-3, 99th percentile <= 1e-2 at the default theta).
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <functional>
+
+#include "sim/direct_solver.h"
+#include "sim/tree_solver.h"
+#include "support/force_check.h"
+#include "support/test_runtime.h"
+#include "tree_bodies.h"
+#include "units.h"
+
+using namespace gcstream;
+
+namespace {
+
+struct Body {
+  const char* name;
+  std::function<Particles()> make;
+};
+
+std::vector<Body> bodies() {
+  return {
+      {"Plummer N=4000", [] { return test::plummer_body(4000, 1); }},
+      {"Dehnen gamma=0 N=20000", [] { return test::dehnen_body(0.0, 20000, 2); }},
+      {"Dehnen gamma=1 N=20000", [] { return test::dehnen_body(1.0, 20000, 3); }},
+      {"King GC 2000 in subhalo 20000", [] { return test::king_in_subhalo(2000, 20000, 4); }},
+      {"thin disk N=10000", [] { return test::thin_disk(10000, 5); }},
+      {"identical positions N=3000", [] { return test::with_coincident(3000, 6); }},
+      {"mixed N=1", [] { return test::mixed_particles(1, 7); }},
+      {"mixed N=2", [] { return test::mixed_particles(2, 8); }},
+      {"mixed N=3", [] { return test::mixed_particles(3, 9); }},
+      {"mixed N=1000", [] { return test::mixed_particles(1000, 10); }},
+      {"mixed N=30000", [] { return test::mixed_particles(30000, 11); }},
+  };
+}
+
+}  // namespace
+
+TEST_CASE("tree and direct solvers agree with the host direct sum on every test body", "[tree][direct]") {
+  auto rt = test::runtime();
+  DirectSolver direct(rt);
+  TreeSolver tree(rt);
+  for (const auto& body : bodies()) {
+    const Particles p = body.make();
+    const auto sample = test::sample_indices(p.size(), 1000, 42);
+    for (ForceSolver* solver : {static_cast<ForceSolver*>(&direct), static_cast<ForceSolver*>(&tree)}) {
+      const auto e = test::errors_on_sample(test::device_forces(*solver, p, units::G), p, units::G, sample);
+      std::printf("%-6s %-32s %s\n", solver->name().c_str(), body.name, e.summary().c_str());
+      INFO(solver->name() << " " << body.name << ": " << e.summary());
+      if (solver == &direct || p.size() <= 3) {
+        CHECK(e.max_acc < 1e-4);  // exact up to float rounding (the tree opens everything at N <= 3)
+        CHECK(e.max_pot < 1e-5);
+      } else {
+        CHECK(e.median_acc <= 1e-3);
+        CHECK(e.p99_acc <= 1e-2);
+        CHECK(e.max_pot < 1e-3);
+      }
+    }
+  }
+}
+
+TEST_CASE("tree forces do not depend on the reference point beyond float rounding", "[tree]") {
+  // A GC-sized clump 60 kpc from the origin, as in a run: float32 positions relative to
+  // a nearby reference keep the 2 pc scale.
+  auto rt = test::runtime();
+  TreeSolver solver(rt);
+  Particles p = test::mixed_particles(3000, 12);
+  for (auto& x : p.pos) x = 0.05 * x + Vec3{60.0, 0.0, 0.0};
+  DeviceParticles dp(*rt, p);
+  gcstream::cl::DeviceArray<cl_double4> acc(*rt, p.size(), "acc");
+  solver.compute(dp, ActiveSet::everyone(*rt, p.size()), Vec3{60.0, 0.0, 0.0}, units::G, acc);
+  const auto e = test::errors_on_sample(acc.read(*rt), p, units::G, test::sample_indices(p.size(), 3000, 1));
+  std::printf("tree   60 kpc clump, local reference   %s\n", e.summary().c_str());
+  CHECK(e.median_acc <= 1e-3);
+  CHECK(e.p99_acc <= 1e-2);
+}

@@ -1,0 +1,62 @@
+// Forces on an active subset equal the same particles' forces from a full evaluation
+// (for both solvers), and entries of inactive particles are left alone.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <cstring>
+
+#include "ic/rng.h"
+#include "sim/direct_solver.h"
+#include "sim/tree_solver.h"
+#include "support/force_check.h"
+#include "support/test_runtime.h"
+#include "tree_bodies.h"
+#include "units.h"
+
+using namespace gcstream;
+
+namespace {
+
+// Forces with the buffer pre-filled by a sentinel, to see what is written.
+std::vector<cl_double4> forces_over_sentinel(ForceSolver& solver, const Particles& p,
+                                             const std::vector<std::uint32_t>& targets) {
+  auto rt = test::runtime();
+  DeviceParticles dp(*rt, p);
+  gcstream::cl::DeviceArray<cl_double4> acc(*rt, p.size(), "test accelerations");
+  acc.write(*rt, std::vector<cl_double4>(p.size(), cl_double4{{7, 7, 7, 7}}));
+  solver.compute(dp, targets.empty() ? ActiveSet::everyone(*rt, p.size()) : ActiveSet::subset(*rt, targets), {},
+                 units::G, acc);
+  return acc.read(*rt);
+}
+
+}  // namespace
+
+TEST_CASE("active-subset forces equal those of a full evaluation", "[tree][direct]") {
+  auto rt = test::runtime();
+  DirectSolver direct(rt);
+  TreeSolver tree(rt);
+  const Particles p = test::king_in_subhalo(1000, 10000, 31);
+  std::vector<std::uint32_t> gc(1000);
+  for (std::uint32_t i = 0; i < 1000; ++i) gc[i] = i;
+  // A scattered, unsorted list with a repeated entry.
+  std::vector<std::uint32_t> scattered = test::sample_indices(p.size(), 300, 5);
+  std::reverse(scattered.begin(), scattered.end());
+  scattered.push_back(scattered[7]);
+  for (ForceSolver* solver : {static_cast<ForceSolver*>(&direct), static_cast<ForceSolver*>(&tree)}) {
+    const auto full = forces_over_sentinel(*solver, p, {});
+    for (const auto* list : {&gc, &scattered}) {
+      const auto part = forces_over_sentinel(*solver, p, *list);
+      std::vector<bool> active(p.size(), false);
+      for (auto i : *list) active[i] = true;
+      std::size_t differ = 0, touched = 0;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (active[i]) differ += std::memcmp(&part[i], &full[i], sizeof(cl_double4)) != 0;
+        else touched += part[i].s[0] != 7 || part[i].s[3] != 7;
+      }
+      std::printf("%-6s subset of %zu: %zu differ bitwise from the full evaluation, %zu inactive entries written\n",
+                  solver->name().c_str(), list->size(), differ, touched);
+      INFO(solver->name() << " subset of " << list->size());
+      CHECK(differ == 0);
+      CHECK(touched == 0);
+    }
+  }
+}

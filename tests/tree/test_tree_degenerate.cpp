@@ -1,0 +1,59 @@
+// Degenerate input is refused with a clear message instead of hanging or returning garbage.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+
+#include "sim/tree_solver.h"
+#include "support/force_check.h"
+#include "support/test_runtime.h"
+#include "units.h"
+
+using namespace gcstream;
+using Catch::Matchers::Contains;
+
+TEST_CASE("tree refuses degenerate input with a clear error", "[tree]") {
+  auto rt = test::runtime();
+  TreeSolver solver(rt);
+  const Particles good = test::mixed_particles(500, 41);
+
+  Particles one_point = good;
+  for (auto& x : one_point.pos) x = Vec3{1, 2, 3};
+  CHECK_THROWS_WITH(test::device_forces(solver, one_point, units::G), Contains("at one point"));
+
+  Particles nan = good;
+  nan.pos[17].y = std::nan("");
+  CHECK_THROWS_WITH(test::device_forces(solver, nan, units::G), Contains("NaN or infinite"));
+
+  Particles inf = good;
+  inf.pos[3].z = INFINITY;
+  inf.mass[9] = -INFINITY;
+  CHECK_THROWS_WITH(test::device_forces(solver, inf, units::G), Contains("2 of 500 particles"));
+
+  Particles massless = good;
+  for (auto& m : massless.mass) m = 0;
+  CHECK_THROWS_WITH(test::device_forces(solver, massless, units::G), Contains("total mass"));
+
+  CHECK_THROWS_AS(TreeConfig{-0.1}.resolved(rt->info()), std::invalid_argument);
+
+  // The solver is still usable afterwards.
+  const auto e = test::compare_with_reference(solver, good, units::G);
+  INFO(e.summary());
+  CHECK(e.median_acc <= 1e-3);
+}
+
+TEST_CASE("tree handles a lone particle and massless particles among massive ones", "[tree]") {
+  auto rt = test::runtime();
+  TreeSolver solver(rt);
+  Particles lone;
+  lone.push_back({0.1, 0.2, 0.3}, {}, 10.0, 0.0);
+  const auto f = test::device_forces(solver, lone, units::G);
+  CHECK(f[0].s[0] == 0.0);
+  CHECK(f[0].s[3] == 0.0);
+
+  Particles p = test::mixed_particles(2000, 43);
+  for (std::size_t i = 0; i < p.size(); i += 3) p.mass[i] = 0;  // tracers
+  const auto e = test::compare_with_reference(solver, p, units::G);
+  std::printf("tree   with massless tracers          %s\n", e.summary().c_str());
+  CHECK(e.median_acc <= 1e-3);
+  CHECK(e.p99_acc <= 1e-2);
+}

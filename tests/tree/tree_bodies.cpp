@@ -1,0 +1,96 @@
+#include "tree_bodies.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "ic/dehnen_sphere.h"
+#include "ic/king.h"
+#include "ic/plummer.h"
+#include "ic/rng.h"
+#include "sim/direct_reference.h"
+#include "units.h"
+
+namespace gcstream::test {
+
+Particles plummer_body(std::size_t n, std::uint64_t seed) {
+  PlummerModel m;
+  m.mass = 1e6;
+  m.scale = 0.01;
+  m.softening = 0.001;
+  return sample_plummer(m, n, units::G, seed);
+}
+
+Particles dehnen_body(double gamma, std::size_t n, std::uint64_t seed) {
+  ic::DehnenSphereParams d;
+  d.gamma = gamma;
+  return ic::sample_dehnen_sphere(d, seed, n).particles;
+}
+
+Particles king_in_subhalo(std::size_t n_stars, std::size_t n_dm, std::uint64_t seed) {
+  ic::KingParams k;
+  k.mass = 5.0 * static_cast<double>(n_stars);
+  Particles p = ic::sample(ic::KingModel(k), seed, n_stars);
+  for (auto& x : p.pos) x += Vec3{0.5, 0, 0};
+  const Particles dm = dehnen_body(1.0, n_dm, seed + 1);
+  for (std::size_t i = 0; i < dm.size(); ++i) p.push_back(dm.pos[i], dm.vel[i], dm.mass[i], dm.softening[i]);
+  return p;
+}
+
+Particles thin_disk(std::size_t n, std::uint64_t seed) {
+  Particles p;
+  for (std::size_t i = 0; i < n; ++i) {
+    Rng rng(seed, i);
+    // Exponential surface density: R = -ln(u1 u2) (a Gamma(2) variate), scale 1 kpc.
+    const double R = -std::log(rng.uniform_open() * rng.uniform_open());
+    const double phi = 2 * M_PI * rng.uniform();
+    const double z = 0.001 * (rng.uniform() - 0.5);
+    p.push_back({R * std::cos(phi), R * std::sin(phi), z}, {}, 100.0, 0.002);
+  }
+  return p;
+}
+
+Particles with_coincident(std::size_t n, std::uint64_t seed) {
+  Particles p = mixed_particles(n, seed);
+  // Runs of 1..40 particles share one position (more than a leaf holds).
+  for (std::size_t i = 0; i + 40 < n; i += 97) {
+    const std::size_t run = 1 + (i * 7) % 40;
+    for (std::size_t k = 1; k <= run; ++k) p.pos[i + k] = p.pos[i];
+  }
+  return p;
+}
+
+std::vector<std::uint32_t> sample_indices(std::size_t n, std::size_t count, std::uint64_t seed) {
+  std::vector<std::uint32_t> t(n);
+  std::iota(t.begin(), t.end(), 0u);
+  if (count >= n) return t;
+  Rng rng(seed);
+  for (std::size_t i = 0; i < count; ++i) std::swap(t[i], t[i + rng.next_u64() % (n - i)]);
+  t.resize(count);
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+ForceErrors errors_on_sample(const std::vector<cl_double4>& got, const Particles& p, double G,
+                             const std::vector<std::uint32_t>& sample) {
+  const auto ref = direct_sum_reference(p, G, sample);
+  ForceErrors e;
+  std::vector<double> acc_err;
+  for (std::size_t k = 0; k < sample.size(); ++k) {
+    const auto& g = got[sample[k]];
+    const double aref = norm(ref.acc[k]);
+    const double da = norm(Vec3{g.s[0], g.s[1], g.s[2]} - ref.acc[k]);
+    acc_err.push_back(aref > 0 ? da / aref : (da == 0 ? 0.0 : INFINITY));
+    const double pref = std::fabs(ref.pot[k]), dp = std::fabs(g.s[3] - ref.pot[k]);
+    e.max_pot = std::max(e.max_pot, pref > 0 ? dp / pref : (dp == 0 ? 0.0 : INFINITY));
+  }
+  std::sort(acc_err.begin(), acc_err.end());
+  if (!acc_err.empty()) {
+    e.max_acc = acc_err.back();
+    e.median_acc = acc_err[acc_err.size() / 2];
+    e.p99_acc = acc_err[std::min(acc_err.size() - 1, static_cast<std::size_t>(0.99 * acc_err.size()))];
+  }
+  return e;
+}
+
+}  // namespace gcstream::test

@@ -1,0 +1,194 @@
+// gcstream bench tree: seconds per tree force evaluation (build + moments + walk),
+// interactions per particle and relative acceleration errors against a double
+// direct sum on a random sample, per opening angle, on the standard test bodies;
+// plus the cost of forces on the GC's 1e4 particles alone.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <thread>
+
+#include <sys/resource.h>
+
+#include "cl/runtime.h"
+#include "cli/bench_tree.h"
+#include "cli/json_output.h"
+#include "ic/dehnen_sphere.h"
+#include "ic/king.h"
+#include "ic/rng.h"
+#include "sim/direct_reference.h"
+#include "sim/tree_solver.h"
+#include "units.h"
+
+namespace gcstream::cli {
+namespace {
+
+constexpr std::size_t gc_stars = 10000;
+
+double scale_radius(double m0) { return m0 == 1e8 ? 0.75 : m0 == 1e9 ? 1.6 : 0.75 * std::cbrt(m0 / 1e8); }
+
+// The GC first (indices [0, 1e4)), then the subhalo.
+Particles standard_body(double m0) {
+  Particles p = ic::sample(ic::KingModel(ic::KingParams{}), 1, gc_stars);
+  for (auto& x : p.pos) x += Vec3{0.5, 0, 0};
+  ic::DehnenSphereParams d;
+  d.mass = m0;
+  d.r0 = scale_radius(m0);
+  const Particles dm = ic::sample_dehnen_sphere(d, 2).particles;
+  for (std::size_t i = 0; i < dm.size(); ++i) p.push_back(dm.pos[i], dm.vel[i], dm.mass[i], dm.softening[i]);
+  return p;
+}
+
+std::vector<std::uint32_t> random_sample(std::size_t n, std::size_t count) {
+  std::vector<std::uint32_t> t(n);
+  std::iota(t.begin(), t.end(), 0u);
+  count = std::min(count, n);
+  Rng rng(77);
+  for (std::size_t i = 0; i < count; ++i) std::swap(t[i], t[i + rng.next_u64() % (n - i)]);
+  t.resize(count);
+  return t;
+}
+
+// The host reference on both halves of the sample at once (it dominates set-up time).
+ReferenceForces reference(const Particles& p, const std::vector<std::uint32_t>& sample) {
+  const std::size_t half = sample.size() / 2;
+  const std::vector<std::uint32_t> a(sample.begin(), sample.begin() + half), b(sample.begin() + half, sample.end());
+  ReferenceForces ra, rb;
+  std::thread t([&] { ra = direct_sum_reference(p, units::G, a); });
+  rb = direct_sum_reference(p, units::G, b);
+  t.join();
+  ra.acc.insert(ra.acc.end(), rb.acc.begin(), rb.acc.end());
+  ra.pot.insert(ra.pot.end(), rb.pot.begin(), rb.pot.end());
+  return ra;
+}
+
+// CPU seconds of this process (all PoCL threads): a check on wall times when other
+// work shares the cores.
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// Median wall-clock seconds of f() (to completion on the device); *cpu gets the median CPU seconds.
+template <class F>
+double median_seconds(cl::Runtime& rt, const BenchCommon& c, F&& f, double* cpu = nullptr) {
+  std::vector<double> times, cpus;
+  for (int r = 0; r < c.warmup + c.repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
+    f();
+    rt.finish();
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (r >= c.warmup) times.push_back(t), cpus.push_back(cpu_seconds() - c0);
+  }
+  if (cpu) *cpu = median(cpus);
+  return median(times);
+}
+
+struct Percentiles {
+  double median = 0, p99 = 0, max = 0;
+};
+
+Percentiles acc_errors(const std::vector<cl_double4>& got, const std::vector<std::uint32_t>& sample,
+                       const ReferenceForces& ref) {
+  std::vector<double> e;
+  for (std::size_t k = 0; k < sample.size(); ++k) {
+    const auto& g = got[sample[k]];
+    e.push_back(norm(Vec3{g.s[0], g.s[1], g.s[2]} - ref.acc[k]) / norm(ref.acc[k]));
+  }
+  std::sort(e.begin(), e.end());
+  if (e.empty()) return {};
+  return {e[e.size() / 2], e[std::min(e.size() - 1, static_cast<std::size_t>(0.99 * e.size()))], e.back()};
+}
+
+}  // namespace
+
+int run_bench_tree(const BenchTreeOptions& o) {
+  auto rt = cl::Runtime::open(o.common.device);
+  std::FILE* out = table_stream(o.common.json);
+  std::fprintf(out, "device: %s (%s)\n", rt->info().name.c_str(), rt->info().platform.c_str());
+  {
+    TreeConfig c;
+    if (o.leaf_size > 0) c.leaf_size = o.leaf_size;
+    if (o.soft_open >= 0) c.soft_open = o.soft_open;
+    if (o.group_vectors > 0) c.group_vectors = o.group_vectors;
+    c.vector_width = o.vector_width;
+    c.bmax_opening = o.bmax_opening;
+    std::fprintf(out, "solver: %s, theta per row\n", TreeSolver(rt, c).config().describe().c_str());
+  }
+  nlohmann::json records = nlohmann::json::array();
+  for (double m0 : o.sizes) {
+    const Particles p = standard_body(m0);
+    const std::size_t n = p.size();
+    const auto sample = random_sample(n, o.sample);
+    const auto t0 = std::chrono::steady_clock::now();
+    const ReferenceForces ref = reference(p, sample);
+    const double ref_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(out, "\nbody: King GC 1e4 x 5 Msun at 0.5 kpc in a Dehnen gamma=1 subhalo M0=%.3g, r0=%.3g kpc: N=%zu "
+                      "(reference on %zu particles: %.1f s)\n",
+                 m0, scale_radius(m0), n, sample.size(), ref_s);
+    std::fprintf(out, "%6s %10s %10s %10s %12s %8s %8s %10s %10s %10s %11s %8s\n", "theta", "s/eval", "cpu s/eval",
+                 "build [s]", "interact/p",
+                 "(pp", "pc)",
+                 "median", "p99", "max", "GC 1e4 [s]", "GC/full");
+    DeviceParticles dp(*rt, p);
+    const ActiveSet all = ActiveSet::everyone(*rt, n);
+    std::vector<std::uint32_t> gc(gc_stars), one{0};
+    std::iota(gc.begin(), gc.end(), 0u);
+    const ActiveSet gc_set = ActiveSet::subset(*rt, gc), one_set = ActiveSet::subset(*rt, one);
+    cl::DeviceArray<cl_double4> acc(*rt, n, "tree accelerations");
+    for (double theta : o.thetas) {
+      TreeConfig config;
+      config.theta = theta;
+      if (o.leaf_size > 0) config.leaf_size = o.leaf_size;
+      if (o.soft_open >= 0) config.soft_open = o.soft_open;
+      if (o.group_vectors > 0) config.group_vectors = o.group_vectors;
+      config.vector_width = o.vector_width;
+      config.bmax_opening = o.bmax_opening;
+      TreeSolver solver(rt, config);
+      const Vec3 origin{};
+      double full_cpu = 0;
+      const double full =
+          median_seconds(*rt, o.common, [&] { solver.compute(dp, all, origin, units::G, acc); }, &full_cpu);
+      const TreeStats stats = solver.last_stats();
+      const Percentiles err = acc_errors(acc.read(*rt), sample, ref);
+      // The build alone: a walk for one target costs next to nothing.
+      const double build = median_seconds(*rt, o.common, [&] { solver.compute(dp, one_set, origin, units::G, acc); });
+      const double active = median_seconds(*rt, o.common, [&] { solver.compute(dp, gc_set, origin, units::G, acc); });
+      std::fprintf(out, "%6.2f %10.4f %10.4f %10.4f %12.0f %8.0f %8.0f %10.2e %10.2e %10.2e %11.4f %8.2f\n", theta, full,
+                   full_cpu, build,
+                   stats.interactions(), stats.particle_interactions, stats.cell_interactions, err.median, err.p99, err.max, active, active / full);
+      std::fflush(out);
+      records.push_back({{"benchmark", "tree"},
+                         {"subhalo_mass", m0},
+                         {"n", n},
+                         {"theta", theta},
+                         {"seconds_per_evaluation", full},
+                         {"cpu_seconds_per_evaluation", full_cpu},
+                         {"build_seconds", build},
+                         {"interactions_per_particle", stats.interactions()},
+                         {"particle_interactions_per_particle", stats.particle_interactions},
+                         {"cell_interactions_per_particle", stats.cell_interactions},
+                         {"nodes", stats.nodes},
+                         {"levels", stats.levels},
+                         {"median_error", err.median},
+                         {"p99_error", err.p99},
+                         {"max_error", err.max},
+                         {"error_sample", sample.size()},
+                         {"active_particles", gc_stars},
+                         {"active_seconds", active},
+                         {"active_fraction", active / full},
+                         {"config", solver.config().describe()},
+                         {"device", rt->info().name},
+                         {"platform", rt->info().platform},
+                         {"repeats", o.common.repeats},
+                         {"warmup", o.common.warmup}});
+    }
+  }
+  write_json(o.common.json, records);
+  return 0;
+}
+
+}  // namespace gcstream::cli

@@ -1,0 +1,26 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "cli/bench_common.h"
+
+namespace gcstream::cli {
+
+// The standard test bodies: a King GC (1e4 x 5 Msun, 2 pc) 0.5 kpc from the centre of
+// a Dehnen gamma = 1 subhalo (750 Msun, 20 pc particles) of mass M0 in `sizes`
+// (1e8: r0 = 0.75 kpc, 1.43e5 particles; 1e9: r0 = 1.6 kpc, 1.34e6 particles).
+struct BenchTreeOptions {
+  BenchCommon common{"", "", 3, 1};
+  std::vector<double> sizes{1e8, 1e9};
+  std::vector<double> thetas{0.4, 0.5, 0.6, 0.7, 0.8};
+  std::size_t sample = 2000;  // particles checked against the double direct sum
+  unsigned leaf_size = 0;     // 0: TreeConfig default
+  double soft_open = -1;      // < 0: TreeConfig default
+  unsigned group_vectors = 0; // 0: TreeConfig default
+  unsigned vector_width = 0;  // 0: TreeConfig default
+  bool bmax_opening = false;
+};
+
+int run_bench_tree(const BenchTreeOptions& o);
+
+}  // namespace gcstream::cli
