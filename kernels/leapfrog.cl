@@ -38,7 +38,9 @@ __kernel void kick_levels(const uint n, __global const uint* index, const int us
 }
 
 // The level each listed particle wants: the smallest k with dt_max / 2^k <= eta sqrt(eps / |a|),
-// clamped to [0, max_level] (|a| includes the external field).
+// clamped to [0, max_level]. |a| is the self-gravity only: the host field changes on the
+// host-orbit time (~10 Myr and longer), which dt_max resolves, and including its
+// ~600 (km/s)^2/kpc pull at 60 kpc would put every particle on the finest level.
 __kernel void desired_levels(const uint n, __global const uint* index, const int use_index,
                              __global const double4* acc_pot, __global const double4* ext_acc, const int use_ext,
                              __global const float* softening, const double eta, const double dt_max,
@@ -46,8 +48,9 @@ __kernel void desired_levels(const uint n, __global const uint* index, const int
   const uint k = get_global_id(0);
   if (k >= n) return;
   const uint i = gc_target(index, use_index, k);
-  double3 a = acc_pot[i].xyz;
-  if (use_ext) a += ext_acc[i].xyz;
+  const double3 a = acc_pot[i].xyz;
+  (void)ext_acc;
+  (void)use_ext;
   const double amag = length(a);
   const double dt = amag > 0.0 ? eta * sqrt((double)softening[i] / amag) : dt_max;
   uint level = 0;

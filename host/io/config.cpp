@@ -78,7 +78,7 @@ std::vector<ParamSpec> make_schema() {
       real_param("Integration", "t_end", "8", pos, "Gyr", "simulated time"),
       real_param("Integration", "dt_max", "1", pos, "Myr", "largest (level 0) step"),
       int_param("Integration", "levels", "6", Range::between(0, true, 20, true), "block levels: dt_k = dt_max / 2^k"),
-      real_param("Integration", "eta", "0.02", pos, "", "step criterion dt = eta sqrt(eps / |a|)"),
+      real_param("Integration", "eta", "0.2", pos, "", "step criterion dt = eta sqrt(eps / |a_self|) (GADGET: ~0.22)"),
       bool_param("Integration", "fixed_step", "false", "every particle at dt_max (tests, code comparisons)"),
 
       word_param("Gravity", "solver", "auto", {"auto", "direct", "tree"}, "auto: direct up to direct_max_particles, else tree"),

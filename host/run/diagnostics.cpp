@@ -5,7 +5,7 @@
 
 #include "analysis/centre.h"
 #include "analysis/energy.h"
-#include "sim/direct_solver.h"
+#include "sim/force_solver_choice.h"
 #include "units.h"
 
 namespace gcstream::run {
@@ -27,13 +27,14 @@ double Diagnostics::bound_fraction(const Particles& p, const Vec3& centre, int i
   // mean, particles with positive energy removed, until nothing changes.
   std::vector<std::uint32_t> bound;
   for (std::uint32_t i = 0; i < p.size(); ++i) bound.push_back(i);
-  DirectSolver solver(rt_);
+  // The tree for the subhalo's ~1e5 particles, direct for a GC's 1e4.
+  auto solver = make_force_solver(rt_, SolverKind::automatic, p.size());
   for (int it = 0; it < iterations && !bound.empty(); ++it) {
     Particles b;
     for (auto i : bound) b.push_back(p.pos[i], p.vel[i], p.mass[i], p.softening[i]);
     DeviceParticles dp(*rt_, b);
     cl::DeviceArray<cl_double4> acc(*rt_, b.size(), "unbinding potentials");
-    solver.compute(dp, ActiveSet::everyone(*rt_, b.size()), centre, G_, acc);
+    solver->compute(dp, ActiveSet::everyone(*rt_, b.size()), centre, G_, acc);
     const auto phi = acc.read(*rt_);
     Vec3 v0;
     double m = 0;

@@ -63,7 +63,7 @@ TEST_CASE("defaults: every key present, valid and not set by the user", "[io][co
   CHECK(c.integer("Orbit", "direction_seed") == 0);
   CHECK(c.real("Integration", "t_end") == 8);
   CHECK(c.integer("Integration", "levels") == 6);
-  CHECK(c.real("Integration", "eta") == 0.02);
+  CHECK(c.real("Integration", "eta") == 0.2);
   CHECK(c.string("Gravity", "solver") == "auto");
   CHECK(c.integer("Gravity", "direct_max_particles") == 20000);
   CHECK(c.string("Output", "directory") == "gcstream-run");
