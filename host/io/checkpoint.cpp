@@ -1,4 +1,5 @@
 #include "io/checkpoint.h"
+#include "io/hdf5_handle.h"
 
 #include <fcntl.h>
 #include <hdf5.h>
@@ -20,34 +21,8 @@ namespace {
 //                order, may be empty), ConfigYAML (scalar variable-length string).
 const char* const group_name = "Checkpoint";
 
-struct Ctx {
-  std::string prefix;
-  [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(prefix + ": " + what); }
-  hid_t id(hid_t id, const std::string& what) const {
-    if (id < 0) fail(what);
-    return id;
-  }
-  void ok(herr_t status, const std::string& what) const {
-    if (status < 0) fail(what);
-  }
-};
-
-// Owns one HDF5 identifier (closed silently when unwinding).
-class Id {
- public:
-  Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
-  Id(const Id&) = delete;
-  Id& operator=(const Id&) = delete;
-  ~Id() {
-    if (id_ >= 0) close_(id_);
-  }
-  operator hid_t() const { return id_; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
+using h5::Ctx;
+using h5::Id;
 
 Id string_type(const Ctx& c) {
   Id t(c.id(H5Tcopy(H5T_C_S1), "cannot create string type"), H5Tclose);

@@ -20,6 +20,11 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 
   return buf;
 }
 
+ic::KingParams king_params(const io::RunConfig& cfg) {
+  return {cfg.real("Cluster", "W0"), cfg.real("Cluster", "tidal_radius"), cfg.real("Cluster", "mass"),
+          cfg.real("Cluster", "particle_mass"), cfg.real("Cluster", "softening")};
+}
+
 void append(io::Snapshot& s, const Particles& p, io::Component c) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     s.particles.push_back(p.pos[i], p.vel[i], p.mass[i], p.softening[i]);
@@ -93,8 +98,7 @@ Scenario build_scenario(const io::RunConfig& cfg) {
     }
     Particles gc;
     if (cluster) {
-      ic::KingParams k{cfg.real("Cluster", "W0"), cfg.real("Cluster", "tidal_radius"), cfg.real("Cluster", "mass"),
-                       cfg.real("Cluster", "particle_mass"), cfg.real("Cluster", "softening")};
+      const ic::KingParams k = king_params(cfg);
       gc = ic::sample_king_softened(ic::KingModel(k), seed + 2);
       const potential::Dehnen halo_pot(h.mass, h.r0, h.gamma);
       const auto rel = ic::cluster_start_in_subhalo(halo_pot, cfg.real("Cluster", "r_p"), cfg.real("Cluster", "v_t"),
@@ -112,8 +116,7 @@ Scenario build_scenario(const io::RunConfig& cfg) {
     append(s, stars_halo, io::Component::stellar_halo);
     append(s, gc, io::Component::cluster);
   } else if (cluster) {
-    ic::KingParams k{cfg.real("Cluster", "W0"), cfg.real("Cluster", "tidal_radius"), cfg.real("Cluster", "mass"),
-                     cfg.real("Cluster", "particle_mass"), cfg.real("Cluster", "softening")};
+    const ic::KingParams k = king_params(cfg);
     Particles gc = ic::sample_king_softened(ic::KingModel(k), seed + 2);
     ic::shift_to(gc, orbit_start);
     sc.log.push_back(fmt("cluster (in situ): King W0 = %.2g, r_t = %.3g kpc, M = %.3g Msun, %.0f stars", k.W0, k.r_t,
