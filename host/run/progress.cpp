@@ -17,6 +17,7 @@ void Progress::update(double t, long steps) {
     std::fflush(out_);
   } else if (wall - last_log_ >= log_every_) {
     std::fprintf(out_, "  t = %.4f / %.4f Gyr, %.1f steps/s, ETA %.0f s\n", t, t_end_, rate, eta);
+    std::fflush(out_);  // a batch log is read while the run goes on
     last_log_ = wall;
   }
 }

@@ -112,6 +112,7 @@ RunSummary run_simulation(const RunRequest& req) {
   auto solver = make_solver(cfg, rt, n);
   std::fprintf(req.log, "device: %s (%s); %zu particles, %s gravity; output in %s\n", rt->info().name.c_str(),
                rt->info().platform.c_str(), n, solver->name().c_str(), dir.c_str());
+  std::fflush(req.log);
   std::unique_ptr<DeviceHostField> field;
   if (sc.host) field = std::make_unique<DeviceHostField>(rt, potential::FieldTable::from_galpot(*sc.host));
 
