@@ -1,8 +1,9 @@
 # In-situ GC, circular orbit (paper Sec. 2): a King (1966) W0 = 2.5 globular cluster,
 # r_t = 0.1 kpc, 5e4 Msun in 1e4 stars of 5 Msun, softening 2 pc, alone on a 60 kpc
 # circular orbit in the DB98 model-1 Milky Way; no subhalo. Snapshots every 0.5 Gyr.
-# 8 Gyr with a fixed 0.25 Myr step (gyrfalcON's reference run used 0.24 Myr; 0.25 puts
-# every 0.5 Gyr snapshot on a step), direct summation.
+# 8 Gyr with a fixed 0.5 Myr step (1/34 of the King core's dynamical time; gyrfalcON's
+# reference run used 0.24 Myr: -P Integration:dt_max=0.25 halves the step and doubles
+# the time), direct summation. About 4 minutes on 2 CPU cores with PoCL.
 HostGalaxy:
   model: DB98
 Subhalo:
@@ -19,7 +20,7 @@ Orbit:
   eccentricity: 0
 Integration:
   t_end: 8
-  dt_max: 0.25
+  dt_max: 0.5
   fixed_step: true
 Gravity:
   solver: direct

@@ -1,8 +1,9 @@
 # In-situ GC, eccentric orbit (paper Sec. 5A): the GC of
 # insitu-circular.yaml launched at apocentre 60 kpc with eccentricity
 # e = (r_apo - r_peri) / (r_apo + r_peri) = 0.5, so pericentre 20 kpc. Snapshots every 0.5 Gyr.
-# 8 Gyr with a fixed 0.25 Myr step (gyrfalcON's reference run used 0.24 Myr; 0.25 puts
-# every 0.5 Gyr snapshot on a step), direct summation.
+# 8 Gyr with a fixed 0.5 Myr step (1/34 of the King core's dynamical time; gyrfalcON's
+# reference run used 0.24 Myr: -P Integration:dt_max=0.25 halves the step and doubles
+# the time), direct summation. About 4 minutes on 2 CPU cores with PoCL.
 HostGalaxy:
   model: DB98
 Subhalo:
@@ -19,7 +20,7 @@ Orbit:
   eccentricity: 0.5
 Integration:
   t_end: 8
-  dt_max: 0.25
+  dt_max: 0.5
   fixed_step: true
 Gravity:
   solver: direct
