@@ -14,7 +14,7 @@ function(gcstream_test name)
 endfunction()
 
 # One test program per folder: tests/<area>/*.cpp -> test_<area>.
-foreach(area cl kernels sim potential orbit ic tree io)
+foreach(area cl kernels sim potential orbit ic tree io analysis)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     gcstream_test(test_${area} ${sources})
@@ -23,5 +23,5 @@ endforeach()
 
 gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp)
 target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(test_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>")
+target_compile_definitions(test_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_e2e gcstream)

@@ -66,6 +66,26 @@ Synced download(cl::Runtime& rt, const DeviceParticles& dp, const BlockStepInteg
   return s;
 }
 
+// Refuses, before sampling anything, a configuration whose particles cannot fit on the
+// device (state, forces, field and solver buffers: about 256 bytes per particle).
+void check_fits(const io::RunConfig& cfg, const cl::DeviceInfo& device) {
+  if (!cfg.string("InitialConditions", "file").empty()) return;
+  double n = 0;
+  if (cfg.has_subhalo())
+    n += cfg.real("Subhalo", "mass_fraction") * cfg.real("Subhalo", "mass") / cfg.real("Subhalo", "particle_mass");
+  if (cfg.has_subhalo() && cfg.boolean("StellarHalo", "enabled"))
+    n += cfg.real("StellarHalo", "mass") / cfg.real("StellarHalo", "particle_mass");
+  if (cfg.boolean("Cluster", "enabled")) n += cfg.real("Cluster", "mass") / cfg.real("Cluster", "particle_mass");
+  const double bytes = 256.0 * n;
+  if (bytes > 0.9 * static_cast<double>(device.global_memory) || n > 2.6e8) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "the configuration asks for %.3g particles (about %.1f GiB of device memory), more "
+                  "than %s holds (%.1f GiB); use heavier particles",
+                  n, bytes / 1073741824.0, device.name.c_str(), device.global_memory / 1073741824.0);
+    throw std::runtime_error(buf);
+  }
+}
+
 bool finite_state(const Particles& p) {
   for (std::size_t i = 0; i < p.size(); ++i)
     if (!std::isfinite(p.pos[i].x + p.pos[i].y + p.pos[i].z + p.vel[i].x + p.vel[i].y + p.vel[i].z)) return false;
@@ -89,6 +109,11 @@ RunSummary run_simulation(const RunRequest& req) {
     cfg = req.config_path.empty() ? io::RunConfig::quick_demo() : io::RunConfig::load(req.config_path, req.overrides);
     if (req.config_path.empty()) cfg.apply_overrides(req.overrides);
     dir = req.out_dir.empty() ? cfg.string("Output", "directory") : req.out_dir;
+  }
+  // The device first: a bad --device or an oversized run must not leave a directory behind.
+  auto rt = cl::Runtime::open(req.device);
+  if (!restart) {
+    check_fits(cfg, rt->info());
     prepare_output_directory(dir, cfg.boolean("Output", "overwrite"));
   }
   const std::string used = cfg.to_yaml(true);
@@ -107,7 +132,6 @@ RunSummary run_simulation(const RunRequest& req) {
   state.parameters = cfg.flat();
   const std::size_t n = state.particles.size();
 
-  auto rt = cl::Runtime::open(req.device);
   DeviceParticles dp(*rt, state.particles);
   auto solver = make_solver(cfg, rt, n);
   std::fprintf(req.log, "device: %s (%s); %zu particles, %s gravity; output in %s\n", rt->info().name.c_str(),

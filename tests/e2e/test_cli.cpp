@@ -119,10 +119,17 @@ TEST_CASE("run refuses a missing config, a bad parameter and an unknown device w
   CHECK(bad.status != 0);
   CHECK(lines(bad.err) == 1);
   CHECK(bad.err.find("Cluster:W0") != std::string::npos);
+  const auto huge = gcstream("run " + std::string(GCSTREAM_SOURCE_DIR) + "/examples/LCo.yaml -P Subhalo:particle_mass=0.01 --out /tmp/gcstream-never-" +
+                             std::to_string(::getpid()));
+  CHECK(huge.status != 0);
+  CHECK(lines(huge.err) == 1);
+  CHECK(huge.err.find("more than") != std::string::npos);
+  CHECK(!fs::exists("/tmp/gcstream-never-" + std::to_string(::getpid())));
   const fs::path dir = fs::temp_directory_path() / ("gcstream-run-dev-" + std::to_string(::getpid()));
   const auto dev = gcstream("run --device no-such-device --out " + dir.string());
   CHECK(dev.status != 0);
   CHECK(dev.err.find("unknown device 'no-such-device'") != std::string::npos);
+  CHECK(!fs::exists(dir));
   fs::remove_all(dir);
 }
 
