@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "cli/analyze_report.h"
 #include "cli/json_output.h"
 #include "run/run.h"
 
@@ -26,7 +27,23 @@ int run_command(const RunOptions& o) {
     std::fprintf(out, "done: %zu particles to t = %.4f Gyr in %ld steps, %.1f s; energy drift %.2e; %zu snapshots, "
                  "diagnostics.csv and used_parameters.yaml in %s\n",
                  s.particles, s.t_end_gyr, s.steps, s.wall_seconds, s.energy_drift, s.snapshots, s.directory.c_str());
+  // The run ends with the stream statistics of its last snapshot (gcstream analyze).
+  nlohmann::json stats;
+  if (!s.interrupted && s.snapshots > 0) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/snapshot_%03zu.hdf5", s.snapshots - 1);
+    AnalyzeOptions a;
+    a.input = s.directory + name;
+    std::fprintf(out, "stream statistics of %s (gcstream analyze; %s for the whole run):\n", a.input.c_str(),
+                 ("gcstream analyze " + s.directory).c_str());
+    try {
+      stats = run_analysis(a, out).report;
+    } catch (const std::exception& e) {
+      std::fprintf(out, "  no statistics: %s\n", e.what());
+    }
+  }
   write_json(o.json, {{"directory", s.directory},
+                      {"analysis", stats},
                       {"particles", s.particles},
                       {"t_end_gyr", s.t_end_gyr},
                       {"steps", s.steps},

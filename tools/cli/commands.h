@@ -13,5 +13,7 @@ Action add_run_command(CLI::App& app);
 Action add_potential_command(CLI::App& app);
 Action add_ic_command(CLI::App& app);
 Action add_table1_command(CLI::App& app);
+Action add_analyze_command(CLI::App& app);
+Action add_plot_command(CLI::App& app);
 
 }  // namespace gcstream::cli
