@@ -187,3 +187,27 @@ TEST_CASE("bench host-field reports evaluations per second as JSON records", "[e
   CHECK(doc[1]["n"] == 5000);
   CHECK(doc[1]["evaluations_per_second"].get<double>() > 0);
 }
+
+TEST_CASE("analyze and plot a run directory; bad input is one line", "[e2e][analysis]") {
+  const fs::path dir = fs::temp_directory_path() / ("gcstream-analyze-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  REQUIRE(gcstream("run -P Integration:t_end=0.02 -P Output:snapshot_interval=0.01 --out " + dir.string()).status == 0);
+  const auto a = gcstream("analyze " + dir.string() + " --segment-deg 5,10 --json -");
+  INFO(a.err);
+  REQUIRE(a.status == 0);
+  const auto doc = nlohmann::json::parse(a.out);
+  REQUIRE(doc["snapshots"].size() == 3);
+  for (const char* key : {"w_pc", "w_pc_err", "sigma_lz", "sigma_lz_err", "sigma_vlos", "sigma_vlos_err"})
+    CHECK(doc["snapshots"][2].contains(key));
+  CHECK(doc.contains("time_series"));
+  const auto p = gcstream("plot " + dir.string());
+  INFO(p.err);
+  CHECK(p.status == 0);
+  for (const char* png : {"stream_phi1_phi2.png", "transverse_profiles.png", "counts_phi1.png", "statistics_vs_time.png",
+                          "diagnostics.png"})
+    CHECK(fs::exists(dir / "figures" / png));
+  const auto bad = gcstream("analyze /no/such/snapshot.hdf5");
+  CHECK(bad.status != 0);
+  CHECK(lines(bad.err) == 1);
+  fs::remove_all(dir);
+}
