@@ -9,41 +9,11 @@
 // target pay for that test. Sums run in float32 over blocks of BLOCK sources and in
 // double across blocks.
 
-#ifndef VW
-#define VW 16
-#endif
 #ifndef BLOCK
 #define BLOCK 1024
 #endif
 
-#define GC_CAT_(a, b) a##b
-#define GC_CAT(a, b) GC_CAT_(a, b)
-#define floatv GC_CAT(float, VW)
-#define doublev GC_CAT(double, VW)
-#define uintv GC_CAT(uint, VW)
-#define vloadv GC_CAT(vload, VW)
-#define vstorev GC_CAT(vstore, VW)
-#define convert_doublev GC_CAT(convert_double, VW)
-
-// gc_twice_inv_r(r2) = 2/r; the factor 2 is removed once per block.
-#if defined(GC_X86_RSQRT)
-// x86 estimate refined by one Newton step, 2/r = y (3 - r^2 y^2), to float precision:
-// PoCL lowers rsqrt() to a full-precision sqrt and divide, which cost more than the
-// rest of the interaction. The host enables this only where the build succeeds.
-#if VW == 16 && defined(__AVX512F__)
-#define GC_RSQRT_ESTIMATE(x) __builtin_ia32_rsqrt14ps512_mask((x), (floatv)(0.0f), (ushort)0xffff)
-#elif VW == 8 && defined(__AVX__)
-#define GC_RSQRT_ESTIMATE(x) __builtin_ia32_rsqrtps256(x)
-#else
-#error "GC_X86_RSQRT needs AVX-512 with VW=16 or AVX with VW=8"
-#endif
-inline floatv gc_twice_inv_r(floatv r2) {
-  const floatv y = GC_RSQRT_ESTIMATE(r2);
-  return y * fma(-r2, y * y, 3.0f);
-}
-#else
-inline floatv gc_twice_inv_r(floatv r2) { return 2.0f * GC_RSQRT(r2); }
-#endif
+// VW, floatv and friends, and gc_twice_inv_r() come from vector_math.cl.
 
 // One source j against the VW targets; SELF_TEST zeroes the pairs of a target with itself.
 #define GC_INTERACT(j, SELF_TEST)                                     \

@@ -13,9 +13,6 @@
 // evaluated as the walk meets them, so no list is stored. Accepted cells of at most
 // TREE_DIRECT_MAX particles are summed particle by particle (exact, and cheaper).
 
-#ifndef VW
-#define VW 16
-#endif
 #ifndef NV
 #define NV 2
 #endif
@@ -31,33 +28,7 @@
 // Float32 partial sums are moved into double after this many interactions.
 #define TREE_FLUSH 256
 
-#define TREE_CAT_(a, b) a##b
-#define TREE_CAT(a, b) TREE_CAT_(a, b)
-#define floatv TREE_CAT(float, VW)
-#define doublev TREE_CAT(double, VW)
-#define uintv TREE_CAT(uint, VW)
-#define vloadv TREE_CAT(vload, VW)
-#define vstorev TREE_CAT(vstore, VW)
-#define convert_doublev TREE_CAT(convert_double, VW)
-
-// tree_twice_inv_r(r2) = 2/r, as in direct_vector.cl: the x86 estimate with one Newton
-// step where the host found it builds (PoCL's rsqrt() is a full sqrt and divide).
-#if defined(GC_X86_RSQRT)
-#if VW == 16 && defined(__AVX512F__)
-#define TREE_RSQRT_ESTIMATE(x) __builtin_ia32_rsqrt14ps512_mask((x), (floatv)(0.0f), (ushort)0xffff)
-#elif VW == 8 && defined(__AVX__)
-#define TREE_RSQRT_ESTIMATE(x) __builtin_ia32_rsqrtps256(x)
-#else
-#error "GC_X86_RSQRT needs AVX-512 with VW=16 or AVX with VW=8"
-#endif
-inline floatv tree_twice_inv_r(floatv r2) {
-  const floatv y = TREE_RSQRT_ESTIMATE(r2);
-  return y * fma(-r2, y * y, 3.0f);
-}
-#else
-inline floatv tree_twice_inv_r(floatv r2) { return 2.0f * GC_RSQRT(r2); }
-#endif
-
+// VW, floatv and friends, and gc_twice_inv_r() come from vector_math.cl.
 
 // Sums are kept in the units of 2/r: acceleration x 8, potential x 2 (see TREE_FLUSH).
 
@@ -70,7 +41,7 @@ inline floatv tree_twice_inv_r(floatv r2) { return 2.0f * GC_RSQRT(r2); }
       const floatv dx = s.x - xi[v], dy = s.y - yi[v], dz = s.z - zi[v];        \
       const floatv e = hi[v] + hj;                                              \
       const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e * e)));           \
-      floatv w = tree_twice_inv_r(r2);                                          \
+      floatv w = gc_twice_inv_r(r2);                                          \
       if (SELF) w = select(w, (floatv)(0.0f), ti[v] == (uintv)(j));             \
       const floatv mw = s.w * w;                                                \
       const floatv mw3 = mw * w * w;                                            \
@@ -184,7 +155,7 @@ __kernel void tree_walk(const uint n, __global const uint* group_list, const int
           const floatv dx = m.s0 - xi[v], dy = m.s1 - yi[v], dz = m.s2 - zi[v];
           const floatv e2 = fma(hi[v], hi[v] + 2.0f * q.s6, q.s7);
           const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e2)));
-          const floatv w = tree_twice_inv_r(r2), w2 = w * w;
+          const floatv w = gc_twice_inv_r(r2), w2 = w * w;
           const floatv w3 = w * w2, w5 = w3 * w2;
           const floatv sx = fma(q.s0, dx, fma(q.s3, dy, q.s4 * dz));
           const floatv sy = fma(q.s3, dx, fma(q.s1, dy, q.s5 * dz));

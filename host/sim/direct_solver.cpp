@@ -59,7 +59,9 @@ void DirectSolver::build_kernels() {
   const bool vector = config_.variant == DirectKernelConfig::Variant::vector;
   const std::string file = vector ? "direct_vector.cl" : "direct_tiled.cl";
   const char* kernel = vector ? "direct_vector" : "direct_tiled";
-  const auto& program = rt_->program({"common.cl", "sources.cl", file}, options());
+  std::vector<std::string> files{"common.cl", "sources.cl", file};
+  if (vector) files.insert(files.begin() + 1, "vector_math.cl");
+  const auto& program = rt_->program(files, options());
   cl::checked("creating the direct-summation kernels", [&] {
     pack_ = ::cl::Kernel(program, "pack_sources");
     force_ = ::cl::Kernel(program, kernel);

@@ -35,7 +35,7 @@ TreeSolver::TreeSolver(std::shared_ptr<cl::Runtime> runtime, TreeConfig config)
 void TreeSolver::build_walk_kernels() {
   std::string options = config_.rsqrt == "x86" ? "-DGC_X86_RSQRT" : "-DGC_RSQRT=" + config_.rsqrt;
   options += " -DVW=" + std::to_string(config_.vector_width) + " -DNV=" + std::to_string(config_.group_vectors);
-  const auto& program = rt_->program({"common.cl", "tree_targets.cl", "tree_walk.cl"}, options);
+  const auto& program = rt_->program({"common.cl", "vector_math.cl", "tree_targets.cl", "tree_walk.cl"}, options);
   cl::checked("creating the tree walk kernels", [&] {
     mark_ = ::cl::Kernel(program, "tree_mark_targets");
     compact_ = ::cl::Kernel(program, "tree_compact_groups");

@@ -15,11 +15,15 @@ namespace fs = std::filesystem;
 
 TEST_CASE("every kernel file is embedded and builds on its own with default options", "[cl][program]") {
   auto rt = test::runtime();
+  // The shared helpers (common.cl, vector_math.cl) are joined first, as the solvers do.
   const std::string common = gcl::embedded_kernel_source("common.cl");
+  const std::string vector_math = gcl::embedded_kernel_source("vector_math.cl");
   for (const auto& k : gcl::embedded_kernels()) {
-    if (std::string(k.name) == "common.cl") continue;
+    const std::string name = k.name;
+    if (name == "common.cl" || name == "vector_math.cl") continue;
     INFO(k.name);
-    CHECK_NOTHROW(gcl::build_program_from_sources(rt->context(), rt->info(), {{"common.cl", common}, {k.name, k.source}}, ""));
+    CHECK_NOTHROW(gcl::build_program_from_sources(
+        rt->context(), rt->info(), {{"common.cl", common}, {"vector_math.cl", vector_math}, {k.name, k.source}}, ""));
   }
   CHECK_THROWS_WITH(gcl::embedded_kernel_source("missing.cl"), Catch::Contains("missing.cl"));
 }

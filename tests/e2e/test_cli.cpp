@@ -188,7 +188,7 @@ TEST_CASE("bench host-field reports evaluations per second as JSON records", "[e
   CHECK(doc[1]["evaluations_per_second"].get<double>() > 0);
 }
 
-TEST_CASE("analyze and plot a run directory; bad input is one line", "[e2e][analysis]") {
+TEST_CASE("analyze and plot a run directory, and refuse bad input with one line", "[e2e][analysis]") {
   const fs::path dir = fs::temp_directory_path() / ("gcstream-analyze-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   REQUIRE(gcstream("run -P Integration:t_end=0.02 -P Output:snapshot_interval=0.01 --out " + dir.string()).status == 0);
