@@ -216,6 +216,13 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
     const bool last = k + 1 == files.size();
     ao.keep_coordinates = last;
     const io::Snapshot snap = io::read_snapshot(files[k]);
+    // A run without a host galaxy (Appendix A's isolated subhalos) has no tidal field:
+    // no Jacobi-radius cut, only energetically bound within the search radius.
+    bool isolated = false;
+    for (const auto& [key, value] : snap.parameters)
+      if (key == "HostGalaxy:model") isolated = value == "none" || value == "\"none\"";
+    ao.remnant.circular_speed = isolated ? std::function<double(double)>([](double) { return 0.0; })
+                                         : std::function<double(double)>(host_circular_speed);
     StreamAnalysis a;
     try {
       a = analyze_snapshot(snap, ao, *linalg);
