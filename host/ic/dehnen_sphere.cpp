@@ -20,16 +20,7 @@ ErgodicDF dehnen_df(const DehnenSphereParams& p) {
 }
 
 SampledSystem sample_dehnen_sphere(const DehnenSphereParams& p, std::uint64_t seed, std::size_t n) {
-  if (!(p.particle_mass > 0) || p.particle_mass > p.mass)
-    throw std::invalid_argument("Dehnen sphere: particle_mass must be in (0, M0]");
-  if (!(p.softening >= 0)) throw std::invalid_argument("Dehnen sphere: softening must be >= 0");
-  const ErgodicDF df = dehnen_df(p);
-  SampleOptions o;
-  o.n = n ? n : static_cast<std::size_t>(std::llround(p.mass_fraction * p.mass / p.particle_mass));
-  o.mass_fraction = p.mass_fraction;
-  o.softening = p.softening;
-  o.seed = seed;
-  return sample_ergodic(df, o);
+  return sample_component(dehnen_df(p), "Dehnen sphere", p.mass, p.particle_mass, p.mass_fraction, p.softening, seed, n);
 }
 
 }  // namespace gcstream::ic

@@ -216,4 +216,17 @@ SampledSystem sample_ergodic(const ErgodicDF& df, const SampleOptions& o) {
   return out;
 }
 
+SampledSystem sample_component(const ErgodicDF& df, const std::string& what, double mass, double particle_mass,
+                               double mass_fraction, double softening, std::uint64_t seed, std::size_t n) {
+  if (!(particle_mass > 0) || particle_mass > mass)
+    throw std::invalid_argument(what + ": particle_mass must be in (0, M], got " + std::to_string(particle_mass));
+  if (!(softening >= 0)) throw std::invalid_argument(what + ": softening must be >= 0");
+  SampleOptions o;
+  o.n = n ? n : static_cast<std::size_t>(std::llround(mass_fraction * mass / particle_mass));
+  o.mass_fraction = mass_fraction;
+  o.softening = softening;
+  o.seed = seed;
+  return sample_ergodic(df, o);
+}
+
 }  // namespace gcstream::ic

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "potential/potential.h"
@@ -77,5 +78,11 @@ struct SampledSystem {
 // isotropic directions; equal masses; centre-of-mass velocity removed, density centre
 // at the origin.
 SampledSystem sample_ergodic(const ErgodicDF& df, const SampleOptions& options);
+
+// The same for a component of total mass `mass` in particles of `particle_mass`
+// (n = 0: as many as mass_fraction * mass / particle_mass). `what` names the component
+// in the error for an impossible particle mass or softening.
+SampledSystem sample_component(const ErgodicDF& df, const std::string& what, double mass, double particle_mass,
+                               double mass_fraction, double softening, std::uint64_t seed, std::size_t n);
 
 }  // namespace gcstream::ic

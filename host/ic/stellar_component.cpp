@@ -17,15 +17,8 @@ ErgodicDF stellar_component_df(const StellarComponentParams& s, const DehnenSphe
 
 SampledSystem sample_stellar_component(const StellarComponentParams& s, const DehnenSphereParams& h,
                                        std::uint64_t seed, std::size_t n) {
-  if (!(s.particle_mass > 0) || s.particle_mass > s.mass)
-    throw std::invalid_argument("stellar component: particle_mass must be in (0, M]");
-  const ErgodicDF df = stellar_component_df(s, h);
-  SampleOptions o;
-  o.n = n ? n : static_cast<std::size_t>(std::llround(s.mass_fraction * s.mass / s.particle_mass));
-  o.mass_fraction = s.mass_fraction;
-  o.softening = s.softening;
-  o.seed = seed;
-  return sample_ergodic(df, o);
+  return sample_component(stellar_component_df(s, h), "stellar component", s.mass, s.particle_mass, s.mass_fraction,
+                          s.softening, seed, n);
 }
 
 }  // namespace gcstream::ic
