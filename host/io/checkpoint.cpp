@@ -48,17 +48,27 @@ void write_dataset(const Ctx& c, hid_t g, const char* name, hid_t type, const vo
   if (rank == 0 || n > 0) c.ok(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), std::string("cannot write Checkpoint/") + name);
 }
 
+// The scalar attributes of the Checkpoint group, one list for writing and reading.
+struct ScalarField {
+  const char* name;
+  hid_t type;
+  void* value;
+};
+std::vector<ScalarField> scalar_fields(Checkpoint& cp) {
+  return {{"Step", H5T_NATIVE_INT64, &cp.step},
+          {"NextSnapshotTime", H5T_NATIVE_DOUBLE, &cp.next_snapshot_time},
+          {"NextDiagnosticsTime", H5T_NATIVE_DOUBLE, &cp.next_diagnostics_time},
+          {"SnapshotCount", H5T_NATIVE_UINT32, &cp.snapshot_count},
+          {"ReferenceX", H5T_NATIVE_DOUBLE, &cp.reference[0]},
+          {"ReferenceY", H5T_NATIVE_DOUBLE, &cp.reference[1]},
+          {"ReferenceZ", H5T_NATIVE_DOUBLE, &cp.reference[2]},
+          {"Energy0", H5T_NATIVE_DOUBLE, &cp.energy0}};
+}
+
 void add_checkpoint_group(const Ctx& c, hid_t file, const Checkpoint& cp, const std::vector<std::uint64_t>& order) {
   Id g(c.id(H5Gcreate2(file, group_name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "cannot create group Checkpoint"),
        H5Gclose);
-  write_attr(c, g, "Step", H5T_NATIVE_INT64, &cp.step);
-  write_attr(c, g, "NextSnapshotTime", H5T_NATIVE_DOUBLE, &cp.next_snapshot_time);
-  write_attr(c, g, "NextDiagnosticsTime", H5T_NATIVE_DOUBLE, &cp.next_diagnostics_time);
-  write_attr(c, g, "SnapshotCount", H5T_NATIVE_UINT32, &cp.snapshot_count);
-  write_attr(c, g, "ReferenceX", H5T_NATIVE_DOUBLE, &cp.reference[0]);
-  write_attr(c, g, "ReferenceY", H5T_NATIVE_DOUBLE, &cp.reference[1]);
-  write_attr(c, g, "ReferenceZ", H5T_NATIVE_DOUBLE, &cp.reference[2]);
-  write_attr(c, g, "Energy0", H5T_NATIVE_DOUBLE, &cp.energy0);
+  for (const auto& f : scalar_fields(const_cast<Checkpoint&>(cp))) write_attr(c, g, f.name, f.type, f.value);
   write_dataset(c, g, "Order", H5T_NATIVE_UINT64, order.data(), order.size(), 1);
   write_dataset(c, g, "Levels", H5T_NATIVE_UINT8, cp.levels.data(), cp.levels.size(), 1);
   Id str = string_type(c);
@@ -157,14 +167,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   Id file(c.id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open"), H5Fclose);
   if (H5Lexists(file, group_name, H5P_DEFAULT) <= 0) c.fail("not a checkpoint (no Checkpoint group)");
   Id g(c.id(H5Gopen2(file, group_name, H5P_DEFAULT), "cannot open group Checkpoint"), H5Gclose);
-  read_attr(c, g, "Step", H5T_NATIVE_INT64, &cp.step);
-  read_attr(c, g, "NextSnapshotTime", H5T_NATIVE_DOUBLE, &cp.next_snapshot_time);
-  read_attr(c, g, "NextDiagnosticsTime", H5T_NATIVE_DOUBLE, &cp.next_diagnostics_time);
-  read_attr(c, g, "SnapshotCount", H5T_NATIVE_UINT32, &cp.snapshot_count);
-  read_attr(c, g, "ReferenceX", H5T_NATIVE_DOUBLE, &cp.reference[0]);
-  read_attr(c, g, "ReferenceY", H5T_NATIVE_DOUBLE, &cp.reference[1]);
-  read_attr(c, g, "ReferenceZ", H5T_NATIVE_DOUBLE, &cp.reference[2]);
-  read_attr(c, g, "Energy0", H5T_NATIVE_DOUBLE, &cp.energy0);
+  for (const auto& f : scalar_fields(cp)) read_attr(c, g, f.name, f.type, f.value);
   cp.levels = read_vector<std::uint8_t>(c, g, "Levels", H5T_NATIVE_UINT8);
   const std::vector<std::uint64_t> order = read_vector<std::uint64_t>(c, g, "Order", H5T_NATIVE_UINT64);
   {
