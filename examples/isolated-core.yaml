@@ -30,7 +30,7 @@ Integration:
   fixed_step: false
 Gravity:
   solver: auto
-  theta: 0.6
+  theta: 0.9
 Output:
   directory: run-isolated-core
   snapshot_interval: 0.5

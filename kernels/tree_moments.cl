@@ -113,8 +113,10 @@ __kernel void tree_pack(const uint n_nodes, __global const uint4* node, __global
   const double3 centre = box_lo.xyz + (cell + 0.5) * side;
   const double4 cm = com_m[k];
   const double8 s = second[k];
-  const double r_open =
-      use_bmax ? 1.1547005383792515 * b_max[k] * inv_theta : side * inv_theta + length(cm.xyz - centre);
+  // The b_max bound also holds the default radius up where particles have drifted out
+  // of their cell since the keys were made (a refit tree, see TreeBuilder::refit).
+  const double r_bmax = 1.1547005383792515 * b_max[k] * inv_theta;
+  const double r_open = use_bmax ? r_bmax : fmax(side * inv_theta + length(cm.xyz - centre), r_bmax);
   const uint nchild = nd.w >> 8;
   walk[k] = (float8)((float)cm.x, (float)cm.y, (float)cm.z, (float)(G * cm.w), (float)r_open,
                      h_max[k], as_float(nchild ? nd.z : nd.x), as_float(nd.y << 4 | nchild));

@@ -82,7 +82,8 @@ std::vector<ParamSpec> make_schema() {
       bool_param("Integration", "fixed_step", "false", "every particle at dt_max (tests, code comparisons)"),
 
       word_param("Gravity", "solver", "auto", {"auto", "direct", "tree"}, "auto: direct up to direct_max_particles, else tree"),
-      real_param("Gravity", "theta", "0.6", Range::between(0, false, 1.5, true), "", "tree opening angle"),
+      real_param("Gravity", "theta", "0.9", Range::between(0, true, 1, true), "",
+                 "tree opening angle on the cell side (l/theta; 0.9: median force error ~5e-4)"),
       int_param("Gravity", "direct_max_particles", "20000", Range::ge(1), "largest N for the direct solver under auto"),
 
       text_param("Output", "directory", "gcstream-run", "run directory (snapshots, diagnostics, checkpoints, logs)"),

@@ -62,6 +62,13 @@ void TreeBuilder::build(const DeviceParticles& p, const Vec3& reference, double 
   compute_moments(reference, G, theta, bmax_opening, tree);
 }
 
+void TreeBuilder::refit(const DeviceParticles& p, const Vec3& reference, double G, double theta, bool bmax_opening,
+                        DeviceTree& tree) {
+  if (tree.n != p.n || tree.n_nodes == 0) throw std::logic_error("tree refit: no tree built for these particles");
+  gather(p, reference, G, tree);
+  compute_moments(reference, G, theta, bmax_opening, tree);
+}
+
 void TreeBuilder::bounding_box(const DeviceParticles& p, DeviceTree& tree) {
   const std::size_t chunks = std::min(bound_chunks, p.n);
   const cl_uint chunk = static_cast<cl_uint>((p.n + chunks - 1) / chunks);
@@ -130,6 +137,12 @@ void TreeBuilder::sort_particles(const DeviceParticles& p, const Vec3& reference
     rt_->queue().enqueueNDRangeKernel(keys_, ::cl::NullRange, global, ::cl::NullRange);
   });
   primitives_.sort_pairs(tree.keys, tree.order, n);
+  gather(p, reference, G, tree);
+}
+
+void TreeBuilder::gather(const DeviceParticles& p, const Vec3& reference, double G, DeviceTree& tree) {
+  const std::size_t n = p.n;
+  const ::cl::NDRange global(groups_of(n, 64));
   cl::checked("gathering the particles in key order", [&] {
     gather_.setArg(0, static_cast<cl_uint>(n));
     gather_.setArg(1, tree.order.buffer());

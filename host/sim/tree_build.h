@@ -51,11 +51,20 @@ class TreeBuilder {
   void build(const DeviceParticles& particles, const Vec3& reference, double G, unsigned leaf_size, double theta,
              bool bmax_opening, DeviceTree& tree);
 
+  // Reuses the tree's particle order and nodes (built by build() for these particles)
+  // and recomputes only the moments and walk records from the current positions: for
+  // the small active sets between rebuilds, whose particles have moved little. Exact
+  // moments plus the b_max bound in the opening radius keep the accuracy whatever the
+  // drift; only the walk's efficiency decays as cells overlap.
+  void refit(const DeviceParticles& particles, const Vec3& reference, double G, double theta, bool bmax_opening,
+             DeviceTree& tree);
+
   TreePrimitives& primitives() { return primitives_; }
 
  private:
   void bounding_box(const DeviceParticles& p, DeviceTree& tree);
   void sort_particles(const DeviceParticles& p, const Vec3& reference, double G, DeviceTree& tree);
+  void gather(const DeviceParticles& p, const Vec3& reference, double G, DeviceTree& tree);
   void build_nodes(unsigned leaf_size, DeviceTree& tree);
   void compute_moments(const Vec3& reference, double G, double theta, bool bmax_opening, DeviceTree& tree);
   void reserve_nodes(DeviceTree& tree, std::size_t needed);

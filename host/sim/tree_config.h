@@ -5,19 +5,25 @@
 
 namespace gcstream {
 
-// Accuracy and tuning of the tree code. The defaults give a median relative acceleration
-// error of ~2.5e-4 and a 99th percentile of ~2e-3 on the standard GC-in-subhalo body
-// (gcstream bench tree; tests/tree check <= 1e-3 and <= 1e-2).
+// Accuracy and tuning of the tree code. The default theta gives a median relative
+// acceleration error of ~5e-4 and a 99th percentile of ~3e-3 on the standard
+// GC-in-subhalo body (gcstream bench tree; tests/tree check <= 1e-3 and <= 1e-2).
 struct TreeConfig {
   // Barnes-Hut tolerance: a cell of side l whose centre of mass is offset by delta from
   // its geometric centre is accepted when the target group's bounding box is farther
   // than l/theta + delta from the centre of mass. 0 opens every cell (direct summation
   // through the tree).
-  double theta = 0.7;
+  // theta divides the cell side (Barnes-Hut), not falcON's or Gasoline's particle
+  // extent, and the distance runs from the target group's box: values do not compare
+  // across codes, errors do (gcstream bench tree).
+  double theta = 0.9;
   // Opening radius 2 b_max / (sqrt(3) theta) instead (Gasoline/PKDGRAV; b_max the
   // largest particle distance from the centre of mass): ~20% faster at equal theta on
   // the GC-in-subhalo body, but a thin disk's 99th-percentile error grows 15x.
   bool bmax_opening = false;
+  // Evaluations for an active subset refit the last tree built for the same particles
+  // (moments from the current positions, order and nodes kept) instead of rebuilding it.
+  bool refit_subsets = true;
   unsigned leaf_size = 16;  // a node with more particles is split (unless at the deepest level)
   // Cells nearer than soft_open * (h_group + h_cell), h = eps/2 the largest half-softening
   // of the targets and of the cell, are opened and summed with the exact pair softening.

@@ -18,8 +18,9 @@ struct TreeStats {
 };
 
 // Barnes-Hut octree with monopole + quadrupole cells, rebuilt on the device at every
-// evaluation (~10 ms for 1.4e5 particles on the CPU: little next to the walk, and the
-// error does not depend on how far particles moved since a build), and a group walk:
+// full evaluation (~10 ms for 1.4e5 particles on the CPU) and refitted for active
+// subsets (block-step substeps, where a rebuild would cost as much as the walk; the
+// error bound does not depend on how far particles moved since a build), and a group walk:
 // chunks of group_vectors x vector_width particles adjacent in key order share one
 // traversal (kernels/tree_walk.cl). An active list walks only the chunks holding its
 // particles, so its forces are bitwise those of a full evaluation.
@@ -52,6 +53,9 @@ class TreeSolver final : public ForceSolver {
   cl::DeviceArray<cl_uint> active_flag_, group_flag_, group_list_, group_total_;
   cl::DeviceArray<cl_uint4> stats_;
   std::size_t last_items_ = 0;
+  // The particle set the tree was last built for: a subset evaluation refits it. Another
+  // set at the same address only costs walk efficiency, never accuracy.
+  const DeviceParticles* built_for_ = nullptr;
 };
 
 }  // namespace gcstream

@@ -60,3 +60,35 @@ TEST_CASE("active-subset forces equal those of a full evaluation", "[tree][direc
     }
   }
 }
+
+TEST_CASE("a refitted tree keeps its accuracy after the particles drift", "[tree]") {
+  auto rt = test::runtime();
+  Particles p = test::king_in_subhalo(1000, 10000, 47);
+  std::vector<std::uint32_t> gc(1000);
+  for (std::uint32_t i = 0; i < 1000; ++i) gc[i] = i;
+  TreeSolver tree(rt);
+  DeviceParticles dp(*rt, p);
+  gcstream::cl::DeviceArray<cl_double4> acc(*rt, p.size(), "test accelerations");
+  tree.compute(dp, ActiveSet::everyone(*rt, p.size()), {}, units::G, acc);
+  const std::size_t nodes = tree.tree().n_nodes;
+  // 20 Myr of straight-line drift (1 km/s ~ 1 pc/Myr): GC stars leave their cells and
+  // subhalo particles move ~0.2 kpc, far more than between two rebuilds of a run.
+  for (std::size_t i = 0; i < p.size(); ++i) p.pos[i] += 0.0204 * p.vel[i];
+  dp.upload(*rt, p);
+  const ActiveSet subset = ActiveSet::subset(*rt, gc);
+  tree.compute(dp, subset, {}, units::G, acc);
+  CHECK(tree.tree().n_nodes == nodes);  // refitted, not rebuilt
+  const auto e = test::errors_on_sample(acc.read(*rt), p, units::G, gc);
+  TreeConfig rebuild;
+  rebuild.refit_subsets = false;
+  TreeSolver fresh(rt, rebuild);
+  fresh.compute(dp, subset, {}, units::G, acc);
+  const auto f = test::errors_on_sample(acc.read(*rt), p, units::G, gc);
+  std::printf("tree   GC after a 20 Myr drift, refitted tree: %s; rebuilt: %s\n", e.summary().c_str(),
+              f.summary().c_str());
+  // The GC stars' errors are coherent (the subhalo's pull on the whole cluster, ~3e-3 at
+  // the default theta in this small body): the refit must do as well as a rebuild.
+  CHECK(e.median_acc <= 1.5 * f.median_acc);
+  CHECK(e.p99_acc <= 1.5 * f.p99_acc);
+  CHECK(e.max_acc <= 1.5 * f.max_acc);
+}

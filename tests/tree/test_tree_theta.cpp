@@ -16,7 +16,7 @@ TEST_CASE("tree error decreases monotonically as theta decreases", "[tree]") {
   const Particles p = test::king_in_subhalo(2000, 20000, 21);
   const auto sample = test::sample_indices(p.size(), 1500, 3);
   double last_median = INFINITY, last_p99 = INFINITY;
-  for (double theta : {0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2}) {
+  for (double theta : {0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2}) {
     TreeConfig c;
     c.theta = theta;
     TreeSolver solver(rt, c);

@@ -125,14 +125,18 @@ int run_bench_tree(const BenchTreeOptions& o) {
     const auto sample = random_sample(n, o.sample);
     const auto t0 = std::chrono::steady_clock::now();
     const ReferenceForces ref = reference(p, sample);
+    // The GC stars apart: their errors are coherent (the subhalo's pull on the cluster).
+    std::vector<std::uint32_t> gc_sample;
+    for (std::uint32_t i = 0; i < gc_stars; i += 10) gc_sample.push_back(i);
+    const ReferenceForces gc_ref = reference(p, gc_sample);
     const double ref_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::fprintf(out, "\nbody: King GC 1e4 x 5 Msun at 0.5 kpc in a Dehnen gamma=1 subhalo M0=%.3g, r0=%.3g kpc: N=%zu "
                       "(reference on %zu particles: %.1f s)\n",
                  m0, scale_radius(m0), n, sample.size(), ref_s);
-    std::fprintf(out, "%6s %10s %10s %10s %12s %8s %8s %10s %10s %10s %11s %8s\n", "theta", "s/eval", "cpu s/eval",
+    std::fprintf(out, "%6s %10s %10s %10s %12s %8s %8s %10s %10s %10s %11s %8s %11s %10s\n", "theta", "s/eval", "cpu s/eval",
                  "build [s]", "interact/p",
                  "(pp", "pc)",
-                 "median", "p99", "max", "GC 1e4 [s]", "GC/full");
+                 "median", "p99", "max", "GC 1e4 [s]", "GC/full", "GC rebuilt", "GC median");
     DeviceParticles dp(*rt, p);
     const ActiveSet all = ActiveSet::everyone(*rt, n);
     std::vector<std::uint32_t> gc(gc_stars), one{0};
@@ -153,13 +157,22 @@ int run_bench_tree(const BenchTreeOptions& o) {
       const double full =
           median_seconds(*rt, o.common, [&] { solver.compute(dp, all, origin, units::G, acc); }, &full_cpu);
       const TreeStats stats = solver.last_stats();
-      const Percentiles err = acc_errors(acc.read(*rt), sample, ref);
-      // The build alone: a walk for one target costs next to nothing.
-      const double build = median_seconds(*rt, o.common, [&] { solver.compute(dp, one_set, origin, units::G, acc); });
+      const auto full_acc = acc.read(*rt);
+      const Percentiles err = acc_errors(full_acc, sample, ref), gc_err = acc_errors(full_acc, gc_sample, gc_ref);
+      // The GC alone as block steps ask for it (a refit of the full evaluation's tree),
+      // then with a fresh build each time; the build alone: a walk for one target costs
+      // next to nothing.
       const double active = median_seconds(*rt, o.common, [&] { solver.compute(dp, gc_set, origin, units::G, acc); });
-      std::fprintf(out, "%6.2f %10.4f %10.4f %10.4f %12.0f %8.0f %8.0f %10.2e %10.2e %10.2e %11.4f %8.2f\n", theta, full,
-                   full_cpu, build,
-                   stats.interactions(), stats.particle_interactions, stats.cell_interactions, err.median, err.p99, err.max, active, active / full);
+      TreeConfig rebuild_config = config;
+      rebuild_config.refit_subsets = false;
+      TreeSolver rebuilding(rt, rebuild_config);
+      const double build =
+          median_seconds(*rt, o.common, [&] { rebuilding.compute(dp, one_set, origin, units::G, acc); });
+      const double active_rebuilt =
+          median_seconds(*rt, o.common, [&] { rebuilding.compute(dp, gc_set, origin, units::G, acc); });
+      std::fprintf(out, "%6.2f %10.4f %10.4f %10.4f %12.0f %8.0f %8.0f %10.2e %10.2e %10.2e %11.4f %8.2f %11.4f %10.2e\n", theta,
+                   full, full_cpu, build, stats.interactions(), stats.particle_interactions, stats.cell_interactions,
+                   err.median, err.p99, err.max, active, active / full, active_rebuilt, gc_err.median);
       std::fflush(out);
       records.push_back({{"benchmark", "tree"},
                          {"subhalo_mass", m0},
@@ -177,9 +190,12 @@ int run_bench_tree(const BenchTreeOptions& o) {
                          {"p99_error", err.p99},
                          {"max_error", err.max},
                          {"error_sample", sample.size()},
+                         {"gc_median_error", gc_err.median},
+                         {"gc_p99_error", gc_err.p99},
                          {"active_particles", gc_stars},
                          {"active_seconds", active},
                          {"active_fraction", active / full},
+                         {"active_seconds_rebuilt", active_rebuilt},
                          {"config", solver.config().describe()},
                          {"device", rt->info().name},
                          {"platform", rt->info().platform},
