@@ -89,7 +89,7 @@ Vec3 density_peak(const Particles& p, const std::vector<std::size_t>& index, dou
 }
 
 std::vector<std::size_t> bound_set(const Particles& p, const std::vector<std::size_t>& candidates, const Vec3& centre,
-                                   Vec3& velocity) {
+                                   Vec3& velocity, double core_fraction) {
   // Candidates sorted by radius once: the bound set is then a sub-sequence and the
   // enclosed mass and outer potential are running sums.
   std::vector<std::pair<double, std::size_t>> by_r;
@@ -100,12 +100,14 @@ std::vector<std::size_t> bound_set(const Particles& p, const std::vector<std::si
   std::vector<char> bound(n, 1);
   std::vector<double> outer(n + 1);
   for (int iteration = 0; iteration < 50; ++iteration) {
-    // Velocity of the bound core: mean over the inner half of the bound set.
+    // Velocity of the bound core: mean over the innermost part of the bound set.
     std::size_t n_bound = std::count(bound.begin(), bound.end(), 1);
     if (n_bound < 2) break;
+    const std::size_t n_core =
+        std::min(n_bound, std::max<std::size_t>(32, static_cast<std::size_t>(std::ceil(core_fraction * n_bound))));
     Vec3 v;
     double m = 0;
-    for (std::size_t k = 0, seen = 0; k < n && seen < (n_bound + 1) / 2; ++k)
+    for (std::size_t k = 0, seen = 0; k < n && seen < n_core; ++k)
       if (bound[k]) v += p.mass[by_r[k].second] * p.vel[by_r[k].second], m += p.mass[by_r[k].second], ++seen;
     velocity = (1 / m) * v;
     outer[n] = 0;

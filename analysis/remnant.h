@@ -57,8 +57,11 @@ Remnants find_remnants(const io::Snapshot& snapshot, const RemnantOptions& optio
 // spheres within `search_radius` of it.
 Vec3 density_peak(const Particles& p, const std::vector<std::size_t>& index, double cell, double search_radius);
 // Indices (of `candidates`) bound to the spherical potential of the bound set about
-// `centre`; `velocity` returns the mean velocity of its inner half.
+// `centre`; `velocity` returns the mean velocity of its core, the innermost
+// `core_fraction` of the bound set (at least 32 particles). Candidates dominated by
+// debris (a whole run's DM, not those within a Jacobi radius) need a small fraction:
+// debris in the core sample drags the velocity off and unbinds everything.
 std::vector<std::size_t> bound_set(const Particles& p, const std::vector<std::size_t>& candidates, const Vec3& centre,
-                                   Vec3& velocity);
+                                   Vec3& velocity, double core_fraction = 0.5);
 
 }  // namespace gcstream::analysis

@@ -37,22 +37,31 @@ __kernel void kick_levels(const uint n, __global const uint* index, const int us
   vel[i] += (factor * dt_max / (double)(1u << level[i])) * a;
 }
 
-// The level each listed particle wants: the smallest k with dt_max / 2^k <= eta sqrt(eps / |a|),
-// clamped to [0, max_level]. |a| is the self-gravity only: the host field changes on the
+// The level each listed particle wants: the smallest k with dt_max / 2^k <= dt, where
+// dt = eta sqrt(eps / |a|), and with eta_jerk > 0 also dt <= eta_jerk |a| / |da/dt|,
+// the jerk estimated from the change of a over the particle's last step (acc_prev: a
+// at its start, level: its length). The acceleration criterion alone sees neither an
+// approaching neighbour (|a| barely grows before the encounter) nor the core of a
+// cored system (|a| -> 0 where the orbital time is shortest); the jerk sees both.
+// Clamped to [0, max_level]. |a| is the self-gravity only: the host field changes on the
 // host-orbit time (~10 Myr and longer), which dt_max resolves, and including its
 // ~600 (km/s)^2/kpc pull at 60 kpc would put every particle on the finest level.
 __kernel void desired_levels(const uint n, __global const uint* index, const int use_index,
-                             __global const double4* acc_pot, __global const double4* ext_acc, const int use_ext,
-                             __global const float* softening, const double eta, const double dt_max,
-                             const uint max_level, __global uchar* desired) {
+                             __global const double4* acc_pot, __global const double4* acc_prev,
+                             __global const uchar* level_now, __global const float* softening, const double eta,
+                             const double eta_jerk, const double dt_max, const uint max_level,
+                             __global uchar* desired) {
   const uint k = get_global_id(0);
   if (k >= n) return;
   const uint i = gc_target(index, use_index, k);
   const double3 a = acc_pot[i].xyz;
-  (void)ext_acc;
-  (void)use_ext;
   const double amag = length(a);
-  const double dt = amag > 0.0 ? eta * sqrt((double)softening[i] / amag) : dt_max;
+  double dt = amag > 0.0 ? eta * sqrt((double)softening[i] / amag) : dt_max;
+  if (eta_jerk > 0.0) {
+    const double dt_last = dt_max / (double)(1u << level_now[i]);
+    const double jerk = length(a - acc_prev[i].xyz) / dt_last;
+    if (jerk > 0.0) dt = fmin(dt, eta_jerk * amag / jerk);
+  }
   uint level = 0;
   while (level < max_level && dt_max / (double)(1u << level) > dt) ++level;
   desired[k] = (uchar)level;

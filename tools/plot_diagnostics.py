@@ -17,9 +17,12 @@ def main(path, out):
     t = d["time_gyr"]
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
     ax = axes[0, 0]
-    for key, label in (("subhalo_mass_3kpc", "M(<3 kpc)"), ("subhalo_bound_mass", "self-bound")):
+    for key, label, style in (("subhalo_mass_3kpc", "M(<3 kpc)", "-"),
+                              ("subhalo_bound_mass", "self-bound (spherical)", "-"),
+                              ("subhalo_bound_mass_tree", "self-bound (N-body potential)", "o")):
         if key in d.dtype.names and np.isfinite(d[key]).any():
-            ax.plot(t, d[key], label=label)
+            ok = np.isfinite(d[key])
+            ax.plot(t[ok], d[key][ok], style, ms=3, label=label)
     ax.set_yscale("log")
     ax.set_ylabel(r"subhalo mass [M$_\odot$]")
     if ax.has_data():

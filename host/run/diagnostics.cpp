@@ -1,10 +1,13 @@
 #include "run/diagnostics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "analysis/centre.h"
 #include "analysis/energy.h"
+#include "analysis/remnant.h"
 #include "sim/force_solver_choice.h"
 #include "units.h"
 
@@ -18,13 +21,32 @@ Particles select(const io::Snapshot& s, io::Component c) {
   return p;
 }
 
+// The innermost 5% of the particles (at least 32) a bound core's velocity comes from.
+// The mean over all of them, or over the inner half, drifts away from the core's once
+// tidal debris spreads along the orbit (debris all round a circular orbit averages to
+// ~0), and then everything looks unbound.
+constexpr double core_fraction = 0.05;
+
+Vec3 core_velocity(const Particles& b, const Vec3& centre) {
+  std::vector<std::pair<double, std::size_t>> by_r;
+  by_r.reserve(b.size());
+  for (std::size_t k = 0; k < b.size(); ++k) by_r.emplace_back(norm(b.pos[k] - centre), k);
+  const std::size_t core =
+      std::min(by_r.size(), std::max<std::size_t>(32, static_cast<std::size_t>(std::ceil(core_fraction * b.size()))));
+  std::nth_element(by_r.begin(), by_r.begin() + (core - 1), by_r.end());
+  Vec3 v;
+  double m = 0;
+  for (std::size_t j = 0; j < core; ++j) v += b.mass[by_r[j].second] * b.vel[by_r[j].second], m += b.mass[by_r[j].second];
+  return (1 / m) * v;
+}
+
 }  // namespace
 
 Diagnostics::Diagnostics(std::shared_ptr<cl::Runtime> rt, double G) : rt_(std::move(rt)), G_(G) {}
 
 double Diagnostics::bound_fraction(const Particles& p, const Vec3& centre, int iterations) {
   // Iterative unbinding: the bound set's own potential, velocities relative to its
-  // mean, particles with positive energy removed, until nothing changes.
+  // core's, particles with positive energy removed, until nothing changes.
   std::vector<std::uint32_t> bound;
   for (std::uint32_t i = 0; i < p.size(); ++i) bound.push_back(i);
   // The tree for the subhalo's ~1e5 particles, direct for a GC's 1e4.
@@ -36,10 +58,7 @@ double Diagnostics::bound_fraction(const Particles& p, const Vec3& centre, int i
     cl::DeviceArray<cl_double4> acc(*rt_, b.size(), "unbinding potentials");
     solver->compute(dp, ActiveSet::everyone(*rt_, b.size()), centre, G_, acc);
     const auto phi = acc.read(*rt_);
-    Vec3 v0;
-    double m = 0;
-    for (std::size_t k = 0; k < b.size(); ++k) v0 += b.mass[k] * b.vel[k], m += b.mass[k];
-    v0 *= 1 / m;
+    const Vec3 v0 = core_velocity(b, centre);
     std::vector<std::uint32_t> next;
     for (std::size_t k = 0; k < b.size(); ++k) {
       const Vec3 dv = b.vel[k] - v0;
@@ -78,10 +97,16 @@ DiagnosticsRow Diagnostics::measure(const io::Snapshot& s, const std::vector<dou
     for (std::size_t i = 0; i < dm.size(); ++i)
       if (norm(dm.pos[i] - row.subhalo_centre) < 3.0) m3 += dm.mass[i];
     row.subhalo_mass_3kpc = m3;
+    std::vector<std::size_t> all(dm.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    Vec3 v_bound;
+    row.subhalo_bound_mass = 0;
+    for (std::size_t i : analysis::bound_set(dm, all, row.subhalo_centre, v_bound, core_fraction))
+      row.subhalo_bound_mass += dm.mass[i];
     if (with_subhalo_unbinding) {
       double m = 0;
       for (double x : dm.mass) m += x;
-      row.subhalo_bound_mass = bound_fraction(dm, row.subhalo_centre, 6) * m;
+      row.subhalo_bound_mass_tree = bound_fraction(dm, row.subhalo_centre, 6) * m;
     }
     if (gc.size() > 0) row.r_com = norm(row.gc_centre - row.subhalo_centre);
   }
@@ -93,7 +118,7 @@ DiagnosticsCsv::DiagnosticsCsv(const std::string& path, bool append) {
   if (!f_) throw std::runtime_error("cannot write the diagnostics file " + path);
   if (!append)
     std::fprintf(f_, "time_gyr,energy,energy_drift,gc_x,gc_y,gc_z,gc_bound_fraction,subhalo_x,subhalo_y,subhalo_z,"
-                     "subhalo_mass_3kpc,subhalo_bound_mass,r_com_kpc,wall_seconds\n");
+                     "subhalo_mass_3kpc,subhalo_bound_mass,subhalo_bound_mass_tree,r_com_kpc,wall_seconds\n");
   std::fflush(f_);
 }
 
@@ -102,9 +127,9 @@ DiagnosticsCsv::~DiagnosticsCsv() {
 }
 
 void DiagnosticsCsv::write(const DiagnosticsRow& r) {
-  std::fprintf(f_, "%.6f,%.10g,%.4e,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%.6g,%.6f,%.2f\n", r.time_gyr, r.energy,
+  std::fprintf(f_, "%.6f,%.10g,%.4e,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%.6g,%.6g,%.6f,%.2f\n", r.time_gyr, r.energy,
                r.energy_drift, r.gc_centre.x, r.gc_centre.y, r.gc_centre.z, r.gc_bound_fraction, r.subhalo_centre.x,
-               r.subhalo_centre.y, r.subhalo_centre.z, r.subhalo_mass_3kpc, r.subhalo_bound_mass, r.r_com,
+               r.subhalo_centre.y, r.subhalo_centre.z, r.subhalo_mass_3kpc, r.subhalo_bound_mass, r.subhalo_bound_mass_tree, r.r_com,
                r.wall_seconds);
   std::fflush(f_);
 }

@@ -10,20 +10,22 @@
 
 namespace gcstream::run {
 
-// One row of the run's diagnostics (physics.md section 7). NaN where a component is absent
-// (or the self-bound subhalo mass, which is computed only at snapshot times).
+// One row of the run's diagnostics (physics.md section 7). NaN where a component is absent.
+// The self-bound subhalo mass comes from iterative unbinding in the spherically averaged
+// potential of the bound set (every row, ~0.1 s for 1e5 particles), and at snapshot
+// times also from the full N-body potential (the tree, ~1 s), as a check on the first.
 struct DiagnosticsRow {
   double time_gyr = 0;
   double energy = 0, energy_drift = 0;  // total incl. the host field; (E - E0)/|E0|
   Vec3 gc_centre, subhalo_centre;
   double gc_bound_fraction = NAN;
-  double subhalo_mass_3kpc = NAN, subhalo_bound_mass = NAN;
+  double subhalo_mass_3kpc = NAN, subhalo_bound_mass = NAN, subhalo_bound_mass_tree = NAN;
   double r_com = NAN;  // GC centre to subhalo centre, kpc
   double wall_seconds = 0;
 };
 
-// Computes the rows from synchronised particles and their potentials. Bound fractions
-// come from iterative unbinding with the direct kernel on the component alone.
+// Computes the rows from synchronised particles and their potentials. The GC's bound
+// fraction comes from iterative unbinding with the direct kernel on the stars alone.
 class Diagnostics {
  public:
   Diagnostics(std::shared_ptr<cl::Runtime> rt, double G);

@@ -144,6 +144,7 @@ RunSummary run_simulation(const RunRequest& req) {
   bc.dt_max = cfg.real("Integration", "dt_max") / units::time_unit_myr;
   bc.max_level = cfg.boolean("Integration", "fixed_step") ? 0 : static_cast<unsigned>(cfg.integer("Integration", "levels"));
   bc.eta = cfg.real("Integration", "eta");
+  bc.eta_jerk = cfg.real("Integration", "eta_jerk");
   BlockStepIntegrator integ(rt, *solver, dp, units::G, bc, field.get());
 
   // The float32 force arithmetic uses positions relative to a particle of the GC (or the

@@ -1,4 +1,6 @@
 #include <catch2/catch.hpp>
+#include <numeric>
+#include <random>
 
 #include "analysis/remnant.h"
 #include "analysis/stream_analysis.h"
@@ -89,4 +91,32 @@ TEST_CASE("a cluster that has not made a stream reports too few stream stars ins
   CHECK_THAT(a.message, Catch::Contains("too few stream stars"));
   REQUIRE(a.remnants.gc.has_value());
   CHECK(a.remnants.gc->bound_count > 9800);
+}
+
+TEST_CASE("the self-bound mass of a subhalo remnant is found amid debris all round its orbit", "[analysis]") {
+  // A 1e7 Msun remnant on a 60 kpc circular orbit and 4e7 Msun of debris spread evenly
+  // round the orbit, whose mean velocity is ~0: the core velocity must come from the
+  // remnant's own innermost particles.
+  io::Snapshot snap;
+  const Vec3 x{60, 0, 0}, v{0, 190, 0};
+  test::add_plummer(snap, x, v, 1e7, 0.3, 4000, io::Component::dark_matter, 51);
+  std::mt19937_64 rng(52);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int k = 0; k < 16000; ++k) {
+    const double t = 0.3 + (2 * M_PI - 0.6) * (k + 0.5) / 16000;  // all round, not on the remnant
+    const Vec3 dx{0.5 * g(rng), 0.5 * g(rng), 0.5 * g(rng)}, dv{5 * g(rng), 5 * g(rng), 5 * g(rng)};
+    snap.particles.push_back(Vec3{60 * std::cos(t), 60 * std::sin(t), 0} + dx,
+                             Vec3{-190 * std::sin(t), 190 * std::cos(t), 0} + dv, 2500, 0.02);
+    snap.components.push_back(io::Component::dark_matter);
+  }
+  std::vector<std::size_t> all(snap.particles.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  Vec3 velocity;
+  const auto members = bound_set(snap.particles, all, x, velocity, 0.05);
+  double m = 0;
+  std::size_t from_remnant = 0;
+  for (std::size_t i : members) m += snap.particles.mass[i], from_remnant += i < 4000;
+  CHECK(m == Approx(1e7).epsilon(0.05));
+  CHECK(from_remnant > 3800);
+  CHECK(norm(velocity - v) < 1.0);
 }

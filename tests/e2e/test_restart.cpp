@@ -11,17 +11,20 @@
 
 namespace fs = std::filesystem;
 
-TEST_CASE("SIGTERM writes a checkpoint, --restart continues, and the final state is bitwise the same", "[e2e][restart]") {
-  const fs::path base = fs::temp_directory_path() / ("gcstream-restart-" + std::to_string(::getpid()));
+namespace {
+
+// Runs the quick demo with `args` whole, and again stopped by SIGTERM after `sleep_s`
+// and restarted; the final snapshots must agree bitwise (same device, deterministic kernels).
+void check_restart(const std::string& name, const std::string& args, const std::string& sleep_s) {
+  const fs::path base = fs::temp_directory_path() / ("gcstream-restart-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(base);
   fs::create_directories(base);
   const std::string exe = GCSTREAM_EXE;
-  const std::string args = " -P Integration:t_end=0.2 -P Output:snapshot_interval=0.2 -P Output:diagnostics_interval=50";
   const fs::path whole = base / "whole", cut = base / "cut";
   REQUIRE(std::system((exe + " run" + args + " --out " + whole.string() + " > /dev/null").c_str()) == 0);
   // The same run, stopped by SIGTERM part of the way through, then restarted.
   const std::string stop = "(" + exe + " run" + args + " --out " + cut.string() + " > " + (base / "cut.log").string() +
-                           " 2>&1 & pid=$!; sleep 2; kill -TERM $pid; wait $pid)";
+                           " 2>&1 & pid=$!; sleep " + sleep_s + "; kill -TERM $pid; wait $pid)";
   REQUIRE(std::system(stop.c_str()) == 0);
   REQUIRE(fs::exists(cut / "checkpoint.h5"));
   {
@@ -39,7 +42,25 @@ TEST_CASE("SIGTERM writes a checkpoint, --restart continues, and the final state
   std::size_t differ = 0;
   for (std::size_t i = 0; i < a.particles.size(); ++i)
     differ += a.particles.pos[i].x != b.particles.pos[i].x || a.particles.vel[i].z != b.particles.vel[i].z;
-  std::printf("restart: %zu of %zu particles differ from the uninterrupted run\n", differ, a.particles.size());
+  std::printf("restart (%s): %zu of %zu particles differ from the uninterrupted run\n", name.c_str(), differ,
+              a.particles.size());
   CHECK(differ == 0);
   fs::remove_all(base);
+}
+
+}  // namespace
+
+TEST_CASE("SIGTERM writes a checkpoint, --restart continues, and the final state is bitwise the same", "[e2e][restart]") {
+  check_restart("fixed", " -P Integration:t_end=0.2 -P Output:snapshot_interval=0.2 -P Output:diagnostics_interval=50",
+                "2");
+}
+
+TEST_CASE("a block-step run (levels and jerk history) restarts to the bitwise same state", "[e2e][restart]") {
+  // 2500 stars on 4 levels with the jerk criterion: the levels and the previous
+  // accelerations must come back from the checkpoint exactly.
+  check_restart("block",
+                " -P Integration:t_end=0.5 -P Integration:fixed_step=false -P Integration:levels=3"
+                " -P Integration:eta_jerk=0.03 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.5"
+                " -P Output:diagnostics_interval=50",
+                "3");
 }

@@ -29,7 +29,7 @@ double energy_from(gcstream::cl::Runtime& rt, const DeviceParticles& dp, const g
 
 }  // namespace
 
-TEST_CASE("block steps integrate a Plummer sphere to |dE/E| < 1e-3 at a fraction of the fixed smallest step's cost",
+TEST_CASE("block steps with the jerk criterion conserve a Plummer sphere's energy as well as the fixed smallest step, at lower cost",
           "[sim][block_step]") {
   auto rt = test::runtime();
   // A concentrated sphere with small softening: the central particles need ~10x
@@ -43,6 +43,7 @@ TEST_CASE("block steps integrate a Plummer sphere to |dE/E| < 1e-3 at a fraction
   cfg.dt_max = t_cross / 64;
   cfg.max_level = 4;
   cfg.eta = 0.05;
+  cfg.eta_jerk = 0.03;
   const long big_steps = std::lround(3 * t_cross / cfg.dt_max);  // 3 crossing times
   DirectSolver solver(rt);
 
@@ -74,15 +75,16 @@ TEST_CASE("block steps integrate a Plummer sphere to |dE/E| < 1e-3 at a fraction
   }
   const double fixed_cost = 2000.0 * sub * big_steps;
   const double block_cost = static_cast<double>(block.particle_force_evaluations());
-  std::printf("Plummer N=2000, 3 t_cross: block steps (dt_max = t_cross/64, %u levels, eta = %.2f) max |dE/E| = %.2e "
+  std::printf("Plummer N=2000, 3 t_cross: block steps (dt_max = t_cross/64, %u levels, eta = %.2f, eta_jerk = %.2f) max |dE/E| = %.2e "
               "with %.3g force evaluations; fixed dt_max/%ld: %.2e with %.3g (cost ratio %.2f); final levels 0-4: "
               "%zu %zu %zu %zu %zu\n",
-              cfg.max_level, cfg.eta, worst_block, block_cost, sub, worst_fixed, fixed_cost, block_cost / fixed_cost,
+              cfg.max_level, cfg.eta, cfg.eta_jerk, worst_block, block_cost, sub, worst_fixed, fixed_cost, block_cost / fixed_cost,
               occupancy[0], occupancy[1], occupancy[2], occupancy[3], occupancy[4]);
-  // The acceleration criterion gives particles crossing the core (where |a| -> 0)
-  // coarse steps, so the block run is less accurate than the finest fixed step
-  // (3e-4 against 3e-6 here); it stays within the 1e-3 budget at a fraction of the cost.
-  CHECK(worst_block < 1e-3);
+  // eps = 0.2 pc is ~1/6 of the core's interparticle spacing: encounters matter. The
+  // acceleration criterion alone (eta_jerk = 0) misses them and the core (3.3e-4 here
+  // against 2.6e-6); with the jerk term the block run lands within ~25% of the finest
+  // fixed step (3.2e-6) at ~64% of its force evaluations.
+  CHECK(worst_block < 1.5 * worst_fixed);
   CHECK(block_cost < 0.7 * fixed_cost);
   CHECK(block.time() == Approx((1 + 4 * ((big_steps - 1 + 3) / 4)) * cfg.dt_max));
 }
