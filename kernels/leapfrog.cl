@@ -43,13 +43,19 @@ __kernel void kick_levels(const uint n, __global const uint* index, const int us
 // at its start, level: its length). The acceleration criterion alone sees neither an
 // approaching neighbour (|a| barely grows before the encounter) nor the core of a
 // cored system (|a| -> 0 where the orbital time is shortest); the jerk sees both.
-// Clamped to [0, max_level]. |a| is the self-gravity only: the host field changes on the
-// host-orbit time (~10 Myr and longer), which dt_max resolves, and including its
-// ~600 (km/s)^2/kpc pull at 60 kpc would put every particle on the finest level.
+// Clamped to [0, max_level]. |a| is the self-gravity only: the host's ~600 (km/s)^2/kpc
+// pull at 60 kpc over a 2 pc softening would put every particle on the finest level.
+// The host field varies on the scale of the galactocentric radius r instead, so with
+// use_ext its terms are dt <= eta sqrt(r / |a_host|) and dt <= eta r / |v| (the time to
+// fall to the centre, which shrinks ahead of a plunge): ~60 Myr at 60 kpc (beyond
+// dt_max), well under 1 Myr for debris plunging through the bulge, which coarse steps
+// would kick out of energy balance.
 __kernel void desired_levels(const uint n, __global const uint* index, const int use_index,
                              __global const double4* acc_pot, __global const double4* acc_prev,
-                             __global const uchar* level_now, __global const float* softening, const double eta,
-                             const double eta_jerk, const double dt_max, const uint max_level,
+                             __global const uchar* level_now, __global const float* softening,
+                             __global const double4* pos, __global const double4* vel,
+                             __global const double4* ext_acc, const int use_ext,
+                             const double eta, const double eta_jerk, const double dt_max, const uint max_level,
                              __global uchar* desired) {
   const uint k = get_global_id(0);
   if (k >= n) return;
@@ -61,6 +67,11 @@ __kernel void desired_levels(const uint n, __global const uint* index, const int
     const double dt_last = dt_max / (double)(1u << level_now[i]);
     const double jerk = length(a - acc_prev[i].xyz) / dt_last;
     if (jerk > 0.0) dt = fmin(dt, eta_jerk * amag / jerk);
+  }
+  if (use_ext) {
+    const double r = length(pos[i].xyz), a_host = length(ext_acc[i].xyz), v = length(vel[i].xyz);
+    if (a_host > 0.0) dt = fmin(dt, eta * sqrt(r / a_host));
+    if (v > 0.0) dt = fmin(dt, eta * r / v);
   }
   uint level = 0;
   while (level < max_level && dt_max / (double)(1u << level) > dt) ++level;

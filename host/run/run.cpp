@@ -145,6 +145,7 @@ RunSummary run_simulation(const RunRequest& req) {
   bc.max_level = cfg.boolean("Integration", "fixed_step") ? 0 : static_cast<unsigned>(cfg.integer("Integration", "levels"));
   bc.eta = cfg.real("Integration", "eta");
   bc.eta_jerk = cfg.real("Integration", "eta_jerk");
+  bc.host_orbit_criterion = cfg.boolean("Integration", "host_orbit_criterion");
   BlockStepIntegrator integ(rt, *solver, dp, units::G, bc, field.get());
 
   // The float32 force arithmetic uses positions relative to a particle of the GC (or the

@@ -78,6 +78,10 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
     desired_levels_.setArg(a++, jerk ? acc_prev_.buffer() : acc_pot_.buffer());
     desired_levels_.setArg(a++, level_buf_.buffer());
     desired_levels_.setArg(a++, p_.softening.buffer());
+    desired_levels_.setArg(a++, p_.pos.buffer());
+    desired_levels_.setArg(a++, p_.vel.buffer());
+    desired_levels_.setArg(a++, ext_.buffer());
+    desired_levels_.setArg(a++, static_cast<cl_int>(external_ && config_.host_orbit_criterion ? 1 : 0));
     desired_levels_.setArg(a++, config_.eta);
     desired_levels_.setArg(a++, jerk ? config_.eta_jerk : 0.0);
     desired_levels_.setArg(a++, config_.dt_max);

@@ -14,6 +14,9 @@ struct BlockStepConfig {
   unsigned max_level = 6;   // finest step dt_max / 2^max_level
   double eta = 0.02;        // dt_i = eta sqrt(eps_i / |a_i|)
   double eta_jerk = 0;      // > 0: also dt_i <= eta_jerk |a_i| / |da_i/dt| (see leapfrog.cl)
+  // With an external field centred on the origin: also dt_i <= eta sqrt(r_i / |a_ext,i|)
+  // and dt_i <= eta r_i / |v_i| (see leapfrog.cl).
+  bool host_orbit_criterion = true;
 };
 
 // Kick-drift-kick leapfrog with hierarchical block time steps (dt_k = dt_max / 2^k).

@@ -6,6 +6,7 @@
 
 #include "ic/rng.h"
 #include "potential/device_table.h"
+#include "sim/block_step.h"
 #include "sim/direct_solver.h"
 #include "sim/fixed_step.h"
 #include "sim/host_field.h"
@@ -92,4 +93,46 @@ TEST_CASE("a circular orbit at 60 kpc in the device host field keeps its radius 
               r_min, r_max, 100 * std::max(R - r_min, r_max - R) / R, v);
   CHECK(r_max / R - 1 < 1e-3);
   CHECK(1 - r_min / R < 1e-3);
+}
+
+TEST_CASE("block steps resolve an orbit plunging through the Galactic centre (host-orbit criterion)", "[sim][host_field]") {
+  auto rt = test::runtime();
+  DeviceHostField field(rt, potential::FieldTable::from_galpot(milky_way()));
+  // Debris-like: from 30 kpc nearly radially in, through the bulge at a few hundred km/s.
+  Particles p;
+  p.push_back({30, 0, 0.3}, {0, 8, 0}, 1.0, 0.02);
+  DirectSolver solver(rt);
+  auto worst_energy_error = [&](bool host_orbit_criterion, std::size_t& finest) {
+    DeviceParticles dp(*rt, p);
+    BlockStepConfig cfg;
+    cfg.dt_max = 1.0 / units::time_unit_myr;
+    cfg.max_level = 8;
+    cfg.eta = 0.2;
+    cfg.host_orbit_criterion = host_orbit_criterion;
+    BlockStepIntegrator integ(rt, solver, dp, units::G, cfg, &field);
+    auto energy = [&] {
+      Particles q = p;
+      dp.download(*rt, q);
+      const auto ext = integ.external_acc().read(*rt);
+      return 0.5 * dot(q.vel[0], q.vel[0]) + ext[0].s[3];
+    };
+    integ.prepare();
+    const double e0 = energy();
+    double worst = 0;
+    finest = 0;
+    for (int k = 0; k < 1000; ++k) {  // 1 Gyr, several radial periods
+      integ.advance(1);
+      worst = std::max(worst, std::fabs(energy() / e0 - 1));
+      finest = std::max<std::size_t>(finest, integ.levels()[0]);
+    }
+    return worst;
+  };
+  std::size_t level_on = 0, level_off = 0;
+  const double on = worst_energy_error(true, level_on), off = worst_energy_error(false, level_off);
+  std::printf("plunging orbit, 1 Gyr, dt_max = 1 Myr: max |dE/E| %.2e with the host-orbit criterion (finest level %zu), "
+              "%.2e without (level %zu)\n", on, level_on, off, level_off);
+  // eta = 0.2 puts ~40 steps into the passage (8.7e-4); without the term the particle
+  // crosses the bulge in one or two 1 Myr steps (2e-2).
+  CHECK(on < 2e-3);
+  CHECK(on < 0.1 * off);
 }
