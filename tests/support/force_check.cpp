@@ -29,23 +29,18 @@ std::vector<cl_double4> device_forces(ForceSolver& solver, const Particles& p, d
   return acc.read(*rt);
 }
 
-ForceErrors compare_with_reference(ForceSolver& solver, const Particles& p, double G,
-                                   const std::vector<std::uint32_t>& targets) {
-  const auto got = device_forces(solver, p, G, targets);
-  const auto ref = direct_sum_reference(p, G, targets);
+ForceErrors errors_on_sample(const std::vector<cl_double4>& got, const Particles& p, double G,
+                             const std::vector<std::uint32_t>& sample) {
+  const auto ref = direct_sum_reference(p, G, sample);
   ForceErrors e;
   std::vector<double> acc_err;
   for (std::size_t k = 0; k < ref.acc.size(); ++k) {
-    const std::size_t i = targets.empty() ? k : targets[k];
-    const Vec3 a{got[i].s[0], got[i].s[1], got[i].s[2]};
+    const auto& g = got[sample.empty() ? k : sample[k]];
     const double aref = norm(ref.acc[k]);
-    const double da = norm(a - ref.acc[k]);
-    const double err_a = aref > 0 ? da / aref : (da == 0 ? 0.0 : INFINITY);
-    const double pref = std::fabs(ref.pot[k]);
-    const double dp = std::fabs(got[i].s[3] - ref.pot[k]);
-    const double err_p = pref > 0 ? dp / pref : (dp == 0 ? 0.0 : INFINITY);
-    acc_err.push_back(err_a);
-    e.max_pot = std::max(e.max_pot, err_p);
+    const double da = norm(Vec3{g.s[0], g.s[1], g.s[2]} - ref.acc[k]);
+    acc_err.push_back(aref > 0 ? da / aref : (da == 0 ? 0.0 : INFINITY));
+    const double pref = std::fabs(ref.pot[k]), dp = std::fabs(g.s[3] - ref.pot[k]);
+    e.max_pot = std::max(e.max_pot, pref > 0 ? dp / pref : (dp == 0 ? 0.0 : INFINITY));
   }
   std::sort(acc_err.begin(), acc_err.end());
   if (!acc_err.empty()) {
@@ -54,6 +49,11 @@ ForceErrors compare_with_reference(ForceSolver& solver, const Particles& p, doub
     e.p99_acc = acc_err[std::min(acc_err.size() - 1, static_cast<std::size_t>(0.99 * acc_err.size()))];
   }
   return e;
+}
+
+ForceErrors compare_with_reference(ForceSolver& solver, const Particles& p, double G,
+                                   const std::vector<std::uint32_t>& targets) {
+  return errors_on_sample(device_forces(solver, p, G, targets), p, G, targets);
 }
 
 Particles mixed_particles(std::size_t n, std::uint64_t seed) {

@@ -20,6 +20,11 @@ struct ForceErrors {
 ForceErrors compare_with_reference(ForceSolver& solver, const Particles& p, double G,
                                    const std::vector<std::uint32_t>& targets = {});
 
+// Errors of device forces `got` (indexed by particle) on the `sample` particles (all
+// when empty) against the double-precision host sum.
+ForceErrors errors_on_sample(const std::vector<cl_double4>& got, const Particles& p, double G,
+                             const std::vector<std::uint32_t>& sample);
+
 // Device accelerations and potentials of all particles, read back.
 std::vector<cl_double4> device_forces(ForceSolver& solver, const Particles& p, double G,
                                       const std::vector<std::uint32_t>& targets = {});

@@ -71,26 +71,4 @@ std::vector<std::uint32_t> sample_indices(std::size_t n, std::size_t count, std:
   return t;
 }
 
-ForceErrors errors_on_sample(const std::vector<cl_double4>& got, const Particles& p, double G,
-                             const std::vector<std::uint32_t>& sample) {
-  const auto ref = direct_sum_reference(p, G, sample);
-  ForceErrors e;
-  std::vector<double> acc_err;
-  for (std::size_t k = 0; k < sample.size(); ++k) {
-    const auto& g = got[sample[k]];
-    const double aref = norm(ref.acc[k]);
-    const double da = norm(Vec3{g.s[0], g.s[1], g.s[2]} - ref.acc[k]);
-    acc_err.push_back(aref > 0 ? da / aref : (da == 0 ? 0.0 : INFINITY));
-    const double pref = std::fabs(ref.pot[k]), dp = std::fabs(g.s[3] - ref.pot[k]);
-    e.max_pot = std::max(e.max_pot, pref > 0 ? dp / pref : (dp == 0 ? 0.0 : INFINITY));
-  }
-  std::sort(acc_err.begin(), acc_err.end());
-  if (!acc_err.empty()) {
-    e.max_acc = acc_err.back();
-    e.median_acc = acc_err[acc_err.size() / 2];
-    e.p99_acc = acc_err[std::min(acc_err.size() - 1, static_cast<std::size_t>(0.99 * acc_err.size()))];
-  }
-  return e;
-}
-
 }  // namespace gcstream::test

@@ -21,9 +21,4 @@ Particles with_coincident(std::size_t n, std::uint64_t seed);
 // `count` distinct indices in [0, n) (all when count >= n), ascending.
 std::vector<std::uint32_t> sample_indices(std::size_t n, std::size_t count, std::uint64_t seed);
 
-// Errors of device forces `got` (indexed by particle) on the `sample` particles
-// against the double-precision host sum.
-ForceErrors errors_on_sample(const std::vector<cl_double4>& got, const Particles& p, double G,
-                             const std::vector<std::uint32_t>& sample);
-
 }  // namespace gcstream::test
