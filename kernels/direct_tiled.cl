@@ -36,7 +36,8 @@ void direct_tiled(const uint n_targets, __global const uint* target_index, const
       const float dx = s.x - si.x, dy = s.y - si.y, dz = s.z - si.z;
       const float e = hi + tile_h[q];
       const float r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e * e)));
-      const float rinv = (t + q == i) ? 0.0f : GC_RSQRT(r2);  // no pair with itself
+      // No pair with itself, and none at r = 0 (coincident, unsoftened: 1/sqrt(0) * 0 is NaN).
+      const float rinv = (t + q == i || r2 == 0.0f) ? 0.0f : GC_RSQRT(r2);
       const float mr = s.w * rinv;
       const float mr3 = mr * rinv * rinv;
       bx = fma(mr3, dx, bx);

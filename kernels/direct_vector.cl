@@ -6,7 +6,8 @@
 // Pair softening eps_ij = (eps_i + eps_j) / 2 (Plummer). Sources carry G*m in .w and
 // half their softening, so e = h_i + h_j. A target's pair with itself is excluded by
 // index (exactly, whatever its softening); only the source blocks that can hold a
-// target pay for that test. Sums run in float32 over blocks of BLOCK sources and in
+// target pay for that test. A pair at r = 0 (coincident, unsoftened) contributes
+// nothing, as in the host reference (1/sqrt(0) * 0 would be NaN). Sums run in float32 over blocks of BLOCK sources and in
 // double across blocks.
 
 #ifndef BLOCK
@@ -23,6 +24,7 @@
     const floatv e = hi + src_half_eps[j];                            \
     const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e * e)));   \
     floatv w = gc_twice_inv_r(r2); /* 2/r */                          \
+    w = select(w, (floatv)(0.0f), r2 == 0.0f); /* r = 0: no force */  \
     SELF_TEST;                                                        \
     const floatv mw = s.w * w;     /* 2 m/r */                        \
     const floatv mw3 = mw * w * w; /* 8 m/r^3 */                      \

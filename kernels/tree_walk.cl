@@ -41,7 +41,8 @@
       const floatv dx = s.x - xi[v], dy = s.y - yi[v], dz = s.z - zi[v];        \
       const floatv e = hi[v] + hj;                                              \
       const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e * e)));           \
-      floatv w = gc_twice_inv_r(r2);                                          \
+      floatv w = gc_twice_inv_r(r2);                                            \
+      w = select(w, (floatv)(0.0f), r2 == 0.0f); /* r = 0: no force */          \
       if (SELF) w = select(w, (floatv)(0.0f), ti[v] == (uintv)(j));             \
       const floatv mw = s.w * w;                                                \
       const floatv mw3 = mw * w * w;                                            \
@@ -76,7 +77,7 @@
 __kernel void tree_walk(const uint n, __global const uint* group_list, const int use_list,
                         __global const uint* active_flag,
                         __global const float4* src, __global const float* src_half_eps, __global const uint* order,
-                        __global const float8* cell_walk, __global const float8* cell_quad, const float soft_open,
+                        __global const uint8* cell_walk, __global const float8* cell_quad, const float soft_open,
                         __global double4* acc_pot, __global uint4* stats, const uint n_items) {
   const uint item = get_global_id(0);
   if (item >= n_items) return;
@@ -127,19 +128,21 @@ __kernel void tree_walk(const uint n, __global const uint* group_list, const int
   // contiguous records (independent loads the CPU overlaps).
   uint stack[TREE_STACK];
   uint sp = 0;
-  const float8 root = cell_walk[0];
-  if ((as_uint(root.s7) & 15u) == 0) {
+  const uint8 root = cell_walk[0];
+  if ((root.s7 & 15u) == 0) {
     TREE_PARTICLES(0u, n)
     n_particles += n;
   } else {
     stack[sp++] = 0;
   }
   while (sp > 0) {
-    const float8 parent = cell_walk[stack[--sp]];
-    const uint c0 = as_uint(parent.s6), c1 = c0 + (as_uint(parent.s7) & 15u);
+    const uint8 parent = cell_walk[stack[--sp]];
+    const uint c0 = parent.s6, c1 = c0 + (parent.s7 & 15u);
     for (uint k = c0; k < c1; ++k) {
-      const float8 m = cell_walk[k];
-      const uint start = as_uint(m.s6), info = as_uint(m.s7);
+      // The record's integers stay integers; its floats are reinterpreted (tree_pack).
+      const uint8 rec = cell_walk[k];
+      const uint start = rec.s6, info = rec.s7;
+      const float8 m = (float8)(as_float4(rec.s0123), as_float2(rec.s45), 0.0f, 0.0f);
       const uint nchild = info & 15u, n_in = info >> 4;
       const float3 gap = fmax(fabs(m.s012 - box_centre) - box_half, 0.0f);
       const float d2 = dot(gap, gap);

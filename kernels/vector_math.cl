@@ -1,5 +1,5 @@
 // Shared by the CPU force kernels (direct_vector.cl, tree_walk.cl): VW-wide float
-// vector types, and 2/r computed fast where the host found the x86 estimate builds.
+// vector types, and 2/r computed fast where the compiler has the x86 estimate.
 // PoCL lowers rsqrt() to a full-precision sqrt and divide, which cost more than the
 // rest of an interaction; the estimate plus one Newton step, 2/r = y (3 - r^2 y^2), is
 // accurate to float precision. The factor 2 is removed once per partial sum.
@@ -17,18 +17,27 @@
 #define vstorev GC_CAT(vstore, VW)
 #define convert_doublev GC_CAT(convert_double, VW)
 
-#if defined(GC_X86_RSQRT)
-#if VW == 16 && defined(__AVX512F__)
+// GC_X86_RSQRT asks for the estimate; where the compiler lacks the builtins (Intel's
+// runtime, AVX2-only CPUs at VW=16, GPUs) the portable GC_RSQRT serves instead, without
+// a failed build. gc_rsqrt_path() tells the host which one was compiled.
+#if defined(GC_X86_RSQRT) && defined(__has_builtin)
+#if VW == 16 && defined(__AVX512F__) && __has_builtin(__builtin_ia32_rsqrt14ps512_mask)
 #define GC_RSQRT_ESTIMATE(x) __builtin_ia32_rsqrt14ps512_mask((x), (floatv)(0.0f), (ushort)0xffff)
-#elif VW == 8 && defined(__AVX__)
+#elif VW == 8 && defined(__AVX__) && __has_builtin(__builtin_ia32_rsqrtps256)
 #define GC_RSQRT_ESTIMATE(x) __builtin_ia32_rsqrtps256(x)
-#else
-#error "GC_X86_RSQRT needs AVX-512 with VW=16 or AVX with VW=8"
 #endif
+#endif
+
+#if defined(GC_RSQRT_ESTIMATE)
+#define GC_RSQRT_PATH 1
 inline floatv gc_twice_inv_r(floatv r2) {
   const floatv y = GC_RSQRT_ESTIMATE(r2);
   return y * fma(-r2, y * y, 3.0f);
 }
 #else
+#define GC_RSQRT_PATH 0
 inline floatv gc_twice_inv_r(floatv r2) { return 2.0f * GC_RSQRT(r2); }
 #endif
+
+// 1 when the x86 estimate was compiled, 0 for GC_RSQRT.
+__kernel void gc_rsqrt_path(__global int* path) { path[0] = GC_RSQRT_PATH; }

@@ -35,6 +35,7 @@ DeviceInfo describe(const ::cl::Platform& platform, const ::cl::Device& d, std::
   info.fp64 = d.getInfo<CL_DEVICE_EXTENSIONS>().find("cl_khr_fp64") != std::string::npos;
   info.compute_units = d.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
   info.preferred_float_width = d.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT>();
+  info.native_float_width = d.getInfo<CL_DEVICE_NATIVE_VECTOR_WIDTH_FLOAT>();
   info.max_work_group_size = d.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
   info.global_memory = d.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
   info.local_memory = d.getInfo<CL_DEVICE_LOCAL_MEM_SIZE>();

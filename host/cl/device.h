@@ -20,6 +20,7 @@ struct DeviceInfo {
   bool fp64 = false;
   unsigned compute_units = 0;
   unsigned preferred_float_width = 1;
+  unsigned native_float_width = 1;  // CL_DEVICE_NATIVE_VECTOR_WIDTH_FLOAT: 16 with AVX-512, 8 with AVX2
   std::size_t max_work_group_size = 1;
   unsigned long long global_memory = 0;
   unsigned long long local_memory = 0;

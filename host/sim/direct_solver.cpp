@@ -4,20 +4,26 @@
 #include <stdexcept>
 
 #include "cl/error.h"
+#include "cl/kernel_profile.h"
 
 namespace gcstream {
 
 DirectKernelConfig DirectKernelConfig::resolved(const cl::DeviceInfo& device) const {
+  const auto table = cl::kernel_profile(device);
   DirectKernelConfig c = *this;
-  if (c.variant == Variant::automatic) c.variant = device.is_cpu ? Variant::vector : Variant::tiled;
-  if (c.vector_width == 0) c.vector_width = std::max(8u, std::min(16u, device.preferred_float_width));
+  if (c.variant == Variant::automatic) c.variant = table.direct_variant == "tiled" ? Variant::tiled : Variant::vector;
+  if (c.vector_width == 0) c.vector_width = table.direct_vector_width;
   if (c.vector_width != 4 && c.vector_width != 8 && c.vector_width != 16)
     throw std::invalid_argument("direct kernel vector width must be 4, 8 or 16, not " +
                                 std::to_string(c.vector_width));
-  if (c.work_group_size == 0) c.work_group_size = static_cast<unsigned>(std::min<std::size_t>(128, device.max_work_group_size));
-  if (c.block == 0) throw std::invalid_argument("direct kernel block must be positive");
+  if (c.work_group_size == 0) c.work_group_size = table.direct_group;
+  if (c.block == 0) c.block = table.direct_block;
   if (c.rsqrt != "auto" && c.rsqrt != "rsqrt" && c.rsqrt != "native_rsqrt" && c.rsqrt != "x86")
     throw std::invalid_argument("direct kernel rsqrt must be auto, rsqrt, native_rsqrt or x86, not " + c.rsqrt);
+  if (c.rsqrt == "auto") c.rsqrt = table.rsqrt;
+  if (c.variant == Variant::tiled && c.rsqrt == "x86")
+    throw std::invalid_argument("direct kernel rsqrt x86 needs the vector variant");
+  if (c.variant == Variant::tiled && c.rsqrt == "auto") c.rsqrt = "rsqrt";
   return c;
 }
 
@@ -32,40 +38,50 @@ DirectSolver::DirectSolver(std::shared_ptr<cl::Runtime> runtime, DirectKernelCon
     : rt_(std::move(runtime)), config_(config.resolved(rt_->info())) {
   if (!rt_->info().fp64)
     throw std::runtime_error("device " + rt_->info().name + " lacks cl_khr_fp64, which gcstream needs for particle state");
-  if (config_.rsqrt == "auto" && (!rt_->info().is_cpu || config_.variant != DirectKernelConfig::Variant::vector))
-    config_.rsqrt = "rsqrt";
-  if (config_.rsqrt == "auto") {
-    // The x86 estimate needs the compiler's x86 builtins (PoCL on AVX/AVX-512 CPUs);
-    // elsewhere the build fails and the portable rsqrt() serves.
-    config_.rsqrt = "x86";
-    try {
-      build_kernels();
-      return;
-    } catch (const cl::Error&) {
-      config_.rsqrt = "rsqrt";
-    }
-  }
   build_kernels();
 }
 
-std::string DirectSolver::options() const {
-  const std::string o = config_.rsqrt == "x86" ? "-DGC_X86_RSQRT" : "-DGC_RSQRT=" + config_.rsqrt;
+std::string DirectSolver::options(bool request_x86) const {
+  std::string o = "-DGC_RSQRT=" + (config_.rsqrt == "native_rsqrt" ? config_.rsqrt : std::string("rsqrt"));
+  if (request_x86) o += " -DGC_X86_RSQRT";
   if (config_.variant == DirectKernelConfig::Variant::vector)
     return o + " -DVW=" + std::to_string(config_.vector_width) + " -DBLOCK=" + std::to_string(config_.block);
   return o + " -DWGS=" + std::to_string(config_.work_group_size);
 }
 
-void DirectSolver::build_kernels() {
+void DirectSolver::build_program(bool request_x86) {
   const bool vector = config_.variant == DirectKernelConfig::Variant::vector;
   const std::string file = vector ? "direct_vector.cl" : "direct_tiled.cl";
   const char* kernel = vector ? "direct_vector" : "direct_tiled";
   std::vector<std::string> files{"common.cl", "sources.cl", file};
   if (vector) files.insert(files.begin() + 1, "vector_math.cl");
-  const auto& program = rt_->program(files, options());
+  const auto& program = rt_->program(files, options(request_x86));
   cl::checked("creating the direct-summation kernels", [&] {
     pack_ = ::cl::Kernel(program, "pack_sources");
     force_ = ::cl::Kernel(program, kernel);
   });
+  if (request_x86 && !cl::compiled_x86_rsqrt(*rt_, program)) {
+    if (config_.rsqrt == "x86")
+      throw std::invalid_argument("direct kernel rsqrt x86: the compiler of " + rt_->info().name +
+                                  " has no x86 estimate at VW=" + std::to_string(config_.vector_width));
+    config_.rsqrt = "rsqrt";  // "auto": the portable 1/sqrt was compiled (same program)
+  } else if (request_x86) {
+    config_.rsqrt = "x86";
+  }
+}
+
+void DirectSolver::build_kernels() {
+  const bool vector = config_.variant == DirectKernelConfig::Variant::vector;
+  build_program(vector && (config_.rsqrt == "auto" || config_.rsqrt == "x86"));
+  if (vector) return;
+  // The tiled group size is compiled in: fit it to what the built kernel can run.
+  const std::size_t fits = cl::fit_work_group(force_, rt_->info(), config_.work_group_size);
+  if (fits < config_.work_group_size) {
+    std::size_t p = 1;
+    while (p * 2 <= fits) p *= 2;
+    config_.work_group_size = static_cast<unsigned>(p);
+    build_program(false);
+  }
 }
 
 void DirectSolver::ensure_capacity(std::size_t n) {

@@ -7,16 +7,16 @@
 
 namespace gcstream {
 
-// Tuning of the direct-summation kernels for one device (CLBlast-style: defaults per
-// device kind, overridable).
+// Tuning of the direct-summation kernels for one device. Zero / automatic values come
+// from the device's entry in the kernel table (cl/kernel_profile.h); set ones override it.
 struct DirectKernelConfig {
   enum class Variant { automatic, vector, tiled };
   Variant variant = Variant::automatic;
-  unsigned vector_width = 0;      // 0: the device's preferred float width (at least 8)
-  unsigned work_group_size = 0;   // tiled variant; 0: 128 (fits every GPU we target)
-  unsigned block = 1024;          // vector variant: sources per float32 partial sum
-  // 1/sqrt: "auto" (x86 estimate + Newton step where the compiler has it, else rsqrt),
-  // "rsqrt", "native_rsqrt" or "x86".
+  unsigned vector_width = 0;      // vector variant: targets per work item (4, 8, 16)
+  unsigned work_group_size = 0;   // tiled variant (fitted to the kernel's limit)
+  unsigned block = 0;             // vector variant: sources per float32 partial sum
+  // 1/sqrt: "auto" (the table's: the x86 estimate + Newton step where the compiler
+  // has it, else rsqrt), "rsqrt", "native_rsqrt" or "x86".
   std::string rsqrt = "auto";
 
   // The concrete choice for a device (resolves `automatic` and zero sizes).
@@ -43,7 +43,8 @@ class DirectSolver final : public ForceSolver {
  private:
   void ensure_capacity(std::size_t n);
   void build_kernels();
-  std::string options() const;
+  void build_program(bool request_x86);
+  std::string options(bool request_x86) const;
 
   std::shared_ptr<cl::Runtime> rt_;
   DirectKernelConfig config_;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cl/error.h"
+#include "cl/kernel_profile.h"
 #include "sim/direct_solver.h"
 
 namespace gcstream {
@@ -25,9 +26,11 @@ DeviceHostField::DeviceHostField(std::shared_ptr<cl::Runtime> runtime, const pot
   }
   disks_.write(*rt_, disks);
   // CPUs: explicit double vectors (PoCL does not vectorise the scalar form); GPUs: scalar.
-  vector_width_ = rt_->info().is_cpu ? 8 : 1;
+  const auto shapes = cl::kernel_profile(rt_->info());
+  vector_width_ = shapes.host_field_vector_width;
   const auto& program = rt_->program({"common.cl", "host_field.cl"}, "-DHF_VW=" + std::to_string(vector_width_));
   kernel_ = cl::checked("creating the host-field kernel", [&] { return ::cl::Kernel(program, "host_field"); });
+  group_ = cl::fit_work_group(kernel_, rt_->info(), shapes.host_field_group);
 }
 
 void DeviceHostField::evaluate(const DeviceParticles& p, const ActiveSet& active, cl::DeviceArray<cl_double4>& ext) {
@@ -52,9 +55,9 @@ void DeviceHostField::evaluate(const DeviceParticles& p, const ActiveSet& active
     kernel_.setArg(a++, 4 * M_PI * table_.G);
     kernel_.setArg(a++, ext.buffer());
     const std::size_t items = (active.count + vector_width_ - 1) / vector_width_;
-    const std::size_t group = 64;  // PoCL runs a group as one task: 64 items amortise scheduling
-    rt_->queue().enqueueNDRangeKernel(kernel_, ::cl::NullRange, ::cl::NDRange(round_up(items, group)),
-                                      ::cl::NDRange(group), nullptr, &last_);
+    // PoCL runs a group as one task: 64 items amortise scheduling.
+    rt_->queue().enqueueNDRangeKernel(kernel_, ::cl::NullRange, ::cl::NDRange(round_up(items, group_)),
+                                      ::cl::NDRange(group_), nullptr, &last_);
   });
 }
 

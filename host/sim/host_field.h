@@ -25,7 +25,8 @@ class DeviceHostField final : public ExternalField {
   cl::DeviceArray<cl_double4> nodes_;
   cl::DeviceArray<cl_double8> disks_;
   ::cl::Event last_;
-  unsigned vector_width_ = 1;  // particles per work item
+  unsigned vector_width_ = 1;  // particles per work item (from the kernel table)
+  std::size_t group_ = 64;     // work-group size, fitted to the kernel's limit
 };
 
 }  // namespace gcstream

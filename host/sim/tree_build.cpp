@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cl/error.h"
+#include "cl/kernel_profile.h"
 
 namespace gcstream {
 namespace {
@@ -33,7 +34,8 @@ void grow(cl::Runtime& rt, cl::DeviceArray<T>& a, std::size_t n, std::size_t kee
 }  // namespace
 
 TreeBuilder::TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks)
-    : rt_(std::move(rt)), primitives_(rt_, sort_chunks) {
+    : rt_(std::move(rt)), primitives_(rt_, sort_chunks),
+      single_item_groups_(cl::kernel_profile(rt_->info()).single_item_groups) {
   const auto& program = rt_->program({"common.cl", "tree_keys.cl", "tree_build.cl", "tree_moments.cl"}, "");
   cl::checked("creating the tree build kernels", [&] {
     bounds_ = ::cl::Kernel(program, "tree_bounds_partial");
@@ -83,7 +85,7 @@ void TreeBuilder::bounding_box(const DeviceParticles& p, DeviceTree& tree) {
     bounds_.setArg(5, part_hi_.buffer());
     bounds_.setArg(6, part_mass_.buffer());
     rt_->queue().enqueueNDRangeKernel(bounds_, ::cl::NullRange, ::cl::NDRange(chunks),
-                                      rt_->info().is_cpu ? ::cl::NDRange(1) : ::cl::NullRange);
+                                      single_item_groups_ ? ::cl::NDRange(1) : ::cl::NullRange);
   });
   part_lo_.read(*rt_, lo.data(), chunks);
   part_hi_.read(*rt_, hi.data(), chunks);
@@ -217,7 +219,7 @@ void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta,
     tree.second = cl::DeviceArray<cl_double8>(*rt_, cap, "tree node second moments");
     tree.h_max = cl::DeviceArray<cl_float>(*rt_, cap, "tree node softening");
     tree.b_max = cl::DeviceArray<cl_double>(*rt_, cap, "tree node sizes");
-    tree.cell_walk = cl::DeviceArray<cl_float8>(*rt_, cap, "tree cells (walk records)");
+    tree.cell_walk = cl::DeviceArray<cl_uint8>(*rt_, cap, "tree cells (walk records)");
     tree.cell_quad = cl::DeviceArray<cl_float8>(*rt_, cap, "tree cells (quadrupole)");
   }
   cl::checked("computing the tree moments", [&] {

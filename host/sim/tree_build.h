@@ -35,7 +35,8 @@ struct DeviceTree {
   cl::DeviceArray<cl_double8> second;
   cl::DeviceArray<cl_float> h_max;
   cl::DeviceArray<cl_double> b_max;
-  cl::DeviceArray<cl_float8> cell_walk;  // (com, G M, opening radius, max h, start, count << 4 | nchild)
+  // (com, G M, opening radius, max h as float bits | start, count << 4 | nchild)
+  cl::DeviceArray<cl_uint8> cell_walk;
   cl::DeviceArray<cl_float8> cell_quad;  // (G S, <h>, <h^2>)
 };
 
@@ -71,6 +72,7 @@ class TreeBuilder {
 
   std::shared_ptr<cl::Runtime> rt_;
   TreePrimitives primitives_;
+  bool single_item_groups_;  // chunked kernels: one item per group (CPU tasks), from the kernel table
   ::cl::Kernel bounds_, keys_, gather_, split_, link_, moments_, pack_;
   cl::DeviceArray<cl_double4> part_lo_, part_hi_;
   cl::DeviceArray<cl_double2> part_mass_;

@@ -28,10 +28,12 @@ struct TreeConfig {
   // Cells nearer than soft_open * (h_group + h_cell), h = eps/2 the largest half-softening
   // of the targets and of the cell, are opened and summed with the exact pair softening.
   double soft_open = 2.0;
-  unsigned vector_width = 0;  // SIMD lanes; 0: 16 on CPUs (AVX-512), 8 elsewhere
-  unsigned group_vectors = 2; // a walk serves group_vectors x vector_width targets
+  // Launch shapes; 0 / "auto": the device's entry in the kernel table (cl/kernel_profile.h).
+  unsigned vector_width = 0;  // SIMD lanes (4, 8, 16): the CPU's native float width, 8 on GPUs
+  unsigned group_vectors = 0; // a walk serves group_vectors x vector_width targets (1..8)
+  unsigned walk_group = 0;    // walk work items per work group (fitted to the kernel's limit)
   std::string rsqrt = "auto"; // as DirectKernelConfig::rsqrt
-  unsigned sort_chunks = 0;   // radix sort work items; 0: 16 on CPUs, 1024 on GPUs
+  unsigned sort_chunks = 0;   // radix sort work items: 16 on CPUs, 1024 on GPUs
 
   // Validated, with device defaults filled in; throws std::invalid_argument.
   TreeConfig resolved(const cl::DeviceInfo& device) const;

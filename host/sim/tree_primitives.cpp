@@ -3,21 +3,34 @@
 #include <utility>
 
 #include "cl/error.h"
+#include "cl/kernel_profile.h"
 
 namespace gcstream {
 
 TreePrimitives::TreePrimitives(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks)
     : rt_(std::move(rt)), chunks_(sort_chunks) {
-  // One work group scans; on a CPU one item (a single task) is fastest.
-  scan_wgs_ = rt_->info().is_cpu ? 1 : std::min<std::size_t>(256, rt_->info().max_work_group_size);
+  // One work group scans: a single item on CPUs (one task), many on GPUs.
+  const auto table = cl::kernel_profile(rt_->info());
+  scan_wgs_ = table.scan_group;
+  single_item_groups_ = table.single_item_groups;
+  build_kernels();
+  // The scan's group size is compiled in (its local array): fit it to the kernel's limit.
+  const std::size_t fits = cl::fit_work_group(scan_, rt_->info(), scan_wgs_);
+  if (fits < scan_wgs_) {
+    scan_wgs_ = fits;
+    build_kernels();
+  }
+  hist_ = cl::DeviceArray<cl_uint>(*rt_, 256 * std::size_t(chunks_), "radix sort histogram");
+  hist_total_ = cl::DeviceArray<cl_uint>(*rt_, 1, "radix sort histogram total");
+}
+
+void TreePrimitives::build_kernels() {
   const auto& program = rt_->program({"common.cl", "tree_sort.cl"}, "-DSCAN_WGS=" + std::to_string(scan_wgs_));
   cl::checked("creating the tree sort kernels", [&] {
     histogram_ = ::cl::Kernel(program, "tree_radix_histogram");
     scatter_ = ::cl::Kernel(program, "tree_radix_scatter");
     scan_ = ::cl::Kernel(program, "tree_scan");
   });
-  hist_ = cl::DeviceArray<cl_uint>(*rt_, 256 * std::size_t(chunks_), "radix sort histogram");
-  hist_total_ = cl::DeviceArray<cl_uint>(*rt_, 1, "radix sort histogram total");
 }
 
 void TreePrimitives::exclusive_scan(cl::DeviceArray<cl_uint>& data, std::size_t n, cl::DeviceArray<cl_uint>& total) {
@@ -38,7 +51,7 @@ void TreePrimitives::sort_pairs(cl::DeviceArray<cl_ulong>& keys, cl::DeviceArray
   const cl_uint count = static_cast<cl_uint>(n);
   const cl_uint chunk = static_cast<cl_uint>((n + chunks_ - 1) / chunks_);
   const ::cl::NDRange global(chunks_);
-  const ::cl::NDRange local = rt_->info().is_cpu ? ::cl::NDRange(1) : ::cl::NullRange;
+  const ::cl::NDRange local = single_item_groups_ ? ::cl::NDRange(1) : ::cl::NullRange;
   cl::DeviceArray<cl_ulong>* kin = &keys;
   cl::DeviceArray<cl_ulong>* kout = &keys_tmp_;
   cl::DeviceArray<cl_uint>* vin = &values;

@@ -27,8 +27,11 @@ class TreePrimitives {
 
  private:
   std::shared_ptr<cl::Runtime> rt_;
+  void build_kernels();
+
   unsigned chunks_;
   std::size_t scan_wgs_;
+  bool single_item_groups_;
   ::cl::Kernel histogram_, scatter_, scan_;
   cl::DeviceArray<cl_ulong> keys_tmp_;
   cl::DeviceArray<cl_uint> values_tmp_, hist_, hist_total_;

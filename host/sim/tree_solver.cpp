@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cl/error.h"
+#include "cl/kernel_profile.h"
 
 namespace gcstream {
 namespace {
@@ -18,22 +19,13 @@ TreeSolver::TreeSolver(std::shared_ptr<cl::Runtime> runtime, TreeConfig config)
       builder_(rt_, config_.sort_chunks) {
   if (!rt_->info().fp64)
     throw std::runtime_error("device " + rt_->info().name + " lacks cl_khr_fp64, which gcstream needs for particle state");
-  if (config_.rsqrt == "auto" && !rt_->info().is_cpu) config_.rsqrt = "rsqrt";
-  if (config_.rsqrt == "auto") {
-    // As in DirectSolver: the x86 estimate where PoCL's compiler has the builtins.
-    config_.rsqrt = "x86";
-    try {
-      build_walk_kernels();
-      return;
-    } catch (const cl::Error&) {
-      config_.rsqrt = "rsqrt";
-    }
-  }
   build_walk_kernels();
 }
 
 void TreeSolver::build_walk_kernels() {
-  std::string options = config_.rsqrt == "x86" ? "-DGC_X86_RSQRT" : "-DGC_RSQRT=" + config_.rsqrt;
+  const bool request_x86 = config_.rsqrt == "auto" || config_.rsqrt == "x86";
+  std::string options = "-DGC_RSQRT=" + (config_.rsqrt == "native_rsqrt" ? config_.rsqrt : std::string("rsqrt"));
+  if (request_x86) options += " -DGC_X86_RSQRT";
   options += " -DVW=" + std::to_string(config_.vector_width) + " -DNV=" + std::to_string(config_.group_vectors);
   const auto& program = rt_->program({"common.cl", "vector_math.cl", "tree_targets.cl", "tree_walk.cl"}, options);
   cl::checked("creating the tree walk kernels", [&] {
@@ -41,6 +33,15 @@ void TreeSolver::build_walk_kernels() {
     compact_ = ::cl::Kernel(program, "tree_compact_groups");
     walk_ = ::cl::Kernel(program, "tree_walk");
   });
+  if (request_x86) {
+    const bool x86 = cl::compiled_x86_rsqrt(*rt_, program);
+    if (!x86 && config_.rsqrt == "x86")
+      throw std::invalid_argument("tree rsqrt x86: the compiler of " + rt_->info().name +
+                                  " has no x86 estimate at VW=" + std::to_string(config_.vector_width));
+    config_.rsqrt = x86 ? "x86" : "rsqrt";
+  }
+  // The walk's private arrays grow with the group: fit the work group to the kernel.
+  config_.walk_group = static_cast<unsigned>(cl::fit_work_group(walk_, rt_->info(), config_.walk_group));
   if (group_total_.size() == 0) group_total_ = cl::DeviceArray<cl_uint>(*rt_, 1, "tree active group count");
 }
 
@@ -101,7 +102,6 @@ void TreeSolver::walk(std::size_t items, bool use_list, cl::DeviceArray<cl_doubl
   if (stats_.size() < items) stats_ = cl::DeviceArray<cl_uint4>(*rt_, items, "tree walk statistics");
   last_items_ = items;
   if (items == 0) return;
-  const bool cpu = rt_->info().is_cpu;
   cl::checked("running the tree walk", [&] {
     walk_.setArg(0, static_cast<cl_uint>(tree_.n));
     walk_.setArg(1, use_list ? group_list_.buffer() : tree_.order.buffer());
@@ -116,12 +116,9 @@ void TreeSolver::walk(std::size_t items, bool use_list, cl::DeviceArray<cl_doubl
     walk_.setArg(10, acc_pot.buffer());
     walk_.setArg(11, stats_.buffer());
     walk_.setArg(12, static_cast<cl_uint>(items));
-    // CPU: one group per work item and per task (no barriers); GPU: independent items.
-    if (cpu)
-      rt_->queue().enqueueNDRangeKernel(walk_, ::cl::NullRange, ::cl::NDRange(items), ::cl::NDRange(1));
-    else
-      rt_->queue().enqueueNDRangeKernel(walk_, ::cl::NullRange, ::cl::NDRange(round_to(items, 64)),
-                                        ::cl::NDRange(64));
+    // Items are independent (no barriers); on CPUs one item per group is one pool task.
+    const std::size_t wg = config_.walk_group;
+    rt_->queue().enqueueNDRangeKernel(walk_, ::cl::NullRange, ::cl::NDRange(round_to(items, wg)), ::cl::NDRange(wg));
   });
 }
 

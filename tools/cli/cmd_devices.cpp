@@ -2,15 +2,46 @@
 #include <cstdio>
 
 #include "cl/device.h"
+#include "cl/kernel_profile.h"
+#include "cl/runtime.h"
 #include "cli/commands.h"
 #include "cli/json_output.h"
+#include "sim/direct_solver.h"
+#include "sim/tree_solver.h"
 
 namespace gcstream::cli {
 namespace {
 
 struct DevicesOptions {
   std::string json;
+  bool kernels = false;
 };
+
+// What each kernel family gets on a device: its kernel-table entry, and the direct and
+// tree solvers as built there (their 1/sqrt and group sizes fitted to the compiled kernels).
+nlohmann::json kernel_choices(const cl::DeviceInfo& d, std::FILE* out) {
+  nlohmann::json k;
+  const auto table = cl::kernel_profile(d);
+  std::fprintf(out, "    kernel table entry %s (%s)\n", table.entry.c_str(), table.why.c_str());
+  k["entry"] = table.entry;
+  k["chosen_by"] = table.why;
+  for (const auto& [family, choice] : table.describe()) {
+    std::fprintf(out, "    %-11s %s\n", family.c_str(), choice.c_str());
+    k[family] = choice;
+  }
+  try {
+    auto rt = std::make_shared<cl::Runtime>(d);
+    const std::string direct = DirectSolver(rt).config().describe();
+    const std::string tree = TreeSolver(rt).config().describe();
+    std::fprintf(out, "    %-11s %s\n    %-11s %s\n", "built", direct.c_str(), "", tree.c_str());
+    k["direct_built"] = direct;
+    k["tree_built"] = tree;
+  } catch (const std::exception& e) {
+    std::fprintf(out, "    %-11s %s\n", "not built", e.what());
+    k["build_error"] = e.what();
+  }
+  return k;
+}
 
 int run_devices(const DevicesOptions& o) {
   const auto devices = cl::list_devices();
@@ -37,6 +68,7 @@ int run_devices(const DevicesOptions& o) {
                        {"preferred_float_vector_width", d.preferred_float_width},
                        {"fp64", d.fp64},
                        {"default", d.index == chosen.index}});
+    if (o.kernels) records.back()["kernels"] = kernel_choices(d, out);
   }
   write_json(o.json, records);
   return 0;
@@ -48,6 +80,9 @@ Action add_devices_command(CLI::App& app) {
   auto opts = std::make_shared<DevicesOptions>();
   auto* sub = app.add_subcommand("devices", "List OpenCL platforms and devices (the default is marked)");
   sub->add_option("--json", opts->json, "Also write the list as JSON to FILE ('-' for stdout)");
+  sub->add_flag("--kernels", opts->kernels,
+                "Also show which variant and launch sizes each kernel uses on each device "
+                "(GCSTREAM_KERNEL_PROFILE=gpu forces the GPU shapes)");
   return [opts] { return run_devices(*opts); };
 }
 
