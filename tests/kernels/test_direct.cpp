@@ -105,6 +105,28 @@ TEST_CASE("direct kernels handle zero softening, coincident particles and a lone
   }
 }
 
+TEST_CASE("direct kernels: coincident point masses (zero softening, r = 0) contribute nothing, as on the host",
+          "[kernels][direct]") {
+  // Snapshots from other codes can hold zero softening; two particles at one place then
+  // have r = 0, where 1/sqrt(0) * 0 is NaN unless the kernel skips the pair.
+  auto rt = test::runtime();
+  Particles p = test::mixed_particles(41, 5);
+  for (std::size_t i = 0; i < 8; ++i) p.softening[i] = 0.0;
+  p.pos[1] = p.pos[0];                      // a coincident unsoftened pair
+  p.pos[3] = p.pos[4] = p.pos[2];           // and a triple
+  p.pos[20] = p.pos[5];                     // unsoftened on softened: r^2 = e^2 > 0
+  for (const auto& config : variants()) {
+    DirectSolver solver(rt, config);
+    for (bool subset : {false, true}) {
+      const auto targets = subset ? std::vector<std::uint32_t>{4, 0, 20, 1, 9} : std::vector<std::uint32_t>{};
+      const auto e = test::compare_with_reference(solver, p, units::G, targets);
+      INFO(solver.config().describe() << (subset ? " subset " : " all ") << e.summary());
+      CHECK(e.max_acc < 1e-4);
+      CHECK(e.max_pot < 1e-5);
+    }
+  }
+}
+
 TEST_CASE("direct forces are independent of the reference point up to float rounding", "[kernels][direct]") {
   // Positions 60 kpc from the origin, a GC-sized clump: float32 on absolute positions
   // would lose the 2 pc scale; relative to a nearby reference it does not.

@@ -38,9 +38,11 @@ ForceErrors errors_on_sample(const std::vector<cl_double4>& got, const Particles
     const auto& g = got[sample.empty() ? k : sample[k]];
     const double aref = norm(ref.acc[k]);
     const double da = norm(Vec3{g.s[0], g.s[1], g.s[2]} - ref.acc[k]);
-    acc_err.push_back(aref > 0 ? da / aref : (da == 0 ? 0.0 : INFINITY));
+    // A NaN from the device counts as an infinite error (std::max and sort would drop it).
+    const auto finite_or_inf = [](double x) { return std::isfinite(x) ? x : INFINITY; };
+    acc_err.push_back(finite_or_inf(aref > 0 ? da / aref : (da == 0 ? 0.0 : INFINITY)));
     const double pref = std::fabs(ref.pot[k]), dp = std::fabs(g.s[3] - ref.pot[k]);
-    e.max_pot = std::max(e.max_pot, pref > 0 ? dp / pref : (dp == 0 ? 0.0 : INFINITY));
+    e.max_pot = std::max(e.max_pot, finite_or_inf(pref > 0 ? dp / pref : (dp == 0 ? 0.0 : INFINITY)));
   }
   std::sort(acc_err.begin(), acc_err.end());
   if (!acc_err.empty()) {

@@ -57,3 +57,22 @@ TEST_CASE("tree handles a lone particle and massless particles among massive one
   CHECK(e.median_acc <= 1e-3);
   CHECK(e.p99_acc <= 1e-2);
 }
+
+TEST_CASE("tree: coincident point masses (zero softening, r = 0) contribute nothing, as on the host", "[tree]") {
+  auto rt = test::runtime();
+  Particles p = test::mixed_particles(2000, 47);
+  for (std::size_t i = 0; i < 200; ++i) p.softening[i] = 0.0;
+  for (std::size_t k = 0; k < 50; ++k) p.pos[2 * k + 1] = p.pos[2 * k];  // 50 unsoftened pairs at r = 0
+  std::vector<std::uint32_t> sample(100);
+  for (std::uint32_t i = 0; i < 100; ++i) sample[i] = i;
+  for (double theta : {0.0, 0.9}) {  // 0 opens every cell: the particle path alone, exact
+    TreeConfig c;
+    c.theta = theta;
+    TreeSolver solver(rt, c);
+    const auto e = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
+    std::printf("tree   theta=%.1f coincident point masses %s\n", theta, e.summary().c_str());
+    INFO("theta " << theta << ": " << e.summary());
+    CHECK(e.max_acc < (theta == 0.0 ? 1e-4 : 1e-2));
+    CHECK(e.max_pot < (theta == 0.0 ? 1e-5 : 1e-3));
+  }
+}
