@@ -10,7 +10,8 @@ target_link_libraries(gcstream_test_main PUBLIC Catch2::Catch2 gcstream_core gcs
 function(gcstream_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE gcstream_test_main)
-  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache")
+  # Labelled by program, so that CI passes can pick areas (ctest -L test_kernels).
+  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache" LABELS ${name})
 endfunction()
 
 # One test program per folder: tests/<area>/*.cpp -> test_<area>.
