@@ -34,6 +34,14 @@ inline floatv gc_twice_inv_r(floatv r2) {
   const floatv y = GC_RSQRT_ESTIMATE(r2);
   return y * fma(-r2, y * y, 3.0f);
 }
+#elif defined(GC_RSQRT_NEWTON)
+// The implementation's native_rsqrt (a hardware estimate on CPUs: 2^-12..2^-14 relative
+// on Intel's runtime, too coarse alone) refined by the same Newton step.
+#define GC_RSQRT_PATH 0
+inline floatv gc_twice_inv_r(floatv r2) {
+  const floatv y = native_rsqrt(r2);
+  return y * fma(-r2, y * y, 3.0f);
+}
 #else
 #define GC_RSQRT_PATH 0
 inline floatv gc_twice_inv_r(floatv r2) { return 2.0f * GC_RSQRT(r2); }

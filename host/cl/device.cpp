@@ -107,7 +107,10 @@ DeviceInfo select_device(const std::string& spec_in) {
     throw std::runtime_error("unknown device '" + spec + "' (" + source + "): there are " +
                              std::to_string(devices.size()) + " devices (" + available(devices) + ")");
   }
+  // Platform names first: "Intel" is Intel's runtime, not PoCL's device named after an Intel CPU.
   const std::string needle = lower(spec);
+  for (const auto& d : devices)
+    if (lower(d.platform).find(needle) != std::string::npos) return d;
   for (const auto& d : devices)
     if (lower(d.platform + " " + d.name).find(needle) != std::string::npos) return d;
   throw std::runtime_error("unknown device '" + spec + "' (" + source + "): no device name contains it (" +

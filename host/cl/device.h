@@ -33,7 +33,8 @@ struct DeviceInfo {
 std::vector<DeviceInfo> list_devices();
 
 // Picks a device: `spec` is an index into list_devices() or a case-insensitive
-// substring of "platform device" names; empty means $GCSTREAM_DEVICE, and if that is
+// substring of a platform name (the first such platform's first device), else of
+// "platform device" names; empty means $GCSTREAM_DEVICE, and if that is
 // unset, the first GPU, else a PoCL CPU device, else the first device.
 DeviceInfo select_device(const std::string& spec);
 

@@ -59,10 +59,11 @@ struct Entry {
 const Entry implementation_entries[] = {
     {"pocl-cpu", [](const DeviceInfo& d) { return d.is_cpu && contains(d.platform, "portable computing language"); },
      [](KernelProfile&) {}},
-    // Intel's CPU runtime has no x86 builtins in OpenCL C; its native_rsqrt is the
-    // hardware estimate refined to float precision (tests/kernels check it).
+    // Intel's CPU runtime has no x86 builtins in OpenCL C, and its rsqrt() is slow;
+    // native_rsqrt is the bare hardware estimate (1e-4 errors: tests/kernels fail with
+    // it), so it gets the Newton step: 1.7x faster than rsqrt() at float precision.
     {"intel-cpu", [](const DeviceInfo& d) { return d.is_cpu && contains(d.platform, "intel(r) opencl"); },
-     [](KernelProfile& p) { p.rsqrt = "native_rsqrt"; }},
+     [](KernelProfile& p) { p.rsqrt = "newton"; }},
 };
 
 unsigned floor_pow2(unsigned v) {
@@ -157,6 +158,19 @@ std::size_t fit_work_group(const ::cl::Kernel& kernel, const DeviceInfo& device,
   if (wanted <= max) return std::max<std::size_t>(1, wanted);
   if (multiple > 1 && max >= multiple) return max / multiple * multiple;
   return std::max<std::size_t>(1, max);
+}
+
+const char* const rsqrt_choices = "auto, rsqrt, native_rsqrt, newton or x86";
+
+bool is_rsqrt_choice(const std::string& n) {
+  return n == "auto" || n == "rsqrt" || n == "native_rsqrt" || n == "newton" || n == "x86";
+}
+
+std::string rsqrt_options(const std::string& rsqrt, bool request_x86) {
+  std::string o = "-DGC_RSQRT=" + std::string(rsqrt == "native_rsqrt" ? "native_rsqrt" : "rsqrt");
+  if (rsqrt == "newton") o += " -DGC_RSQRT_NEWTON";
+  if (request_x86) o += " -DGC_X86_RSQRT";
+  return o;
 }
 
 bool compiled_x86_rsqrt(Runtime& rt, const ::cl::Program& program) {

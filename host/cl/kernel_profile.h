@@ -49,7 +49,8 @@ struct KernelProfile {
   unsigned host_field_group = 64;
 
   // 1/sqrt in the force kernels: "auto" (the x86 estimate + Newton step where the
-  // compiler offers it, else rsqrt), "rsqrt", "native_rsqrt", "x86".
+  // compiler offers it, else rsqrt), "rsqrt", "native_rsqrt", "newton" (native_rsqrt
+  // + Newton step, vector kernels), "x86".
   std::string rsqrt = "auto";
 
   // One line per kernel family: which variant and sizes it gets.
@@ -66,6 +67,14 @@ KernelProfile kernel_profile(const DeviceInfo& device, const std::string& forced
 // The largest work-group size not above `wanted` that `kernel` can run with on the
 // device (CL_KERNEL_WORK_GROUP_SIZE), a multiple of its preferred multiple where that fits.
 std::size_t fit_work_group(const ::cl::Kernel& kernel, const DeviceInfo& device, std::size_t wanted);
+
+// The 1/sqrt choices of the force kernels (DirectKernelConfig::rsqrt, TreeConfig::rsqrt).
+bool is_rsqrt_choice(const std::string& name);
+extern const char* const rsqrt_choices;  // "auto, rsqrt, native_rsqrt, newton or x86"
+
+// Build options for a force kernel's 1/sqrt; request_x86 asks for the x86 estimate
+// where the compiler has it (vector kernels: see vector_math.cl).
+std::string rsqrt_options(const std::string& rsqrt, bool request_x86);
 
 class Runtime;
 // Whether a program built with vector_math.cl and -DGC_X86_RSQRT compiled the x86

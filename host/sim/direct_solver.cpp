@@ -18,12 +18,14 @@ DirectKernelConfig DirectKernelConfig::resolved(const cl::DeviceInfo& device) co
                                 std::to_string(c.vector_width));
   if (c.work_group_size == 0) c.work_group_size = table.direct_group;
   if (c.block == 0) c.block = table.direct_block;
-  if (c.rsqrt != "auto" && c.rsqrt != "rsqrt" && c.rsqrt != "native_rsqrt" && c.rsqrt != "x86")
-    throw std::invalid_argument("direct kernel rsqrt must be auto, rsqrt, native_rsqrt or x86, not " + c.rsqrt);
+  if (!cl::is_rsqrt_choice(c.rsqrt))
+    throw std::invalid_argument("direct kernel rsqrt must be " + std::string(cl::rsqrt_choices) + ", not " + c.rsqrt);
+  const bool vector_only = c.rsqrt == "x86" || c.rsqrt == "newton";
+  if (c.variant == Variant::tiled && vector_only)
+    throw std::invalid_argument("direct kernel rsqrt " + c.rsqrt + " needs the vector variant");
   if (c.rsqrt == "auto") c.rsqrt = table.rsqrt;
-  if (c.variant == Variant::tiled && c.rsqrt == "x86")
-    throw std::invalid_argument("direct kernel rsqrt x86 needs the vector variant");
-  if (c.variant == Variant::tiled && c.rsqrt == "auto") c.rsqrt = "rsqrt";
+  // The table's choice is for its own variant; the tiled kernel has the plain ones.
+  if (c.variant == Variant::tiled && (c.rsqrt == "auto" || c.rsqrt == "x86" || c.rsqrt == "newton")) c.rsqrt = "rsqrt";
   return c;
 }
 
@@ -42,8 +44,7 @@ DirectSolver::DirectSolver(std::shared_ptr<cl::Runtime> runtime, DirectKernelCon
 }
 
 std::string DirectSolver::options(bool request_x86) const {
-  std::string o = "-DGC_RSQRT=" + (config_.rsqrt == "native_rsqrt" ? config_.rsqrt : std::string("rsqrt"));
-  if (request_x86) o += " -DGC_X86_RSQRT";
+  const std::string o = cl::rsqrt_options(config_.rsqrt, request_x86);
   if (config_.variant == DirectKernelConfig::Variant::vector)
     return o + " -DVW=" + std::to_string(config_.vector_width) + " -DBLOCK=" + std::to_string(config_.block);
   return o + " -DWGS=" + std::to_string(config_.work_group_size);

@@ -16,7 +16,8 @@ struct DirectKernelConfig {
   unsigned work_group_size = 0;   // tiled variant (fitted to the kernel's limit)
   unsigned block = 0;             // vector variant: sources per float32 partial sum
   // 1/sqrt: "auto" (the table's: the x86 estimate + Newton step where the compiler
-  // has it, else rsqrt), "rsqrt", "native_rsqrt" or "x86".
+  // has it, else rsqrt), "rsqrt", "native_rsqrt", "newton" (native_rsqrt + a Newton
+  // step; vector variant) or "x86".
   std::string rsqrt = "auto";
 
   // The concrete choice for a device (resolves `automatic` and zero sizes).

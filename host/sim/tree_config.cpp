@@ -25,8 +25,8 @@ TreeConfig TreeConfig::resolved(const cl::DeviceInfo& device) const {
     throw std::invalid_argument("tree vector width must be 4, 8 or 16, not " + std::to_string(c.vector_width));
   if (c.group_vectors < 1 || c.group_vectors > 8)
     throw std::invalid_argument("tree group_vectors must lie in [1, 8], not " + std::to_string(c.group_vectors));
-  if (c.rsqrt != "auto" && c.rsqrt != "rsqrt" && c.rsqrt != "native_rsqrt" && c.rsqrt != "x86")
-    throw std::invalid_argument("tree rsqrt must be auto, rsqrt, native_rsqrt or x86, not " + c.rsqrt);
+  if (!cl::is_rsqrt_choice(c.rsqrt))
+    throw std::invalid_argument("tree rsqrt must be " + std::string(cl::rsqrt_choices) + ", not " + c.rsqrt);
   if (c.sort_chunks == 0) c.sort_chunks = table.sort_chunks;
   return c;
 }

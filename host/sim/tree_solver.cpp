@@ -24,8 +24,7 @@ TreeSolver::TreeSolver(std::shared_ptr<cl::Runtime> runtime, TreeConfig config)
 
 void TreeSolver::build_walk_kernels() {
   const bool request_x86 = config_.rsqrt == "auto" || config_.rsqrt == "x86";
-  std::string options = "-DGC_RSQRT=" + (config_.rsqrt == "native_rsqrt" ? config_.rsqrt : std::string("rsqrt"));
-  if (request_x86) options += " -DGC_X86_RSQRT";
+  std::string options = cl::rsqrt_options(config_.rsqrt, request_x86);
   options += " -DVW=" + std::to_string(config_.vector_width) + " -DNV=" + std::to_string(config_.group_vectors);
   const auto& program = rt_->program({"common.cl", "vector_math.cl", "tree_targets.cl", "tree_walk.cl"}, options);
   cl::checked("creating the tree walk kernels", [&] {

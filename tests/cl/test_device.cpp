@@ -41,6 +41,18 @@ TEST_CASE("a device is picked by index, name substring or GCSTREAM_DEVICE", "[cl
   CHECK(gcl::select_device("").index == 0);
 }
 
+TEST_CASE("a platform name picks that platform, before device names are searched", "[cl][device]") {
+  // PoCL names its CPU device after the processor ("...-Intel(R) Xeon(R)..."): the spec
+  // "Intel" must still mean Intel's runtime where that is installed.
+  EnvGuard guard("GCSTREAM_DEVICE");
+  unsetenv("GCSTREAM_DEVICE");
+  for (const auto& d : gcl::list_devices()) {
+    CHECK(gcl::select_device(d.platform).platform == d.platform);
+    const std::string first_word = d.platform.substr(0, d.platform.find(' '));
+    CHECK(gcl::select_device(first_word).platform.find(first_word) != std::string::npos);
+  }
+}
+
 TEST_CASE("an unknown device is a clear error", "[cl][device]") {
   EnvGuard guard("GCSTREAM_DEVICE");
   unsetenv("GCSTREAM_DEVICE");

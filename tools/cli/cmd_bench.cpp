@@ -30,8 +30,8 @@ Action add_bench_command(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "vector", "tiled"}));
   d->add_option("--vector-width", direct->vector_width, "Vector kernel: targets per work item (4, 8, 16)");
   d->add_option("--work-group-size", direct->work_group_size, "Tiled kernel: work-group size");
-  d->add_option("--rsqrt", direct->rsqrt, "Reciprocal square root: auto, rsqrt, native_rsqrt or x86")
-      ->check(CLI::IsMember({"auto", "rsqrt", "native_rsqrt", "x86"}));
+  d->add_option("--rsqrt", direct->rsqrt, "Reciprocal square root: auto, rsqrt, native_rsqrt, newton or x86")
+      ->check(CLI::IsMember({"auto", "rsqrt", "native_rsqrt", "newton", "x86"}));
 
   auto field = std::make_shared<BenchHostFieldOptions>();
   auto* h = bench->add_subcommand("host-field", "Host-galaxy field: evaluations/s on the device");
