@@ -57,6 +57,29 @@ TEST_CASE("gcstream devices lists devices, also as JSON", "[e2e]") {
   CHECK(r.err.find("default") != std::string::npos);  // the table moved to stderr
 }
 
+TEST_CASE("gcstream devices --kernels says what each kernel gets; GCSTREAM_KERNEL_PROFILE=gpu switches it", "[e2e]") {
+  const auto table = gcstream("devices --kernels --json -", "GCSTREAM_KERNEL_PROFILE=auto");
+  REQUIRE(table.status == 0);
+  const auto doc = nlohmann::json::parse(table.out);
+  for (const auto& d : doc) {
+    INFO(d.dump());
+    REQUIRE(d.contains("kernels"));
+    for (const char* family : {"entry", "direct", "tree walk", "tree scan", "radix sort", "host field", "direct_built"})
+      CHECK(d["kernels"].contains(family));
+  }
+  const auto gpu = gcstream("devices --kernels --json -", "GCSTREAM_KERNEL_PROFILE=gpu");
+  REQUIRE(gpu.status == 0);
+  for (const auto& d : nlohmann::json::parse(gpu.out)) {
+    CHECK(d["kernels"]["entry"] == "gpu");
+    CHECK(d["kernels"]["direct_built"].get<std::string>().rfind("tiled(", 0) == 0);
+    CHECK(d["kernels"]["tree_built"].get<std::string>().find("group=2x8, wg=64") != std::string::npos);
+  }
+  const auto bad = gcstream("devices --kernels", "GCSTREAM_KERNEL_PROFILE=fast");
+  CHECK(bad.status != 0);
+  CHECK(lines(bad.err) == 1);
+  CHECK(bad.err.find("GCSTREAM_KERNEL_PROFILE must be auto, cpu or gpu") != std::string::npos);
+}
+
 TEST_CASE("an unknown --device is one error line and a non-zero exit", "[e2e]") {
   const auto r = gcstream("bench direct --sizes 64 --device no-such-device");
   CHECK(r.status != 0);
