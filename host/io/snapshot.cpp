@@ -26,13 +26,27 @@ namespace {
 using h5::Ctx;
 using h5::Id;
 
-const char* const reserved_parameters[] = {"Code", "CodeVersion", "G"};
+// Parameters attributes that the writer sets itself: this code's and GADGET-4's
+// metadata (the cosmology, units, time and softening classes that pynbody and yt read).
+// They are not run parameters: skipped on reading, refused as parameter names.
+const char* const reserved_parameters[] = {"Code", "CodeVersion", "G", "HubbleParam", "Omega0", "OmegaLambda",
+                                           "OmegaBaryon", "BoxSize", "ComovingIntegrationOn", "UnitLength_in_cm",
+                                           "UnitMass_in_g", "UnitVelocity_in_cm_per_s", "Time_GYR"};
+const char* const reserved_prefixes[] = {"SofteningClassOfPartType", "SofteningComovingClass", "SofteningMaxPhysClass"};
 
 bool is_reserved(const std::string& key) {
   for (const char* r : reserved_parameters)
     if (key == r) return true;
+  for (const char* r : reserved_prefixes)
+    if (key.rfind(r, 0) == 0) return true;
   return false;
 }
+
+// The file's mass unit in Msun. Snapshots use GADGET's default, 1e10 Msun, because
+// yt's Gadget frontend assumes it (it ignores the Units group); masses then read back
+// within one ulp. Checkpoints keep Msun so that a restart continues bitwise.
+constexpr double snapshot_mass_unit_msun = 1e10;
+constexpr double checkpoint_mass_unit_msun = 1;
 
 std::string type_group(int t) { return "PartType" + std::to_string(t); }
 
@@ -70,13 +84,28 @@ void write_attr(const Ctx& c, hid_t obj, const std::string& where, const char* n
   write_attr(c, obj, where, name, type, &p);
 }
 
+// GADGET-4's per-dataset unit attributes: value in cgs = value * a^a_scaling *
+// h^h_scaling * to_cgs, with to_cgs = UnitLength^length_scaling * UnitMass^mass_scaling *
+// UnitVelocity^velocity_scaling. Here a = h = 1 (no cosmology): both exponents are 0.
+// Dimensionless fields (IDs) carry all-zero exponents and to_cgs 0, as GADGET-4's do.
+struct Scaling {
+  double length = 0, mass = 0, velocity = 0, to_cgs = 0;
+};
+
 void write_dataset(const Ctx& c, hid_t group, const std::string& where, const char* name, hid_t type,
-                   const void* data, hsize_t rows, hsize_t cols) {
+                   const void* data, hsize_t rows, hsize_t cols, const Scaling& scaling) {
   Id space = make_space(c, rows, cols);
-  const std::string what = "dataset " + where + "/" + name;
-  Id ds(c.id(H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "cannot create " + what),
+  const std::string what = where + "/" + name;
+  Id ds(c.id(H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             "cannot create dataset " + what),
         H5Dclose);
-  if (rows > 0) c.ok(H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "cannot write " + what);
+  if (rows > 0) c.ok(H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "cannot write dataset " + what);
+  write_attr(c, ds, what, "a_scaling", 0.0);
+  write_attr(c, ds, what, "h_scaling", 0.0);
+  write_attr(c, ds, what, "length_scaling", scaling.length);
+  write_attr(c, ds, what, "mass_scaling", scaling.mass);
+  write_attr(c, ds, what, "velocity_scaling", scaling.velocity);
+  write_attr(c, ds, what, "to_cgs", scaling.to_cgs);
 }
 
 Id create_group(const Ctx& c, hid_t parent, const std::string& name, hid_t gcpl = H5P_DEFAULT) {
@@ -135,7 +164,8 @@ void write_header(const Ctx& c, hid_t file, const Snapshot& s, const std::array<
   write_attr_int(c, h, "Header", "Flag_DoublePrecision", 1);
 }
 
-void write_part_type(const Ctx& c, hid_t file, int t, const Snapshot& s, const std::vector<std::size_t>& idx) {
+void write_part_type(const Ctx& c, hid_t file, int t, const Snapshot& s, const std::vector<std::size_t>& idx,
+                     double mass_unit_msun) {
   const std::size_t n = idx.size();
   const Particles& p = s.particles;
   std::vector<double> pos(3 * n), vel(3 * n), mass(n), eps(n);
@@ -145,30 +175,52 @@ void write_part_type(const Ctx& c, hid_t file, int t, const Snapshot& s, const s
     const std::size_t i = idx[j];
     pos[3 * j] = p.pos[i].x, pos[3 * j + 1] = p.pos[i].y, pos[3 * j + 2] = p.pos[i].z;
     vel[3 * j] = p.vel[i].x, vel[3 * j + 1] = p.vel[i].y, vel[3 * j + 2] = p.vel[i].z;
-    mass[j] = p.mass[i];
+    mass[j] = mass_unit_msun == 1 ? p.mass[i] : p.mass[i] / mass_unit_msun;
     eps[j] = p.softening[i];
     ids[j] = s.ids[i];
     comp[j] = static_cast<std::uint8_t>(s.components[i]);
   }
   const std::string name = type_group(t);
   Id g = create_group(c, file, name);
-  write_dataset(c, g, name, "Coordinates", H5T_NATIVE_DOUBLE, pos.data(), n, 3);
-  write_dataset(c, g, name, "Velocities", H5T_NATIVE_DOUBLE, vel.data(), n, 3);
-  write_dataset(c, g, name, "Masses", H5T_NATIVE_DOUBLE, mass.data(), n, 1);
-  write_dataset(c, g, name, "ParticleIDs", H5T_NATIVE_UINT64, ids.data(), n, 1);
-  write_dataset(c, g, name, "Softening", H5T_NATIVE_DOUBLE, eps.data(), n, 1);
-  write_dataset(c, g, name, "ComponentID", H5T_NATIVE_UINT8, comp.data(), n, 1);
+  const Scaling length{1, 0, 0, units::length_in_cm}, velocity{0, 0, 1, units::velocity_in_cm_per_s},
+      mass_scaling{0, 1, 0, mass_unit_msun * units::mass_in_g}, none{};
+  write_dataset(c, g, name, "Coordinates", H5T_NATIVE_DOUBLE, pos.data(), n, 3, length);
+  write_dataset(c, g, name, "Velocities", H5T_NATIVE_DOUBLE, vel.data(), n, 3, velocity);
+  write_dataset(c, g, name, "Masses", H5T_NATIVE_DOUBLE, mass.data(), n, 1, mass_scaling);
+  write_dataset(c, g, name, "ParticleIDs", H5T_NATIVE_UINT64, ids.data(), n, 1, none);
+  write_dataset(c, g, name, "Softening", H5T_NATIVE_DOUBLE, eps.data(), n, 1, length);
+  write_dataset(c, g, name, "ComponentID", H5T_NATIVE_UINT8, comp.data(), n, 1, none);
 }
 
-void write_units(const Ctx& c, hid_t file) {
-  Id u = create_group(c, file, "Units");
-  write_attr(c, u, "Units", "UnitLength_in_cm", units::length_in_cm);
-  write_attr(c, u, "Units", "UnitMass_in_g", units::mass_in_g);
-  write_attr(c, u, "Units", "UnitVelocity_in_cm_per_s", units::velocity_in_cm_per_s);
-  write_attr(c, u, "Units", "UnitTime_in_s", units::length_in_cm / units::velocity_in_cm_per_s);
+// The units in the Units group (GADGET-2/3, SWIFT, yt) and in Parameters (GADGET-4).
+void write_units(const Ctx& c, hid_t group, const std::string& where, double mass_unit_msun, bool with_time) {
+  write_attr(c, group, where, "UnitLength_in_cm", units::length_in_cm);
+  write_attr(c, group, where, "UnitMass_in_g", mass_unit_msun * units::mass_in_g);
+  write_attr(c, group, where, "UnitVelocity_in_cm_per_s", units::velocity_in_cm_per_s);
+  if (with_time) write_attr(c, group, where, "UnitTime_in_s", units::length_in_cm / units::velocity_in_cm_per_s);
 }
 
-void write_parameters(const Ctx& c, hid_t file, const Snapshot& s) {
+// The softening of type t as GADGET-4 states it: class t with one length, when every
+// particle of the type has the same softening (the usual case); pynbody then gives
+// each particle its 'eps'. Types with mixed softenings have no class (only the
+// Softening dataset says it).
+void write_softening_classes(const Ctx& c, hid_t g, const Snapshot& s,
+                             const std::array<std::vector<std::size_t>, num_part_types>& by_type) {
+  for (int t = 0; t < num_part_types; ++t) {
+    if (by_type[t].empty()) continue;
+    const double eps = s.particles.softening[by_type[t].front()];
+    bool uniform = true;
+    for (std::size_t i : by_type[t]) uniform = uniform && s.particles.softening[i] == eps;
+    if (!uniform) continue;
+    const std::string k = std::to_string(t);
+    write_attr_int(c, g, "Parameters", ("SofteningClassOfPartType" + k).c_str(), t);
+    write_attr(c, g, "Parameters", ("SofteningComovingClass" + k).c_str(), eps);
+    write_attr(c, g, "Parameters", ("SofteningMaxPhysClass" + k).c_str(), eps);
+  }
+}
+
+void write_parameters(const Ctx& c, hid_t file, const Snapshot& s,
+                      const std::array<std::vector<std::size_t>, num_part_types>& by_type, double mass_unit_msun) {
   // Track creation order so the parameters read back in the order given.
   Id gcpl(c.id(H5Pcreate(H5P_GROUP_CREATE), "cannot create property list"), H5Pclose);
   c.ok(H5Pset_attr_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
@@ -178,13 +230,21 @@ void write_parameters(const Ctx& c, hid_t file, const Snapshot& s) {
   write_attr(c, g, "Parameters", "Code", std::string("gcstream"));
   write_attr(c, g, "Parameters", "CodeVersion", std::string(GCSTREAM_VERSION));
   write_attr(c, g, "Parameters", "G", units::G);
+  // GADGET-4's metadata, which pynbody reads from here rather than from the Header:
+  // no cosmology (h = 1, a = 1), physical units, the time in Gyr, the softenings.
+  write_attr(c, g, "Parameters", "HubbleParam", 1.0);
+  for (const char* zero : {"Omega0", "OmegaLambda", "OmegaBaryon", "BoxSize"}) write_attr(c, g, "Parameters", zero, 0.0);
+  write_attr_int(c, g, "Parameters", "ComovingIntegrationOn", 0);
+  write_units(c, g, "Parameters", mass_unit_msun, false);
+  write_attr(c, g, "Parameters", "Time_GYR", s.time * units::time_unit_gyr);
+  write_softening_classes(c, g, s, by_type);
 }
 
 // Builds the whole file in memory with HDF5's core driver; the caller writes the image
 // with POSIX calls. A full disk then fails with errno in our code, and HDF5 never holds
 // a file whose flush failed (HDF5 1.10 crashes at exit closing such a file).
 std::vector<unsigned char> build_image(const Ctx& c, const std::string& name, const Snapshot& s,
-                                       const std::function<void(std::int64_t)>& extra) {
+                                       const std::function<void(std::int64_t)>& extra, double mass_unit_msun) {
   std::array<std::vector<std::size_t>, num_part_types> by_type;
   for (std::size_t i = 0; i < s.components.size(); ++i) by_type[static_cast<int>(s.components[i])].push_back(i);
 
@@ -195,9 +255,12 @@ std::vector<unsigned char> build_image(const Ctx& c, const std::string& name, co
           H5Fclose);
   write_header(c, file, s, by_type);
   for (int t = 0; t < num_part_types; ++t)
-    if (!by_type[t].empty()) write_part_type(c, file, t, s, by_type[t]);
-  write_units(c, file);
-  write_parameters(c, file, s);
+    if (!by_type[t].empty()) write_part_type(c, file, t, s, by_type[t], mass_unit_msun);
+  {
+    Id u = create_group(c, file, "Units");
+    write_units(c, u, "Units", mass_unit_msun, true);
+  }
+  write_parameters(c, file, s, by_type, mass_unit_msun);
   if (extra) extra(file);
   c.ok(H5Fflush(file, H5F_SCOPE_GLOBAL), "cannot flush the in-memory file");
   const ssize_t size = H5Fget_file_image(file, nullptr, 0);
@@ -383,8 +446,90 @@ UnitScale read_units(const Ctx& c, hid_t file, std::vector<std::string>& notes) 
   if (!has_l || !has_m || !has_v)
     notes.push_back(std::string("no ") + (!has_l ? "length " : "") + (!has_m ? "mass " : "") +
                     (!has_v ? "velocity " : "") + "unit in the file: taken as kpc, Msun, km/s");
-  // Ratios of equal numbers are exactly 1, so this code's files read back bitwise.
-  return {L / units::length_in_cm, V / units::velocity_in_cm_per_s, M / units::mass_in_g, T / our_time_s};
+  // Ratios of equal numbers are exactly 1, so files in this code's units read back
+  // bitwise; a ratio within rounding of a power of ten (this code's snapshots store
+  // masses in 1e10 Msun) is taken as that power, so they read back within one ulp.
+  auto ratio = [](double file, double ours) {
+    const double r = file / ours, p = std::pow(10.0, std::round(std::log10(r)));
+    return std::fabs(r - p) <= 4e-16 * p ? p : r;
+  };
+  return {ratio(L, units::length_in_cm), ratio(V, units::velocity_in_cm_per_s), ratio(M, units::mass_in_g),
+          ratio(T, our_time_s)};
+}
+
+// A number from group/attribute when both exist.
+bool find_number(const Ctx& c, hid_t file, const char* group, const char* name, double& value) {
+  if (!has_link(file, group)) return false;
+  Id g(c.id(H5Gopen2(file, group, H5P_DEFAULT), std::string("cannot open group ") + group), H5Gclose);
+  if (!has_attr(g, name)) return false;
+  std::vector<double> v = read_attr_doubles(c, g, group, name);
+  if (v.size() != 1 || !std::isfinite(v[0])) c.fail(std::string(group) + "/" + name + " is not one finite number");
+  value = v[0];
+  return true;
+}
+
+// Another code's cosmological conventions. In a comoving run (GADGET's
+// ComovingIntegrationOn, SWIFT's "Cosmological run") the stored values are comoving
+// and per h; each dataset then says how to make them physical (GADGET-4's a_scaling /
+// h_scaling, EAGLE's aexp-scale-exponent / h-scale-exponent, SWIFT's "a-scale exponent"
+// / "h-scale exponent"). Without a comoving run GADGET applies no h and no a, whatever
+// HubbleParam says, so the values are physical.
+struct Cosmology {
+  bool comoving = false;
+  bool time_is_scale_factor = false;  // GADGET: Header/Time is a in comoving runs
+  double a = 1, h = 1;
+};
+
+Cosmology read_cosmology(const Ctx& c, hid_t file, std::vector<std::string>& notes) {
+  Cosmology k;
+  double h = 0, flag = 0, z = 0, omega_m = 0, omega_l = 0, a = 0;
+  const bool has_h = find_number(c, file, "Parameters", "HubbleParam", h) ||
+                     find_number(c, file, "Header", "HubbleParam", h) || find_number(c, file, "Cosmology", "h", h);
+  if (find_number(c, file, "Parameters", "ComovingIntegrationOn", flag) ||
+      find_number(c, file, "Cosmology", "Cosmological run", flag)) {
+    k.comoving = flag != 0;
+  } else {  // GADGET-2/3: a redshift or a cosmology in the Header means a comoving run
+    find_number(c, file, "Header", "Redshift", z);
+    find_number(c, file, "Header", "Omega0", omega_m);
+    find_number(c, file, "Header", "OmegaLambda", omega_l);
+    k.comoving = z != 0 || omega_m != 0 || omega_l != 0;
+  }
+  if (!k.comoving) {
+    if (has_h && h != 1 && h != 0)
+      notes.push_back("HubbleParam = " + std::to_string(h) +
+                      " not applied: the run is not comoving, so its values carry no h");
+    return k;
+  }
+  if (!has_h || !(h > 0)) c.fail("comoving snapshot without a positive HubbleParam");
+  k.h = h;
+  if (find_number(c, file, "Header", "Scale-factor", a) || find_number(c, file, "Header", "ExpansionFactor", a)) {
+  } else if (find_number(c, file, "Header", "Time", a)) {
+    k.time_is_scale_factor = true;
+  } else if (find_number(c, file, "Header", "Redshift", z)) {
+    a = 1 / (1 + z);
+  }
+  if (!(a > 0) || !std::isfinite(a)) c.fail("comoving snapshot without a positive scale factor (Header/Time)");
+  k.a = a;
+  return k;
+}
+
+// The factor a^ea h^eh that makes dataset `name` of `group` physical.
+double physical_factor(const Ctx& c, hid_t group, const std::string& where, const char* name, const Cosmology& k) {
+  if (!k.comoving) return 1;
+  const std::string what = where + "/" + name;
+  Id ds(c.id(H5Dopen2(group, name, H5P_DEFAULT), "cannot open dataset " + what), H5Dclose);
+  const char* const names[][2] = {
+      {"a_scaling", "h_scaling"}, {"aexp-scale-exponent", "h-scale-exponent"}, {"a-scale exponent", "h-scale exponent"}};
+  for (const auto& pair : names) {
+    if (!has_attr(ds, pair[0]) || !has_attr(ds, pair[1])) continue;
+    const std::vector<double> ea = read_attr_doubles(c, ds, what, pair[0]), eh = read_attr_doubles(c, ds, what, pair[1]);
+    if (ea.size() != 1 || eh.size() != 1 || !std::isfinite(ea[0]) || !std::isfinite(eh[0]))
+      c.fail(what + ": " + pair[0] + " / " + pair[1] + " are not numbers");
+    return std::pow(k.a, ea[0]) * std::pow(k.h, eh[0]);
+  }
+  c.fail("comoving snapshot (a = " + std::to_string(k.a) + ", h = " + std::to_string(k.h) + ") but " + what +
+         " has no a_scaling/h_scaling attributes, so its physical values are unknown; convert it to physical "
+         "units first (or set Parameters/ComovingIntegrationOn = 0 if the values are physical)");
 }
 
 // A number from the Parameters group, numeric or text (SWIFT stores text).
@@ -400,15 +545,25 @@ bool parameter_number(const Ctx& c, hid_t file, const std::string& name, double&
 
 // The softening a code without per-particle softening used for type t, in the file's
 // length unit; see the header for the conventions followed.
-bool default_softening(const Ctx& c, hid_t file, int t, double& eps, std::string& source) {
+// In a comoving GADGET-4 run the physical softening is min(comoving * a, max physical) / h.
+bool default_softening(const Ctx& c, hid_t file, int t, const Cosmology& cosmo, double& eps, std::string& source) {
   double cls = 0;
   if (parameter_number(c, file, "SofteningClassOfPartType" + std::to_string(t), cls)) {
     const std::string k = std::to_string(static_cast<int>(cls));
-    for (const std::string& name : {"SofteningMaxPhysClass" + k, "SofteningComovingClass" + k}) {
-      if (parameter_number(c, file, name, eps)) {
-        source = "Parameters/" + name;
-        return true;
-      }
+    double comoving = 0;
+    const std::string max_name = "SofteningMaxPhysClass" + k, comoving_name = "SofteningComovingClass" + k;
+    const bool has_max = parameter_number(c, file, max_name, eps);
+    const bool has_comoving = parameter_number(c, file, comoving_name, comoving);
+    if (cosmo.comoving && has_comoving && (!has_max || comoving * cosmo.a < eps)) {
+      eps = comoving * cosmo.a / cosmo.h;
+      source = "Parameters/" + comoving_name + " * a / h";
+      return true;
+    }
+    if (has_max || has_comoving) {
+      if (!has_max) eps = comoving;
+      source = "Parameters/" + (has_max ? max_name : comoving_name);
+      if (cosmo.comoving) eps /= cosmo.h, source += " / h";
+      return true;
     }
   }
   const std::string swift = t == 1 ? "Gravity:max_physical_DM_softening" : "Gravity:max_physical_baryon_softening";
@@ -427,6 +582,7 @@ void require_finite(const Ctx& c, const std::vector<double>& v, const std::strin
 Snapshot read_file(const Ctx& c, hid_t file) {
   Snapshot s;
   const UnitScale scale = read_units(c, file, s.notes);
+  const Cosmology cosmo = read_cosmology(c, file, s.notes);
 
   std::vector<double> mass_table(num_part_types, 0.0), header_count;
   if (has_link(file, "Header")) {
@@ -445,6 +601,10 @@ Snapshot read_file(const Ctx& c, hid_t file) {
       std::vector<double> t = read_attr_doubles(c, h, "Header", "Time");
       if (t.size() != 1 || !std::isfinite(t[0])) c.fail("Header/Time is not one finite number");
       s.time = scale.time == 1 ? t[0] : t[0] * scale.time;
+      if (cosmo.time_is_scale_factor) {
+        s.time = 0;
+        s.notes.push_back("Header/Time is the scale factor a = " + std::to_string(cosmo.a) + ": time set to 0");
+      }
     }
   } else {
     s.notes.push_back("no Header group: particle counts taken from the datasets");
@@ -485,7 +645,7 @@ Snapshot read_file(const Ctx& c, hid_t file) {
       mass = read_dataset<double>(c, g, name, "Masses", H5T_NATIVE_DOUBLE, 1, m);
       same("Masses");
     } else if (mass_table[t] > 0) {
-      mass.assign(n, mass_table[t]);
+      mass.assign(n, cosmo.comoving ? mass_table[t] / cosmo.h : mass_table[t]);  // GADGET: MassTable per h
     } else {
       c.fail(name + " has no Masses dataset and Header/MassTable[" + std::to_string(t) + "] is 0");
     }
@@ -498,7 +658,7 @@ Snapshot read_file(const Ctx& c, hid_t file) {
     } else {
       double e = 0;
       std::string source;
-      if (default_softening(c, file, t, e, source)) {
+      if (default_softening(c, file, t, cosmo, e, source)) {
         if (!(e >= 0) || !std::isfinite(e)) c.fail(source + " is not a softening length");
         s.notes.push_back(name + ": no Softening dataset; using " + source + " = " + std::to_string(e * scale.length) +
                           " kpc");
@@ -520,10 +680,15 @@ Snapshot read_file(const Ctx& c, hid_t file) {
         s.notes.push_back(name + "/ComponentID is not a GADGET type 0..5 (another code's meaning?): ignored");
     }
 
-    scaled(pos, scale.length);
-    scaled(vel, scale.velocity);
-    scaled(mass, scale.mass);
-    scaled(eps, scale.length);
+    // Comoving, per-h values made physical (factor 1 in a run that is not comoving).
+    const double f_pos = physical_factor(c, g, name, "Coordinates", cosmo);
+    const double f_vel = physical_factor(c, g, name, "Velocities", cosmo);
+    const double f_mass = has_link(g, "Masses") ? physical_factor(c, g, name, "Masses", cosmo) : 1;
+    const double f_eps = eps_name ? physical_factor(c, g, name, eps_name, cosmo) : 1;
+    scaled(pos, scale.length * f_pos);
+    scaled(vel, scale.velocity * f_vel);
+    scaled(mass, scale.mass * f_mass);
+    scaled(eps, scale.length * f_eps);
     require_finite(c, pos, name + "/Coordinates");
     require_finite(c, vel, name + "/Velocities");
     require_finite(c, mass, name + "/Masses");
@@ -537,6 +702,9 @@ Snapshot read_file(const Ctx& c, hid_t file) {
     }
   }
   if (p.size() == 0) c.fail("no particles (no non-empty PartType0..5 group)");
+  if (cosmo.comoving)
+    s.notes.push_back("comoving snapshot: values made physical with a = " + std::to_string(cosmo.a) + ", h = " +
+                      std::to_string(cosmo.h) + " (peculiar velocities, no Hubble flow)");
 
   if (has_link(file, "Parameters")) {
     Id g(c.id(H5Gopen2(file, "Parameters", H5P_DEFAULT), "cannot open group Parameters"), H5Gclose);
@@ -560,11 +728,8 @@ Id open_for_read(const Ctx& c, const std::string& path) {
   return Id(f, H5Fclose);
 }
 
-}  // namespace
-
-namespace detail {
-
-void write_snapshot_with(const std::string& path, const Snapshot& s, const std::function<void(std::int64_t)>& extra) {
+void write_file(const std::string& path, const Snapshot& s, const std::function<void(std::int64_t)>& extra,
+                double mass_unit_msun) {
   static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is passed as int64_t");
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our one-line messages instead of HDF5's stack
   const Ctx c{"cannot write snapshot '" + path + "'"};
@@ -578,7 +743,7 @@ void write_snapshot_with(const std::string& path, const Snapshot& s, const std::
   // Unique per process and call, in the same directory so that rename is atomic.
   static std::atomic<unsigned> counter{0};
   const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  const std::vector<unsigned char> image = build_image(c, tmp, s, extra);
+  const std::vector<unsigned char> image = build_image(c, tmp, s, extra, mass_unit_msun);
   try {
     write_new_file(c, tmp, image);
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
@@ -590,9 +755,19 @@ void write_snapshot_with(const std::string& path, const Snapshot& s, const std::
   sync_directory(dir);
 }
 
+}  // namespace
+
+namespace detail {
+
+void write_snapshot_with(const std::string& path, const Snapshot& s, const std::function<void(std::int64_t)>& extra) {
+  write_file(path, s, extra, checkpoint_mass_unit_msun);
+}
+
 }  // namespace detail
 
-void write_snapshot(const std::string& path, const Snapshot& s) { detail::write_snapshot_with(path, s, nullptr); }
+void write_snapshot(const std::string& path, const Snapshot& s) {
+  write_file(path, s, nullptr, snapshot_mass_unit_msun);
+}
 
 Snapshot read_snapshot(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);

@@ -72,10 +72,23 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
-void require_identical(const io::Snapshot& a, const io::Snapshot& b) {
+// Masses bitwise, or (snapshots store them in GADGET's 1e10 Msun) within one ulp.
+enum class MassMatch { bitwise, within_one_ulp };
+
+void require_identical(const io::Snapshot& a, const io::Snapshot& b, MassMatch mass = MassMatch::bitwise) {
   REQUIRE(same_bytes(a.particles.pos, b.particles.pos));
   REQUIRE(same_bytes(a.particles.vel, b.particles.vel));
-  REQUIRE(same_bytes(a.particles.mass, b.particles.mass));
+  if (mass == MassMatch::bitwise) {
+    REQUIRE(same_bytes(a.particles.mass, b.particles.mass));
+  } else {
+    REQUIRE(a.particles.mass.size() == b.particles.mass.size());
+    for (std::size_t i = 0; i < a.particles.mass.size(); ++i) {
+      const double m = a.particles.mass[i];
+      INFO("particle " << i << ": " << m << " read back as " << b.particles.mass[i]);
+      REQUIRE((b.particles.mass[i] == m || b.particles.mass[i] == std::nextafter(m, 0.0) ||
+               b.particles.mass[i] == std::nextafter(m, 2 * m)));
+    }
+  }
   REQUIRE(same_bytes(a.particles.softening, b.particles.softening));
   REQUIRE(a.ids == b.ids);
   REQUIRE(a.components == b.components);
@@ -191,7 +204,7 @@ TEST_CASE("snapshot round trip is bitwise identical", "[io][snapshot]") {
     const std::string path = dir / "snap.h5";
     io::write_snapshot(path, s);
     const io::Snapshot r = io::read_snapshot(path);
-    require_identical(s, r);
+    require_identical(s, r, MassMatch::within_one_ulp);
     CHECK(r.notes.empty());
 
     hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -209,6 +222,96 @@ TEST_CASE("snapshot round trip is bitwise identical", "[io][snapshot]") {
     for (const char* a : {"Code", "CodeVersion", "G", "Subhalo:model"}) CHECK(has_attribute(f, "Parameters", a));
     H5Fclose(f);
   }
+}
+
+namespace {
+
+double attribute_number(hid_t obj, const char* name) {
+  double v = std::numeric_limits<double>::quiet_NaN();
+  hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+  if (a < 0) return v;
+  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  return v;
+}
+
+double attribute_number(hid_t file, const std::string& object, const char* name) {
+  hid_t o = H5Oopen(file, object.c_str(), H5P_DEFAULT);
+  if (o < 0) return std::numeric_limits<double>::quiet_NaN();
+  const double v = attribute_number(o, name);
+  H5Oclose(o);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("snapshot metadata is GADGET-4's: no cosmology, units, Time_GYR, softening classes", "[io][snapshot]") {
+  TempDir dir;
+  io::Snapshot s = make_snapshot(3, 4, 2);
+  s.particles.softening[3] = 0.5;  // PartType3 no longer has one softening: no class for it
+  const std::string path = dir / "snap.h5";
+  io::write_snapshot(path, s);
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  CHECK(attribute_number(f, "Parameters", "HubbleParam") == 1.0);
+  for (const char* zero : {"Omega0", "OmegaLambda", "OmegaBaryon", "BoxSize", "ComovingIntegrationOn"})
+    CHECK(attribute_number(f, "Parameters", zero) == 0.0);
+  CHECK(attribute_number(f, "Parameters", "UnitLength_in_cm") == units::length_in_cm);
+  CHECK(attribute_number(f, "Parameters", "UnitVelocity_in_cm_per_s") == units::velocity_in_cm_per_s);
+  // GADGET's default mass unit, 1e10 Msun, in Units and Parameters alike (yt assumes it).
+  CHECK(attribute_number(f, "Parameters", "UnitMass_in_g") == 1e10 * units::mass_in_g);
+  CHECK(attribute_number(f, "Units", "UnitMass_in_g") == 1e10 * units::mass_in_g);
+  CHECK(attribute_number(f, "Parameters", "Time_GYR") == Approx(8.0).epsilon(1e-15));
+  CHECK(attribute_number(f, "Parameters", "SofteningClassOfPartType1") == 1);
+  CHECK(attribute_number(f, "Parameters", "SofteningMaxPhysClass1") == 0.1);
+  CHECK(attribute_number(f, "Parameters", "SofteningComovingClass1") == 0.1);
+  CHECK(attribute_number(f, "Parameters", "SofteningClassOfPartType4") == 4);
+  CHECK(attribute_number(f, "Parameters", "SofteningMaxPhysClass4") == 1e-3);
+  CHECK(std::isnan(attribute_number(f, "Parameters", "SofteningClassOfPartType3")));
+  CHECK(std::isnan(attribute_number(f, "Parameters", "SofteningClassOfPartType0")));  // no such type
+  // Per-dataset scaling: a and h exponents 0, the unit's exponents and its cgs value.
+  struct Expect {
+    const char* name;
+    double length, mass, velocity, to_cgs;
+  };
+  for (const Expect& e : {Expect{"Coordinates", 1, 0, 0, units::length_in_cm}, {"Velocities", 0, 0, 1, 1e5},
+                          {"Masses", 0, 1, 0, 1e10 * units::mass_in_g}, {"Softening", 1, 0, 0, units::length_in_cm},
+                          {"ParticleIDs", 0, 0, 0, 0}, {"ComponentID", 0, 0, 0, 0}}) {
+    const std::string ds = std::string("PartType4/") + e.name;
+    INFO(ds);
+    CHECK(attribute_number(f, ds, "a_scaling") == 0);
+    CHECK(attribute_number(f, ds, "h_scaling") == 0);
+    CHECK(attribute_number(f, ds, "length_scaling") == e.length);
+    CHECK(attribute_number(f, ds, "mass_scaling") == e.mass);
+    CHECK(attribute_number(f, ds, "velocity_scaling") == e.velocity);
+    CHECK(attribute_number(f, ds, "to_cgs") == e.to_cgs);
+  }
+  // The stored masses are in 1e10 Msun.
+  hid_t d = H5Dopen2(f, "PartType4/Masses", H5P_DEFAULT);
+  std::vector<double> m(2);
+  REQUIRE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.data()) >= 0);
+  H5Dclose(d);
+  CHECK(m[1] == Approx(s.particles.mass[8] / 1e10).epsilon(1e-15));
+  H5Fclose(f);
+
+  // The metadata is not read back as run parameters, and cannot be given as one.
+  const io::Snapshot r = io::read_snapshot(path);
+  CHECK(r.parameters == s.parameters);
+  for (const char* key : {"HubbleParam", "Time_GYR", "SofteningClassOfPartType1", "UnitMass_in_g"}) {
+    io::Snapshot bad = s;
+    bad.parameters.emplace_back(key, "1");
+    CHECK_THAT(error_of([&] { io::write_snapshot(path, bad); }), Catch::Contains("reserved"));
+  }
+}
+
+TEST_CASE("snapshots written before the GADGET-4 metadata still read back bitwise", "[io][snapshot]") {
+  // Written by make_snapshot(3, 4, 2) and io::write_snapshot at commit 1b30997 (main,
+  // before this layout change): masses in Msun, no Parameters metadata.
+  const std::string path = (fs::path(__FILE__).parent_path() / "data" / "snapshot_before_gadget4_metadata.hdf5").string();
+  REQUIRE(fs::exists(path));
+  const io::Snapshot r = io::read_snapshot(path);
+  require_identical(make_snapshot(3, 4, 2), r);
+  CHECK(r.notes.empty());
 }
 
 TEST_CASE("snapshot replaces an existing file only when complete", "[io][snapshot]") {
@@ -274,8 +377,122 @@ TEST_CASE("snapshot reads a GADGET-style file from another code", "[io][snapshot
   CHECK(s.particles.softening[5] == 0.0);                           // no default for type 4
   CHECK(s.time == Approx(0.5));
   CHECK(s.notes.size() == 2);
-  for (const auto& [key, value] : s.parameters)
-    if (key == "SofteningClassOfPartType1") CHECK(value == "0");
+  // GADGET-4's metadata is not taken as run parameters.
+  CHECK(s.parameters.empty());
+}
+
+namespace {
+
+void scalar_attr(hid_t obj, const char* name, double v) { attr(obj, name, H5T_NATIVE_DOUBLE, &v); }
+
+void set_attr(const std::string& path, const char* object, const char* name, double v) {
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  hid_t o = H5Oopen(f, object, H5P_DEFAULT);
+  REQUIRE(o >= 0);
+  if (H5Aexists(o, name) > 0) H5Adelete(o, name);
+  scalar_attr(o, name, v);
+  H5Oclose(o);
+  REQUIRE(H5Fclose(f) >= 0);
+}
+
+// A comoving GADGET-4 snapshot at a = 0.5 with h = 0.7: coordinates in kpc/h
+// (comoving), velocities sqrt(a) dx/dt, masses 1e10 Msun/h; per-dataset exponents
+// as GADGET-4 writes them when `with_scaling`.
+void write_comoving_file(const std::string& path, bool with_scaling) {
+  hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  hid_t h = H5Gcreate2(f, "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const std::int32_t npart[6] = {0, 2, 0, 0, 0, 0};
+  const double mass_table[6] = {0, 0, 0, 0, 0, 0};
+  attr(h, "NumPart_ThisFile", H5T_NATIVE_INT32, npart, 6);
+  attr(h, "MassTable", H5T_NATIVE_DOUBLE, mass_table, 6);
+  scalar_attr(h, "Time", 0.5);
+  scalar_attr(h, "Redshift", 1.0);
+  H5Gclose(h);
+  hid_t p = H5Gcreate2(f, "Parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const std::int32_t on = 1;
+  attr(p, "ComovingIntegrationOn", H5T_NATIVE_INT32, &on);
+  scalar_attr(p, "HubbleParam", 0.7);
+  scalar_attr(p, "Omega0", 0.3);
+  scalar_attr(p, "OmegaLambda", 0.7);
+  scalar_attr(p, "UnitLength_in_cm", units::length_in_cm);
+  scalar_attr(p, "UnitMass_in_g", 1e10 * units::mass_in_g);
+  scalar_attr(p, "UnitVelocity_in_cm_per_s", 1e5);
+  const std::int32_t cls = 0;
+  attr(p, "SofteningClassOfPartType1", H5T_NATIVE_INT32, &cls);
+  scalar_attr(p, "SofteningComovingClass0", 0.1);
+  scalar_attr(p, "SofteningMaxPhysClass0", 0.02);
+  H5Gclose(p);
+  hid_t g = H5Gcreate2(f, "PartType1", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const double x[6] = {7, 14, 21, -7, 0, 3.5}, v[6] = {1, 2, 3, 4, 5, 6}, m[2] = {7e-5, 1.4e-4};
+  const std::uint64_t ids[2] = {1, 2};
+  dataset(g, "Coordinates", H5T_NATIVE_DOUBLE, x, 2, 3);
+  dataset(g, "Velocities", H5T_NATIVE_DOUBLE, v, 2, 3);
+  dataset(g, "Masses", H5T_NATIVE_DOUBLE, m, 2, 1);
+  dataset(g, "ParticleIDs", H5T_NATIVE_UINT64, ids, 2, 1);
+  if (with_scaling) {
+    struct E {
+      const char* name;
+      double a, h;
+    };
+    for (const E& e : {E{"Coordinates", 1, -1}, {"Velocities", 0.5, 0}, {"Masses", 0, -1}}) {
+      hid_t d = H5Dopen2(g, e.name, H5P_DEFAULT);
+      scalar_attr(d, "a_scaling", e.a);
+      scalar_attr(d, "h_scaling", e.h);
+      H5Dclose(d);
+    }
+  }
+  H5Gclose(g);
+  REQUIRE(H5Fclose(f) >= 0);
+}
+
+}  // namespace
+
+TEST_CASE("snapshots from another code with HubbleParam != 1 or a scale factor", "[io][snapshot]") {
+  TempDir dir;
+  const std::string path = dir / "comoving.hdf5";
+
+  SECTION("comoving with GADGET-4's a_scaling/h_scaling: made physical") {
+    write_comoving_file(path, true);
+    const io::Snapshot s = io::read_snapshot(path);
+    REQUIRE(s.particles.size() == 2);
+    // x a / h: 7 kpc/h comoving at a = 0.5, h = 0.7 is 5 kpc.
+    CHECK(s.particles.pos[0].x == Approx(5.0).epsilon(1e-14));
+    CHECK(s.particles.pos[1].z == Approx(2.5).epsilon(1e-14));
+    CHECK(s.particles.vel[0].y == Approx(2 * std::sqrt(0.5)).epsilon(1e-14));  // sqrt(a) u
+    CHECK(s.particles.mass[0] == Approx(1e6).epsilon(1e-14));                   // 7e-5 1e10 / 0.7
+    // min(comoving eps * a, max physical) / h = min(0.05, 0.02) / 0.7.
+    CHECK(s.particles.softening[0] == Approx(0.02 / 0.7).epsilon(1e-14));
+    CHECK(s.time == 0);  // Header/Time is the scale factor
+    std::string all;
+    for (const auto& n : s.notes) all += n + "\n";
+    CHECK_THAT(all, Catch::Contains("a = 0.5") && Catch::Contains("h = 0.7") && Catch::Contains("time set to 0"));
+  }
+  SECTION("comoving without per-dataset exponents: refused with one line") {
+    write_comoving_file(path, false);
+    const std::string msg = error_of([&] { io::read_snapshot(path); });
+    CHECK_THAT(msg, Catch::Contains(path) && Catch::Contains("comoving snapshot") &&
+                        Catch::Contains("PartType1/Coordinates has no a_scaling/h_scaling"));
+    CHECK(msg.find('\n') == std::string::npos);
+  }
+  SECTION("not comoving (ComovingIntegrationOn = 0), HubbleParam 0.7: values as stored, with a note") {
+    write_comoving_file(path, true);
+    set_attr(path, "Parameters", "ComovingIntegrationOn", 0);
+    const io::Snapshot s = io::read_snapshot(path);
+    CHECK(s.particles.pos[0].x == 7.0);
+    CHECK(s.particles.mass[0] == Approx(7e5).epsilon(1e-14));
+    CHECK(s.particles.softening[0] == 0.02);  // SofteningMaxPhysClass0
+    CHECK(s.time == 0.5);
+    REQUIRE(!s.notes.empty());
+    CHECK_THAT(s.notes[0], Catch::Contains("HubbleParam") && Catch::Contains("not applied"));
+  }
+  SECTION("GADGET-2 style: a cosmology in the Header without exponents is refused") {
+    write_gadget_file(path);
+    set_attr(path, "Header", "OmegaLambda", 0.7);
+    set_attr(path, "Header", "HubbleParam", 0.7);
+    CHECK_THAT(error_of([&] { io::read_snapshot(path); }), Catch::Contains("has no a_scaling/h_scaling"));
+  }
 }
 
 TEST_CASE("snapshot errors are one line naming the file and the problem", "[io][snapshot]") {
