@@ -1,0 +1,24 @@
+# Interoperability tests that use the real Python packages (pynbody, yt, astropy, gala)
+# from the virtual environment that tools/setup creates (tests/python/requirements.txt).
+# Without that environment the tests are not registered (and CMake says so); with it,
+# a missing package is a failing test.
+set(GCSTREAM_PYTHON_VENV "${CMAKE_BINARY_DIR}/python-venv" CACHE PATH
+    "Python virtual environment for tests/python (made by tools/setup)")
+
+add_executable(observer_dump observer_dump.cpp)
+target_link_libraries(observer_dump PRIVATE gcstream_analysis)
+
+set(venv_python "${GCSTREAM_PYTHON_VENV}/bin/python")
+if(EXISTS "${venv_python}")
+  add_test(NAME python.snapshots_pynbody_yt
+           COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_snapshots_pynbody_yt.py" $<TARGET_FILE:gcstream>)
+  add_test(NAME python.frames_astropy
+           COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_frames_astropy.py" $<TARGET_FILE:observer_dump>)
+  add_test(NAME python.convert_roundtrip
+           COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert.py" $<TARGET_FILE:gcstream>)
+  set_tests_properties(python.snapshots_pynbody_yt python.frames_astropy python.convert_roundtrip PROPERTIES
+                       ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
+                       TIMEOUT 300)
+else()
+  message(STATUS "tests/python not registered: no ${venv_python} (tools/setup creates it)")
+endif()
