@@ -84,12 +84,16 @@ void write_attr(const Ctx& c, hid_t obj, const std::string& where, const char* n
   write_attr(c, obj, where, name, type, &p);
 }
 
-// GADGET-4's per-dataset unit attributes: value in cgs = value * a^a_scaling *
-// h^h_scaling * to_cgs, with to_cgs = UnitLength^length_scaling * UnitMass^mass_scaling *
-// UnitVelocity^velocity_scaling. Here a = h = 1 (no cosmology): both exponents are 0.
-// Dimensionless fields (IDs) carry all-zero exponents and to_cgs 0, as GADGET-4's do.
+// Per-dataset unit attributes in two conventions, both with a = h = 1 (no cosmology):
+// GADGET-4's (value in cgs = value * a^a_scaling * h^h_scaling * to_cgs, to_cgs =
+// UnitLength^length_scaling * UnitMass^mass_scaling * UnitVelocity^velocity_scaling),
+// and EAGLE's (VarDescription naming U_L / U_M / U_V, CGSConversionFactor,
+// aexp-scale-exponent, h-scale-exponent), from which pynbody takes each array's units
+// (without it, it warns "Unable to infer units from HDF attributes").
+// Dimensionless fields (IDs) have all exponents 0 and a conversion factor of 1.
 struct Scaling {
-  double length = 0, mass = 0, velocity = 0, to_cgs = 0;
+  double length = 0, mass = 0, velocity = 0, to_cgs = 1;
+  const char* description = "";
 };
 
 void write_dataset(const Ctx& c, hid_t group, const std::string& where, const char* name, hid_t type,
@@ -106,6 +110,10 @@ void write_dataset(const Ctx& c, hid_t group, const std::string& where, const ch
   write_attr(c, ds, what, "mass_scaling", scaling.mass);
   write_attr(c, ds, what, "velocity_scaling", scaling.velocity);
   write_attr(c, ds, what, "to_cgs", scaling.to_cgs);
+  write_attr(c, ds, what, "VarDescription", std::string(scaling.description));
+  write_attr(c, ds, what, "CGSConversionFactor", scaling.to_cgs);
+  write_attr(c, ds, what, "aexp-scale-exponent", 0.0);
+  write_attr(c, ds, what, "h-scale-exponent", 0.0);
 }
 
 Id create_group(const Ctx& c, hid_t parent, const std::string& name, hid_t gcpl = H5P_DEFAULT) {
@@ -182,8 +190,9 @@ void write_part_type(const Ctx& c, hid_t file, int t, const Snapshot& s, const s
   }
   const std::string name = type_group(t);
   Id g = create_group(c, file, name);
-  const Scaling length{1, 0, 0, units::length_in_cm}, velocity{0, 0, 1, units::velocity_in_cm_per_s},
-      mass_scaling{0, 1, 0, mass_unit_msun * units::mass_in_g}, none{};
+  const Scaling length{1, 0, 0, units::length_in_cm, "Length [U_L]"},
+      velocity{0, 0, 1, units::velocity_in_cm_per_s, "Velocity [U_V]"},
+      mass_scaling{0, 1, 0, mass_unit_msun * units::mass_in_g, "Mass [U_M]"}, none{};
   write_dataset(c, g, name, "Coordinates", H5T_NATIVE_DOUBLE, pos.data(), n, 3, length);
   write_dataset(c, g, name, "Velocities", H5T_NATIVE_DOUBLE, vel.data(), n, 3, velocity);
   write_dataset(c, g, name, "Masses", H5T_NATIVE_DOUBLE, mass.data(), n, 1, mass_scaling);

@@ -276,7 +276,7 @@ TEST_CASE("snapshot metadata is GADGET-4's: no cosmology, units, Time_GYR, softe
   };
   for (const Expect& e : {Expect{"Coordinates", 1, 0, 0, units::length_in_cm}, {"Velocities", 0, 0, 1, 1e5},
                           {"Masses", 0, 1, 0, 1e10 * units::mass_in_g}, {"Softening", 1, 0, 0, units::length_in_cm},
-                          {"ParticleIDs", 0, 0, 0, 0}, {"ComponentID", 0, 0, 0, 0}}) {
+                          {"ParticleIDs", 0, 0, 0, 1}, {"ComponentID", 0, 0, 0, 1}}) {
     const std::string ds = std::string("PartType4/") + e.name;
     INFO(ds);
     CHECK(attribute_number(f, ds, "a_scaling") == 0);
@@ -285,6 +285,9 @@ TEST_CASE("snapshot metadata is GADGET-4's: no cosmology, units, Time_GYR, softe
     CHECK(attribute_number(f, ds, "mass_scaling") == e.mass);
     CHECK(attribute_number(f, ds, "velocity_scaling") == e.velocity);
     CHECK(attribute_number(f, ds, "to_cgs") == e.to_cgs);
+    CHECK(attribute_number(f, ds, "CGSConversionFactor") == e.to_cgs);  // EAGLE's names, for pynbody
+    CHECK(attribute_number(f, ds, "aexp-scale-exponent") == 0);
+    CHECK(attribute_number(f, ds, "h-scale-exponent") == 0);
   }
   // The stored masses are in 1e10 Msun.
   hid_t d = H5Dopen2(f, "PartType4/Masses", H5P_DEFAULT);

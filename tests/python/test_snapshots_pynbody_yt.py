@@ -84,6 +84,8 @@ class Snapshots(unittest.TestCase):
                 time_gyr = s.properties["time"].in_units("Gyr")
             messages = [str(w.message) for w in caught]
             self.assertFalse([m for m in messages if "Assuming default value" in m], messages)
+            # Nor any other (units inferred from the datasets' attributes, not guessed).
+            self.assertEqual(messages, [])
             self.assertEqual(sorted(families), ["dm", "star"])
             for fam in families:
                 types = [t for t in TYPES if PYNBODY_FAMILY[t] == fam]
