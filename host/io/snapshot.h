@@ -35,6 +35,10 @@ struct Snapshot {
   std::vector<std::string> notes;
 };
 
+// The file carries GADGET-4's metadata for pynbody and yt (README, "Snapshots"): no
+// cosmology, units and Time_GYR in Parameters, per-dataset a/h scaling attributes,
+// softening classes; masses are stored in GADGET's default unit, 1e10 Msun (they
+// read back within one ulp; checkpoints keep Msun and read back bitwise).
 // Writes `s` to `path` via a temporary file in the same directory and a rename, so a
 // reader never sees a half-written file and an existing `path` is replaced only by a
 // complete one. The file is built in memory first (HDF5 core driver; about twice the
@@ -54,8 +58,15 @@ void write_snapshot(const std::string& path, const Snapshot& s);
 //    with a line in `notes` either way (0 means "let the config decide");
 //  - ComponentID when present, otherwise the part type;
 //  - units converted to kpc, km/s, Msun from the Units group (GADGET or SWIFT names)
-//    or the GADGET-4 Parameters; without either, values are taken as internal (noted).
-//    No cosmological (a, h) scaling is applied.
+//    or the GADGET-4 Parameters; without either, values are taken as internal (noted);
+//  - a comoving run's values (Parameters/ComovingIntegrationOn, SWIFT's Cosmology
+//    "Cosmological run", else a GADGET-2 Header with a redshift or cosmology) made
+//    physical with each dataset's a/h exponents (GADGET-4 a_scaling/h_scaling, EAGLE,
+//    SWIFT names), MassTable masses divided by h, the time set to 0 when Header/Time is
+//    the scale factor (noted); a comoving file without exponents is refused. In a run
+//    that is not comoving no h is applied (a HubbleParam != 1 is noted);
+//  - Parameters attributes as "Section:key" text, except the metadata the writer sets
+//    (Code, G, HubbleParam, units, Time_GYR, softening classes, ...).
 // Errors (missing file, not HDF5, no particles, inconsistent lengths, NaN/inf values)
 // throw std::runtime_error with one line naming the file and the problem.
 Snapshot read_snapshot(const std::string& path);
