@@ -37,6 +37,12 @@ DATASETS = {  # name: (extra shape after N, kind)
     "ComponentID": ((), "u"),
 }
 UNITS = ["UnitLength_in_cm", "UnitMass_in_g", "UnitVelocity_in_cm_per_s", "UnitTime_in_s"]
+# GADGET-4's metadata in Parameters (pynbody reads it there): name -> required value
+# (None: any positive number).
+PARAMETERS = {"HubbleParam": 1.0, "Omega0": 0.0, "OmegaLambda": 0.0, "OmegaBaryon": 0.0, "BoxSize": 0.0,
+              "ComovingIntegrationOn": 0, "UnitLength_in_cm": None, "UnitMass_in_g": None,
+              "UnitVelocity_in_cm_per_s": None}
+SCALING = ["a_scaling", "h_scaling", "length_scaling", "mass_scaling", "velocity_scaling", "to_cgs"]
 
 
 def check(path):
@@ -78,6 +84,9 @@ def check(path):
                 if ds.shape != (n,) + extra or ds.dtype.kind != kind:
                     problems.append(f"{group}/{name}: shape {ds.shape} dtype {ds.dtype}, "
                                     f"expected {(n,) + extra} kind '{kind}'")
+                for a in SCALING:
+                    if a not in ds.attrs:
+                        problems.append(f"{group}/{name}: attribute {a} missing")
             if "Coordinates" in f[group] and not np.all(np.isfinite(f[group]["Coordinates"][()])):
                 problems.append(f"{group}/Coordinates has NaN or infinite values")
         if "Units" not in f:
@@ -95,6 +104,16 @@ def check(path):
                     problems.append(f"Parameters/{name} missing")
             if "Code" in p and str(p["Code"]) != "gcstream":
                 problems.append(f"Parameters/Code is {p['Code']!r}, expected 'gcstream'")
+            for name, value in PARAMETERS.items():
+                if name not in p:
+                    problems.append(f"Parameters/{name} missing")
+                elif value is None and not float(p[name]) > 0:
+                    problems.append(f"Parameters/{name} is not positive")
+                elif value is not None and float(p[name]) != value:
+                    problems.append(f"Parameters/{name} is {p[name]}, expected {value}")
+            if "Time_GYR" not in p or abs(float(p["Time_GYR"]) - 0.977792 * float(attrs["Time"])) > \
+                    1e-12 * max(1.0, abs(float(attrs["Time"]))):
+                problems.append("Parameters/Time_GYR missing or not Header/Time in Gyr")
     return problems
 
 
