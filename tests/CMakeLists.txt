@@ -10,7 +10,9 @@ target_link_libraries(gcstream_test_main PUBLIC Catch2::Catch2 gcstream_core gcs
 function(gcstream_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE gcstream_test_main)
-  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache")
+  # POCL_SIGFPE_HANDLER=0: PoCL's handler would silently skip integer division faults.
+  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache"
+                       ENVIRONMENT_MODIFICATION "POCL_SIGFPE_HANDLER=set:0")
 endfunction()
 
 # One test program per folder: tests/<area>/*.cpp -> test_<area>.
@@ -20,6 +22,8 @@ foreach(area cl kernels sim potential orbit ic tree io analysis)
     gcstream_test(test_${area} ${sources})
   endif()
 endforeach()
+
+target_link_libraries(test_sim PRIVATE gcstream_run)  # the run's force-reference choice
 
 gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp)
 target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)

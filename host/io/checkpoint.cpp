@@ -16,7 +16,8 @@ namespace {
 
 // Layout of the extra group (datasets in the run's particle order, not file order):
 //   Checkpoint/  attributes Step (int64), NextSnapshotTime, NextDiagnosticsTime
-//                (double), SnapshotCount (uint32), ReferenceX/Y/Z, Energy0 (double); datasets Order (uint64: the run
+//                (double), SnapshotCount (uint32), ReferenceX/Y/Z, Energy0 (double),
+//                ReferenceAnchor (int64, optional on reading); datasets Order (uint64: the run
 //                index of each particle in PartType order), Levels (uint8, run
 //                order, may be empty), ConfigYAML (scalar variable-length string).
 const char* const group_name = "Checkpoint";
@@ -69,6 +70,7 @@ void add_checkpoint_group(const Ctx& c, hid_t file, const Checkpoint& cp, const 
   Id g(c.id(H5Gcreate2(file, group_name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "cannot create group Checkpoint"),
        H5Gclose);
   for (const auto& f : scalar_fields(const_cast<Checkpoint&>(cp))) write_attr(c, g, f.name, f.type, f.value);
+  write_attr(c, g, "ReferenceAnchor", H5T_NATIVE_INT64, &cp.reference_anchor);
   write_dataset(c, g, "Order", H5T_NATIVE_UINT64, order.data(), order.size(), 1);
   write_dataset(c, g, "Levels", H5T_NATIVE_UINT8, cp.levels.data(), cp.levels.size(), 1);
   Id str = string_type(c);
@@ -168,6 +170,9 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (H5Lexists(file, group_name, H5P_DEFAULT) <= 0) c.fail("not a checkpoint (no Checkpoint group)");
   Id g(c.id(H5Gopen2(file, group_name, H5P_DEFAULT), "cannot open group Checkpoint"), H5Gclose);
   for (const auto& f : scalar_fields(cp)) read_attr(c, g, f.name, f.type, f.value);
+  // Checkpoints written before the anchor was stored lack it: the run then chooses one.
+  if (H5Aexists(g, "ReferenceAnchor") > 0) read_attr(c, g, "ReferenceAnchor", H5T_NATIVE_INT64, &cp.reference_anchor);
+  if (cp.step < 0) c.fail("Checkpoint/Step is negative (" + std::to_string(cp.step) + ")");
   cp.levels = read_vector<std::uint8_t>(c, g, "Levels", H5T_NATIVE_UINT8);
   const std::vector<std::uint64_t> order = read_vector<std::uint64_t>(c, g, "Order", H5T_NATIVE_UINT64);
   {
@@ -183,6 +188,9 @@ Checkpoint read_checkpoint(const std::string& path) {
   const std::size_t n = s.components.size();
   if (!cp.levels.empty() && cp.levels.size() != n)
     c.fail("Checkpoint/Levels has " + std::to_string(cp.levels.size()) + " entries for " + std::to_string(n) + " particles");
+  if (cp.reference_anchor >= static_cast<std::int64_t>(n))
+    c.fail("Checkpoint/ReferenceAnchor " + std::to_string(cp.reference_anchor) + " is not one of the " +
+           std::to_string(n) + " particles");
   if (order.size() != n) c.fail("Checkpoint/Order has " + std::to_string(order.size()) + " entries for " + std::to_string(n) + " particles");
   std::vector<bool> seen(n, false);
   bool identity = true;

@@ -18,6 +18,8 @@ struct Checkpoint {
   // The float32 force reference point in effect for the forces at this time, and the
   // run's initial total energy: both needed for a restart to continue exactly.
   double reference[3] = {0, 0, 0};
+  // The particle the reference point follows from here on; -1: none stored (choose one).
+  std::int64_t reference_anchor = -1;
   double energy0 = 0;
   std::string config_yaml;  // the run's used parameters
   // Set by read_latest_checkpoint when it fell back to checkpoint.prev.h5 (says why).

@@ -12,8 +12,10 @@
 #include "cl/runtime.h"
 #include "io/checkpoint.h"
 #include "io/config.h"
+#include "io/restart_settings.h"
 #include "potential/device_table.h"
 #include "run/diagnostics.h"
+#include "run/force_reference.h"
 #include "run/output_dir.h"
 #include "run/progress.h"
 #include "run/scenario.h"
@@ -86,6 +88,10 @@ void check_fits(const io::RunConfig& cfg, const cl::DeviceInfo& device) {
   }
 }
 
+unsigned finest_level(const io::RunConfig& cfg) {
+  return cfg.boolean("Integration", "fixed_step") ? 0 : static_cast<unsigned>(cfg.integer("Integration", "levels"));
+}
+
 bool finite_state(const Particles& p) {
   for (std::size_t i = 0; i < p.size(); ++i)
     if (!std::isfinite(p.pos[i].x + p.pos[i].y + p.pos[i].z + p.vel[i].x + p.vel[i].y + p.vel[i].z)) return false;
@@ -99,12 +105,19 @@ RunSummary run_simulation(const RunRequest& req) {
   const bool restart = !req.restart_dir.empty();
   io::Checkpoint cp;
   io::RunConfig cfg;
+  io::RestartPlan plan;
   std::string dir;
   if (restart) {
     dir = req.restart_dir;
     cp = io::read_latest_checkpoint(dir);
     if (!cp.note.empty()) std::fprintf(req.log, "%s\n", cp.note.c_str());
     cfg = io::RunConfig::from_yaml(cp.config_yaml, dir + "/used_parameters.yaml", req.overrides);
+    plan = io::plan_restart(io::RunConfig::from_yaml(cp.config_yaml, dir + "/used_parameters.yaml"), cfg, cp.step);
+    for (const auto& change : plan.changes) std::fprintf(req.log, "restart: %s\n", change.c_str());
+    const std::string bad_levels = block_levels_problem(cp.levels, cp.state.particles.size(), finest_level(cfg));
+    if (!plan.relevel && !bad_levels.empty())
+      throw std::runtime_error("cannot restart from the checkpoint in " + dir + ": " + bad_levels);
+    if (plan.relevel) std::fprintf(req.log, "restart: the step hierarchy changed; every block level is chosen afresh\n");
   } else {
     cfg = req.config_path.empty() ? io::RunConfig::quick_demo() : io::RunConfig::load(req.config_path, req.overrides);
     if (req.config_path.empty()) cfg.apply_overrides(req.overrides);
@@ -142,20 +155,16 @@ RunSummary run_simulation(const RunRequest& req) {
 
   BlockStepConfig bc;
   bc.dt_max = cfg.real("Integration", "dt_max") / units::time_unit_myr;
-  bc.max_level = cfg.boolean("Integration", "fixed_step") ? 0 : static_cast<unsigned>(cfg.integer("Integration", "levels"));
+  bc.max_level = finest_level(cfg);
   bc.eta = cfg.real("Integration", "eta");
   bc.eta_jerk = cfg.real("Integration", "eta_jerk");
   bc.host_orbit_criterion = cfg.boolean("Integration", "host_orbit_criterion");
   BlockStepIntegrator integ(rt, *solver, dp, units::G, bc, field.get());
 
-  // The float32 force arithmetic uses positions relative to a particle of the GC (or the
-  // subhalo), refreshed every step.
-  std::size_t anchor = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (state.components[i] == io::Component::cluster) {
-      anchor = i;
-      break;
-    }
+  // The float32 force arithmetic uses positions relative to a particle at the GC's (or
+  // the subhalo's) centre, refreshed every step and re-chosen at each observation.
+  std::size_t anchor = restart && cp.reference_anchor >= 0 ? static_cast<std::size_t>(cp.reference_anchor)
+                                                           : reference_anchor(state);
   // `used_reference` is the point the forces at the current time were computed with
   // (the one before the latest refresh): a checkpoint stores it so that a restart
   // recomputes exactly those forces.
@@ -180,9 +189,15 @@ RunSummary run_simulation(const RunRequest& req) {
   std::size_t snapshots = restart ? cp.snapshot_count : 0;
   Diagnostics diagnostics(rt, units::G);
   if (restart) {
-    step = cp.step;
+    step = plan.step;
     integ.set_reference({cp.reference[0], cp.reference[1], cp.reference[2]});
-    integ.restore(static_cast<std::uint64_t>(step) << bc.max_level, cp.levels);
+    const std::uint64_t tick = static_cast<std::uint64_t>(step) << bc.max_level;
+    try {
+      if (plan.relevel) integ.resume(tick);
+      else integ.restore(tick, cp.levels);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("cannot restart from the checkpoint in " + dir + ": " + e.what());
+    }
     integ.set_reference(reference);
     diagnostics.set_initial_energy(cp.energy0);
   }
@@ -198,6 +213,7 @@ RunSummary run_simulation(const RunRequest& req) {
     c.reference[0] = used_reference.x;
     c.reference[1] = used_reference.y;
     c.reference[2] = used_reference.z;
+    c.reference_anchor = static_cast<std::int64_t>(anchor);
     c.energy0 = diagnostics.initial_energy();
     io::write_checkpoint(dir, c);
   };
@@ -210,6 +226,7 @@ RunSummary run_simulation(const RunRequest& req) {
                                std::to_string(state.time * units::time_unit_gyr) +
                                " Gyr; the last good checkpoint and snapshots are kept in " + dir);
     if (diag || snap) {
+      anchor = reference_anchor(state);
       auto row = diagnostics.measure(state, s.phi_self, s.phi_ext, snap);
       row.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
       csv.write(row);
@@ -228,10 +245,10 @@ RunSummary run_simulation(const RunRequest& req) {
   while (step < total_steps) {
     integ.advance(1);
     ++step;
-    refresh_reference();
     const bool snap = step % snap_every == 0 || step == total_steps;
     const bool diag = step % diag_every == 0;
     if (diag || snap || stop_requested()) observe(diag, snap);
+    refresh_reference();  // after observe's re-anchoring, so a checkpoint's anchor made `reference`
     progress.update(step * bc.dt_max * units::time_unit_gyr, step - first_step);
     const bool due = std::chrono::duration<double>(Clock::now() - last_checkpoint).count() > checkpoint_every_s;
     if (stop_requested() || due) {

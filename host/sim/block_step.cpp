@@ -2,11 +2,22 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "cl/error.h"
 #include "sim/direct_solver.h"
 
 namespace gcstream {
+
+std::string block_levels_problem(const std::vector<std::uint8_t>& levels, std::size_t n, unsigned max_level) {
+  if (levels.size() != n)
+    return std::to_string(levels.size()) + " block levels for " + std::to_string(n) + " particles";
+  for (std::size_t i = 0; i < n; ++i)
+    if (levels[i] > max_level)
+      return "particle " + std::to_string(i) + " on block level " + std::to_string(levels[i]) +
+             ", above the configured maximum " + std::to_string(max_level) + " (Integration:levels)";
+  return "";
+}
 
 BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceSolver& solver,
                                          DeviceParticles& particles, double G, BlockStepConfig config,
@@ -116,7 +127,8 @@ void BlockStepIntegrator::prepare() {
 }
 
 void BlockStepIntegrator::restore(std::uint64_t tick, const std::vector<std::uint8_t>& levels) {
-  if (levels.size() != p_.n) throw std::invalid_argument("restore: one block level per particle needed");
+  const std::string problem = block_levels_problem(levels, p_.n, config_.max_level);
+  if (!problem.empty()) throw std::invalid_argument(problem);
   if (tick % ticks_per_step_ != 0) throw std::invalid_argument("restore: checkpoints are taken at full steps");
   tick_ = tick;
   levels_ = levels;
@@ -124,6 +136,12 @@ void BlockStepIntegrator::restore(std::uint64_t tick, const std::vector<std::uin
   forces(all_);
   opening_pending_ = true;
   started_ = true;
+}
+
+void BlockStepIntegrator::resume(std::uint64_t tick) {
+  if (tick % ticks_per_step_ != 0) throw std::invalid_argument("resume: restarts happen at full steps");
+  tick_ = tick;
+  start();
 }
 
 void BlockStepIntegrator::advance(long steps) {

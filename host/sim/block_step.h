@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sim/external_field.h"
@@ -18,6 +19,10 @@ struct BlockStepConfig {
   // and dt_i <= eta r_i / |v_i| (see leapfrog.cl).
   bool host_orbit_criterion = true;
 };
+
+// Why `levels` (say, from a checkpoint) cannot serve n particles on at most max_level
+// levels (a level above it would make its step ticks_per_step >> level zero); "" if they can.
+std::string block_levels_problem(const std::vector<std::uint8_t>& levels, std::size_t n, unsigned max_level);
 
 // Kick-drift-kick leapfrog with hierarchical block time steps (dt_k = dt_max / 2^k).
 // Time runs in integer ticks of the finest step; every substep drifts all particles
@@ -53,8 +58,13 @@ class BlockStepIntegrator {
   const cl::DeviceArray<cl_double4>& acc_pot() const { return acc_pot_; }
   const cl::DeviceArray<cl_double4>& external_acc() const { return ext_; }
 
-  // Restart support: the levels and the time, as a checkpoint stores them.
+  // Restart support: the levels and the time, as a checkpoint stores them. Throws
+  // std::invalid_argument (one line) for levels that do not fit this configuration
+  // (wrong count, a level above max_level) or a tick between full steps.
   void restore(std::uint64_t tick, const std::vector<std::uint8_t>& levels);
+  // Restart with a changed step hierarchy: the synchronised state at `tick` (a full
+  // step) continues with every level chosen afresh, as at a start.
+  void resume(std::uint64_t tick);
 
  private:
   void forces(const ActiveSet& active);

@@ -6,6 +6,13 @@
 #include <iterator>
 #include <string>
 #include <unistd.h>
+#include <sys/wait.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <hdf5.h>
+#include <vector>
 
 #include "io/snapshot.h"
 
@@ -63,4 +70,203 @@ TEST_CASE("a block-step run (levels and jerk history) restarts to the bitwise sa
                 " -P Integration:eta_jerk=0.03 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.5"
                 " -P Output:diagnostics_interval=50",
                 "3");
+}
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string log;  // stdout and stderr together
+};
+
+Outcome run_gcstream(const std::string& args, const fs::path& log_file) {
+  const int rc = std::system((std::string(GCSTREAM_EXE) + " " + args + " > " + log_file.string() + " 2>&1").c_str());
+  std::ifstream in(log_file);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, std::string((std::istreambuf_iterator<char>(in)), {})};
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Rows of diagnostics.csv as (time_gyr, energy_drift).
+std::vector<std::pair<double, double>> diagnostics(const fs::path& dir) {
+  std::ifstream in(dir / "diagnostics.csv");
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::pair<double, double>> rows;
+  while (std::getline(in, line)) {
+    double t = 0, e = 0, drift = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &e, &drift) == 3) rows.emplace_back(t, drift);
+  }
+  return rows;
+}
+
+// 2500 stars on 5 block levels with small eta: the checkpoint at 20 Myr has particles
+// on levels above 1.
+const char* const block_run = " -P Integration:t_end=0.02 -P Integration:fixed_step=false -P Integration:levels=4"
+                              " -P Integration:eta=0.03 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.01"
+                              " -P Output:diagnostics_interval=5";
+
+struct RunDirs {
+  fs::path base, original;
+  explicit RunDirs(const std::string& name)
+      : base(fs::temp_directory_path() / ("gcstream-restart-" + name + "-" + std::to_string(::getpid()))),
+        original(base / "original") {
+    fs::remove_all(base);
+    fs::create_directories(base);
+  }
+  ~RunDirs() { fs::remove_all(base); }
+  // A fresh copy of the finished run to restart.
+  fs::path copy(const std::string& name) const {
+    const fs::path to = base / name;
+    fs::copy(original, to, fs::copy_options::recursive);
+    return to;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a restart may change outputs, t_end and the step hierarchy; levels are chosen afresh",
+          "[e2e][restart]") {
+  const RunDirs d("changes");
+  REQUIRE(run_gcstream(std::string("run") + block_run + " --out " + d.original.string(), d.base / "a.log").status == 0);
+  const double e_before = diagnostics(d.original).back().second;
+
+  // Fewer levels, a fixed step, a finer or a coarser dt_max: the continuation from the
+  // synchronised checkpoint conserves energy and keeps its clock (diagnostics every 5
+  // Myr, then every 2).
+  for (const std::string change : {"-P Integration:levels=1", "-P Integration:fixed_step=true",
+                                   "-P Integration:dt_max=0.25", "-P Integration:dt_max=1"}) {
+    const fs::path dir = d.copy("r" + std::to_string(std::hash<std::string>{}(change)));
+    const auto r = run_gcstream("run --restart " + dir.string() + " -P Integration:t_end=0.03 -P Output:diagnostics_interval=2 " + change,
+                                d.base / "r.log");
+    INFO(change << ": " << r.log);
+    REQUIRE(r.status == 0);
+    CHECK(r.log.find("restart: " + change.substr(3, change.find('=') - 3)) != std::string::npos);
+    const auto rows = diagnostics(dir);
+    REQUIRE(rows.size() == 5 + 5);  // 0..20 Myr every 5, then 22..30 every 2
+    for (std::size_t k = 5; k < rows.size(); ++k) CHECK(rows[k].first == Approx(0.02 + 0.002 * (k - 4)).margin(1e-9));
+    std::printf("restart with %s: energy drift %.2e at 20 Myr, %.2e at 30 Myr\n", change.c_str(), e_before,
+                rows.back().second);
+    CHECK(std::fabs(rows.back().second) < 1e-6);
+    const auto snap = gcstream::io::read_snapshot((dir / "snapshot_003.hdf5").string());
+    CHECK(snap.time * 0.977792 == Approx(0.03).epsilon(1e-9));
+    bool finite = true;
+    for (const auto& x : snap.particles.pos) finite = finite && std::isfinite(x.x) && std::fabs(x.x) < 1e3;
+    CHECK(finite);
+  }
+}
+
+TEST_CASE("a restart refuses, in one line naming the key, what it cannot change", "[e2e][restart]") {
+  const RunDirs d("refused");
+  REQUIRE(run_gcstream(std::string("run") + block_run + " --out " + d.original.string(), d.base / "a.log").status == 0);
+  const std::string checkpoint = read_file(d.original / "checkpoint.h5");
+  const std::string csv = read_file(d.original / "diagnostics.csv");
+  for (const auto& [change, key] : std::vector<std::pair<std::string, std::string>>{
+           {"-P Cluster:mass=1e5", "Cluster:mass"},
+           {"-P Orbit:radius=30", "Orbit:radius"},
+           {"-P Integration:dt_max=0.3", "Integration:dt_max"},  // 20 Myr is not a multiple of 0.3 Myr
+           {"-P Integration:t_end=0.01", "Integration:t_end"}}) {  // before the checkpoint
+    const auto r = run_gcstream("run --restart " + d.original.string() + " " + change, d.base / "r.log");
+    INFO(change << ": " << r.log);
+    CHECK(r.status != 0);
+    CHECK(std::count(r.log.begin(), r.log.end(), '\n') == 1);
+    CHECK(r.log.find(key) != std::string::npos);
+  }
+  // Nothing in the run directory changed.
+  CHECK(read_file(d.original / "checkpoint.h5") == checkpoint);
+  CHECK(read_file(d.original / "diagnostics.csv") == csv);
+}
+
+namespace {
+
+// Rewrites the uint8 or uint64 dataset Checkpoint/NAME of `file` through `edit`
+// (which may resize it).
+template <class T>
+void corrupt(const fs::path& file, const char* name, hid_t type, const std::function<void(std::vector<T>&)>& edit) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  const std::string path = std::string("Checkpoint/") + name;
+  hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+  REQUIRE(d >= 0);
+  const hid_t space = H5Dget_space(d);
+  std::vector<T> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  REQUIRE(H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
+  H5Sclose(space);
+  H5Dclose(d);
+  edit(v);
+  REQUIRE(H5Ldelete(f, path.c_str(), H5P_DEFAULT) >= 0);
+  const hsize_t n = v.size();
+  const hid_t s = H5Screate_simple(1, &n, nullptr);
+  d = H5Dcreate2(f, path.c_str(), type, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  REQUIRE(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
+  H5Dclose(d);
+  H5Sclose(s);
+  H5Fclose(f);
+}
+
+}  // namespace
+
+TEST_CASE("a corrupted checkpoint is refused with one line and leaves the run directory alone", "[e2e][restart]") {
+  const RunDirs d("corrupt");
+  REQUIRE(run_gcstream(std::string("run") + block_run + " --out " + d.original.string(), d.base / "a.log").status == 0);
+  struct Case {
+    const char* what;
+    std::function<void(const fs::path&)> damage;
+    const char* message;
+  };
+  const std::vector<Case> cases{
+      {"a level above Integration:levels",
+       [](const fs::path& f) { corrupt<std::uint8_t>(f, "Levels", H5T_NATIVE_UINT8, [](auto& v) { v[7] = 9; }); },
+       "block level 9"},
+      {"one level too few",
+       [](const fs::path& f) { corrupt<std::uint8_t>(f, "Levels", H5T_NATIVE_UINT8, [](auto& v) { v.pop_back(); }); },
+       "Levels has 2499 entries for 2500 particles"},
+      {"an order that is not a permutation",
+       [](const fs::path& f) { corrupt<std::uint64_t>(f, "Order", H5T_NATIVE_UINT64, [](auto& v) { v[1] = v[0]; }); },
+       "not a permutation"},
+      {"an order of the wrong length",
+       [](const fs::path& f) { corrupt<std::uint64_t>(f, "Order", H5T_NATIVE_UINT64, [](auto& v) { v.push_back(0); }); },
+       "Order has 2501 entries"},
+  };
+  for (const auto& c : cases) {
+    const fs::path dir = d.copy(std::to_string(&c - cases.data()));
+    c.damage(dir / "checkpoint.h5");
+    const std::string checkpoint = read_file(dir / "checkpoint.h5"), csv = read_file(dir / "diagnostics.csv");
+    const auto r = run_gcstream("run --restart " + dir.string(), d.base / "r.log");
+    INFO(c.what << ": " << r.log);
+    CHECK(r.status != 0);
+    CHECK(std::count(r.log.begin(), r.log.end(), '\n') == 1);
+    CHECK(r.log.find(c.message) != std::string::npos);
+    CHECK(read_file(dir / "checkpoint.h5") == checkpoint);
+    CHECK(read_file(dir / "diagnostics.csv") == csv);
+  }
+}
+
+TEST_CASE("a tree-gravity block-step run stopped at t_end and extended ends bitwise as the run done at once",
+          "[e2e][restart]") {
+  const RunDirs d("tree");
+  const std::string args = " -P Gravity:solver=tree -P Integration:fixed_step=false -P Integration:levels=3"
+                           " -P Integration:eta=0.05 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.02"
+                           " -P Output:diagnostics_interval=5";
+  const fs::path whole = d.base / "whole", cut = d.base / "cut";
+  REQUIRE(run_gcstream("run" + args + " -P Integration:t_end=0.02 --out " + whole.string(), d.base / "w.log").status == 0);
+  REQUIRE(run_gcstream("run" + args + " -P Integration:t_end=0.01 --out " + cut.string(), d.base / "c.log").status == 0);
+  const auto r = run_gcstream("run --restart " + cut.string() + " -P Integration:t_end=0.02", d.base / "r.log");
+  INFO(r.log);
+  REQUIRE(r.status == 0);
+  CHECK(r.log.find("tree gravity") != std::string::npos);
+  const auto a = gcstream::io::read_snapshot((whole / "snapshot_001.hdf5").string());
+  const auto b = gcstream::io::read_snapshot((cut / "snapshot_002.hdf5").string());
+  REQUIRE(a.particles.size() == b.particles.size());
+  CHECK(a.time == b.time);
+  auto same = [](const gcstream::Vec3& u, const gcstream::Vec3& v) { return u.x == v.x && u.y == v.y && u.z == v.z; };
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.particles.size(); ++i)
+    differ += !same(a.particles.pos[i], b.particles.pos[i]) || !same(a.particles.vel[i], b.particles.vel[i]);
+  std::printf("tree restart: %zu of %zu particles differ from the uninterrupted run\n", differ, a.particles.size());
+  CHECK(differ == 0);
 }

@@ -1,0 +1,52 @@
+#include "io/restart_settings.h"
+
+#include <cmath>
+#include <set>
+
+namespace gcstream::io {
+namespace {
+
+// Numerical settings of the integration: a restart re-levels when one changes.
+const std::set<std::string> step_hierarchy{"Integration:dt_max", "Integration:levels", "Integration:fixed_step",
+                                           "Integration:eta", "Integration:eta_jerk",
+                                           "Integration:host_orbit_criterion"};
+// Free to change: outputs, the end time, the force solver (forces are recomputed on restart).
+const std::set<std::string> free_keys{"Integration:t_end",      "Output:snapshot_interval",
+                                      "Output:diagnostics_interval", "Output:checkpoint_interval",
+                                      "Output:overwrite",       "Gravity:solver",
+                                      "Gravity:theta",          "Gravity:direct_max_particles"};
+
+std::string text_of(const std::vector<std::pair<std::string, std::string>>& flat, const std::string& name) {
+  for (const auto& [k, v] : flat)
+    if (k == name) return v;
+  return "";
+}
+
+}  // namespace
+
+RestartPlan plan_restart(const RunConfig& saved, const RunConfig& now, std::int64_t checkpoint_step) {
+  RestartPlan plan;
+  const auto before = saved.flat(), after = now.flat();
+  for (const auto& [name, value] : after) {
+    const std::string old = text_of(before, name);
+    if (old == value) continue;
+    if (step_hierarchy.count(name)) plan.relevel = true;
+    else if (!free_keys.count(name))
+      throw ConfigError(name + " cannot change on a restart (" + old + " in the checkpoint, " + value +
+                        " asked): it describes the simulated system or the run directory; start a new run instead");
+    plan.changes.push_back(name + " " + old + " -> " + value);
+  }
+  const double dt_old = saved.real("Integration", "dt_max"), dt_new = now.real("Integration", "dt_max");
+  const double t_myr = static_cast<double>(checkpoint_step) * dt_old;
+  const double steps = t_myr / dt_new;
+  plan.step = std::llround(steps);
+  if (std::fabs(steps - static_cast<double>(plan.step)) > 1e-9 * std::max(1.0, steps))
+    throw ConfigError("Integration:dt_max = " + now.text("Integration", "dt_max") + " Myr does not divide the checkpoint's time " +
+                      std::to_string(t_myr) + " Myr; choose a dt_max that does");
+  if (now.real("Integration", "t_end") * 1e3 < t_myr * (1 - 1e-12))
+    throw ConfigError("Integration:t_end = " + now.text("Integration", "t_end") + " Gyr is before the checkpoint's time " +
+                      std::to_string(t_myr / 1e3) + " Gyr");
+  return plan;
+}
+
+}  // namespace gcstream::io

@@ -1,0 +1,36 @@
+#include "run/force_reference.h"
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include "analysis/centre.h"
+
+namespace gcstream::run {
+
+std::size_t reference_anchor(const io::Snapshot& s) {
+  const std::size_t n = s.particles.size();
+  if (n == 0) return 0;
+  auto count = [&](io::Component c) { return std::count(s.components.begin(), s.components.end(), c); };
+  // The densest system present: the GC, else the subhalo, else everything.
+  const bool by_component = count(io::Component::cluster) > 0 || count(io::Component::dark_matter) > 0;
+  const io::Component want = count(io::Component::cluster) > 0 ? io::Component::cluster : io::Component::dark_matter;
+  std::vector<std::size_t> members;
+  Particles p;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!by_component || s.components[i] == want) {
+      members.push_back(i);
+      p.push_back(s.particles.pos[i], s.particles.vel[i], s.particles.mass[i], s.particles.softening[i]);
+    }
+  // The diagnostics' GC-centre parameters: the sphere stops at 5% of the members (>= 50).
+  const Vec3 centre = analysis::shrinking_sphere_centre(p, 0.9, std::max<std::size_t>(50, p.size() / 20));
+  std::size_t best = members.front();
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const double d = norm(p.pos[k] - centre);
+    if (d < best_d) best_d = d, best = members[k];
+  }
+  return best;
+}
+
+}  // namespace gcstream::run
