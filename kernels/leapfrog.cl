@@ -38,24 +38,21 @@ __kernel void kick_levels(const uint n, __global const uint* index, const int us
 }
 
 // The level each listed particle wants: the smallest k with dt_max / 2^k <= dt, where
-// dt = eta sqrt(eps / |a|), and with eta_jerk > 0 also dt <= eta_jerk |a| / |da/dt|,
-// the jerk estimated from the change of a over the particle's last step (acc_prev: a
-// at its start, level: its length). The acceleration criterion alone sees neither an
-// approaching neighbour (|a| barely grows before the encounter) nor the core of a
-// cored system (|a| -> 0 where the orbital time is shortest); the jerk sees both.
-// Clamped to [0, max_level]. |a| is the self-gravity only: the host's ~600 (km/s)^2/kpc
-// pull at 60 kpc over a 2 pc softening would put every particle on the finest level.
+// dt = eta sqrt(eps / |a|) (GADGET's criterion; a jerk term |a| / |da/dt| from the
+// last step's backward difference was tried and removed: its level choice is not
+// time-symmetric and block steps then lost energy linearly). Clamped to [0, max_level].
+// |a| is the self-gravity only: the host's ~600 (km/s)^2/kpc pull at 60 kpc over a 2 pc
+// softening would put every particle on the finest level.
 // The host field varies on the scale of the galactocentric radius r instead, so with
 // use_ext its terms are dt <= eta sqrt(r / |a_host|) and dt <= eta r / |v| (the time to
 // fall to the centre, which shrinks ahead of a plunge): ~60 Myr at 60 kpc (beyond
 // dt_max), well under 1 Myr for debris plunging through the bulge, which coarse steps
 // would kick out of energy balance.
 __kernel void desired_levels(const uint n, __global const uint* index, const int use_index,
-                             __global const double4* acc_pot, __global const double4* acc_prev,
-                             __global const uchar* level_now, __global const float* softening,
+                             __global const double4* acc_pot, __global const float* softening,
                              __global const double4* pos, __global const double4* vel,
                              __global const double4* ext_acc, const int use_ext,
-                             const double eta, const double eta_jerk, const double dt_max, const uint max_level,
+                             const double eta, const double dt_max, const uint max_level,
                              __global uchar* desired) {
   const uint k = get_global_id(0);
   if (k >= n) return;
@@ -63,11 +60,6 @@ __kernel void desired_levels(const uint n, __global const uint* index, const int
   const double3 a = acc_pot[i].xyz;
   const double amag = length(a);
   double dt = amag > 0.0 ? eta * sqrt((double)softening[i] / amag) : dt_max;
-  if (eta_jerk > 0.0) {
-    const double dt_last = dt_max / (double)(1u << level_now[i]);
-    const double jerk = length(a - acc_prev[i].xyz) / dt_last;
-    if (jerk > 0.0) dt = fmin(dt, eta_jerk * amag / jerk);
-  }
   if (use_ext) {
     const double r = length(pos[i].xyz), a_host = length(ext_acc[i].xyz), v = length(vel[i].xyz);
     if (a_host > 0.0) dt = fmin(dt, eta * sqrt(r / a_host));

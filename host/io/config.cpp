@@ -79,8 +79,6 @@ std::vector<ParamSpec> make_schema() {
       real_param("Integration", "dt_max", "1", pos, "Myr", "largest (level 0) step"),
       int_param("Integration", "levels", "6", Range::between(0, true, 20, true), "block levels: dt_k = dt_max / 2^k"),
       real_param("Integration", "eta", "0.2", pos, "", "step criterion dt = eta sqrt(eps / |a_self|) (GADGET: ~0.22)"),
-      real_param("Integration", "eta_jerk", "0", Range::ge(0), "",
-                 "also dt <= eta_jerk |a_self| / |da_self/dt| (encounters, cores); 0: off"),
       bool_param("Integration", "host_orbit_criterion", "true",
                  "also dt <= eta sqrt(r / |a_host|) (debris plunging through the Galactic centre)"),
       bool_param("Integration", "fixed_step", "false", "every particle at dt_max (tests, code comparisons)"),

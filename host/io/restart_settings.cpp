@@ -8,8 +8,7 @@ namespace {
 
 // Numerical settings of the integration: a restart re-levels when one changes.
 const std::set<std::string> step_hierarchy{"Integration:dt_max", "Integration:levels", "Integration:fixed_step",
-                                           "Integration:eta", "Integration:eta_jerk",
-                                           "Integration:host_orbit_criterion"};
+                                           "Integration:eta", "Integration:host_orbit_criterion"};
 // Free to change: outputs, the end time, the force solver (forces are recomputed on restart).
 const std::set<std::string> free_keys{"Integration:t_end",      "Output:snapshot_interval",
                                       "Output:diagnostics_interval", "Output:checkpoint_interval",

@@ -157,7 +157,6 @@ RunSummary run_simulation(const RunRequest& req) {
   bc.dt_max = cfg.real("Integration", "dt_max") / units::time_unit_myr;
   bc.max_level = finest_level(cfg);
   bc.eta = cfg.real("Integration", "eta");
-  bc.eta_jerk = cfg.real("Integration", "eta_jerk");
   bc.host_orbit_criterion = cfg.boolean("Integration", "host_orbit_criterion");
   BlockStepIntegrator integ(rt, *solver, dp, units::G, bc, field.get());
 

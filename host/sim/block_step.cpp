@@ -35,9 +35,8 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
       desired_buf_(*rt, particles.n, "desired block levels"),
       levels_(particles.n, 0),
       all_(ActiveSet::everyone(*rt, particles.n)) {
-  if (!(config_.dt_max > 0) || config_.max_level > 30 || !(config_.eta > 0) || !(config_.eta_jerk >= 0))
-    throw std::invalid_argument("block steps need dt_max > 0, eta > 0, eta_jerk >= 0 and at most 30 levels");
-  if (config_.eta_jerk > 0) acc_prev_ = cl::DeviceArray<cl_double4>(*rt, particles.n, "previous accelerations");
+  if (!(config_.dt_max > 0) || config_.max_level > 30 || !(config_.eta > 0))
+    throw std::invalid_argument("block steps need dt_max > 0, eta > 0 and at most 30 levels");
   ticks_per_step_ = std::uint64_t{1} << config_.max_level;
   tick_dt_ = config_.dt_max / static_cast<double>(ticks_per_step_);
   const auto& program = rt_->program({"common.cl", "leapfrog.cl"}, "");
@@ -50,10 +49,6 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
 }
 
 void BlockStepIntegrator::forces(const ActiveSet& active) {
-  if (config_.eta_jerk > 0)
-    cl::checked("keeping the previous accelerations", [&] {
-      rt_->queue().enqueueCopyBuffer(acc_pot_.buffer(), acc_prev_.buffer(), 0, 0, p_.n * sizeof(cl_double4));
-    });
   solver_.compute(p_, active, reference_, G_, acc_pot_);
   if (external_) external_->evaluate(p_, active, ext_);
   evaluations_ += active.count;
@@ -84,17 +79,13 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
     desired_levels_.setArg(a++, static_cast<cl_uint>(active.count));
     desired_levels_.setArg(a++, active.index.buffer());
     desired_levels_.setArg(a++, static_cast<cl_int>(active.all ? 0 : 1));
-    const bool jerk = config_.eta_jerk > 0 && !free_choice;
     desired_levels_.setArg(a++, acc_pot_.buffer());
-    desired_levels_.setArg(a++, jerk ? acc_prev_.buffer() : acc_pot_.buffer());
-    desired_levels_.setArg(a++, level_buf_.buffer());
     desired_levels_.setArg(a++, p_.softening.buffer());
     desired_levels_.setArg(a++, p_.pos.buffer());
     desired_levels_.setArg(a++, p_.vel.buffer());
     desired_levels_.setArg(a++, ext_.buffer());
     desired_levels_.setArg(a++, static_cast<cl_int>(external_ && config_.host_orbit_criterion ? 1 : 0));
     desired_levels_.setArg(a++, config_.eta);
-    desired_levels_.setArg(a++, jerk ? config_.eta_jerk : 0.0);
     desired_levels_.setArg(a++, config_.dt_max);
     desired_levels_.setArg(a++, static_cast<cl_uint>(config_.max_level));
     desired_levels_.setArg(a++, desired_buf_.buffer());

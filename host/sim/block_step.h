@@ -14,7 +14,6 @@ struct BlockStepConfig {
   double dt_max = 1e-3;     // internal time units (kpc/(km/s))
   unsigned max_level = 6;   // finest step dt_max / 2^max_level
   double eta = 0.02;        // dt_i = eta sqrt(eps_i / |a_i|)
-  double eta_jerk = 0;      // > 0: also dt_i <= eta_jerk |a_i| / |da_i/dt| (see leapfrog.cl)
   // With an external field centred on the origin: also dt_i <= eta sqrt(r_i / |a_ext,i|)
   // and dt_i <= eta r_i / |v_i| (see leapfrog.cl).
   bool host_orbit_criterion = true;
@@ -69,8 +68,7 @@ class BlockStepIntegrator {
  private:
   void forces(const ActiveSet& active);
   void kick(const ActiveSet& active, double factor);
-  // free_choice: the first choice, from forces alone (no previous step for the jerk),
-  // any level; otherwise at most one level coarser than now.
+  // free_choice: the first choice, any level; otherwise at most one level coarser than now.
   void choose_levels(const ActiveSet& active, const std::vector<std::uint32_t>& indices, bool free_choice);
   void start();
 
@@ -83,7 +81,6 @@ class BlockStepIntegrator {
   Leapfrog leapfrog_;
   ::cl::Kernel kick_levels_, desired_levels_;
   cl::DeviceArray<cl_double4> acc_pot_, ext_;
-  cl::DeviceArray<cl_double4> acc_prev_;  // a before the latest evaluation (for the jerk)
   cl::DeviceArray<cl_uchar> level_buf_, desired_buf_;
   std::vector<std::uint8_t> levels_;
   ActiveSet all_, subset_;

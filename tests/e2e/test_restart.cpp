@@ -62,12 +62,11 @@ TEST_CASE("SIGTERM writes a checkpoint, --restart continues, and the final state
                 "2");
 }
 
-TEST_CASE("a block-step run (levels and jerk history) restarts to the bitwise same state", "[e2e][restart]") {
-  // 2500 stars on 4 levels with the jerk criterion: the levels and the previous
-  // accelerations must come back from the checkpoint exactly.
+TEST_CASE("a block-step run (levels) restarts to the bitwise same state", "[e2e][restart]") {
+  // 2500 stars on 4 levels (small eta): the levels must come back from the checkpoint exactly.
   check_restart("block",
                 " -P Integration:t_end=0.5 -P Integration:fixed_step=false -P Integration:levels=3"
-                " -P Integration:eta_jerk=0.03 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.5"
+                " -P Integration:eta=0.03 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.5"
                 " -P Output:diagnostics_interval=50",
                 "3");
 }

@@ -92,7 +92,7 @@ TEST_CASE("the section and key names are the documented contract", "[io][config]
         std::vector<std::string>{"model", "mass", "r0", "gamma", "particle_mass", "softening", "mass_fraction"});
   CHECK(schema_keys("Cluster") == std::vector<std::string>{"enabled", "W0", "tidal_radius", "mass", "particle_mass",
                                                            "softening", "r_p", "v_t"});
-  CHECK(schema_keys("Integration") == std::vector<std::string>{"t_end", "dt_max", "levels", "eta", "eta_jerk", "host_orbit_criterion", "fixed_step"});
+  CHECK(schema_keys("Integration") == std::vector<std::string>{"t_end", "dt_max", "levels", "eta", "host_orbit_criterion", "fixed_step"});
   CHECK(schema_keys("Output") == std::vector<std::string>{"directory", "snapshot_interval", "diagnostics_interval",
                                                           "checkpoint_interval", "overwrite"});
 }

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "analysis/energy.h"
-#include "ic/plummer.h"
+#include "ic/king.h"
 #include "sim/block_step.h"
 #include "sim/direct_solver.h"
 #include "sim/fixed_step.h"
@@ -29,62 +29,62 @@ double energy_from(gcstream::cl::Runtime& rt, const DeviceParticles& dp, const g
 
 }  // namespace
 
-TEST_CASE("block steps with the jerk criterion conserve a Plummer sphere's energy as well as the fixed smallest step, at lower cost",
+TEST_CASE("block steps on several levels conserve a King GC's energy as well as fixed steps, without drift",
           "[sim][block_step]") {
   auto rt = test::runtime();
-  // A concentrated sphere with small softening: the central particles need ~10x
-  // shorter steps than the outer ones.
-  const PlummerModel model{5e4, 0.01, 0.0002};
-  const Particles p0 = sample_plummer(model, 2000, units::G, 77);
-  const double t_cross =
-      units::G * std::pow(model.mass, 2.5) / std::pow(2 * std::fabs(plummer_energy(model, units::G)), 1.5);
+  // The runs' GC (King W0 = 2.5, r_t = 0.1 kpc, 2 pc softening), 2500 stars of 20 Msun,
+  // isolated, for 0.1 Gyr (1.4 crossing times of the outer parts, many of the core).
+  ic::KingParams k;
+  k.particle_mass = 20;
+  const Particles p0 = ic::sample(ic::KingModel(k), 3, 0);
   BlockStepConfig cfg;
-  // dt_max resolves the core (t_core ~ t_cross / 3); finer levels serve close encounters.
-  cfg.dt_max = t_cross / 64;
-  cfg.max_level = 4;
-  cfg.eta = 0.05;
-  cfg.eta_jerk = 0.03;
-  const long big_steps = std::lround(3 * t_cross / cfg.dt_max);  // 3 crossing times
+  cfg.dt_max = 0.5 / units::time_unit_myr;
+  cfg.max_level = 6;
+  cfg.eta = 0.03;  // small enough to spread the stars over several levels
+  const long big_steps = 200, every = 20;
   DirectSolver solver(rt);
 
   DeviceParticles dp(*rt, p0);
   BlockStepIntegrator block(rt, solver, dp, units::G, cfg);
-  block.advance(1);
+  block.prepare();
   const double e0 = energy_from(*rt, dp, block.acc_pot());
-  double worst_block = 0;
-  for (long s = 1; s < big_steps; s += 4) {
-    block.advance(4);
-    worst_block = std::max(worst_block, std::fabs(energy_from(*rt, dp, block.acc_pot()) / e0 - 1));
-  }
+  double worst_block = 0, end_block = 0;
   std::array<std::size_t, 7> occupancy{};
-  for (auto l : block.levels()) ++occupancy[l];
+  for (long s = 0; s < big_steps; s += every) {
+    block.advance(every);
+    end_block = energy_from(*rt, dp, block.acc_pot()) / e0 - 1;
+    worst_block = std::max(worst_block, std::fabs(end_block));
+    for (auto l : block.levels()) ++occupancy[l];
+  }
+  std::size_t finest = 0, deep = 0;
+  for (std::size_t l = 0; l < occupancy.size(); ++l)
+    if (occupancy[l] > 0) finest = l;
+  for (std::size_t l = 2; l < occupancy.size(); ++l) deep += occupancy[l];
 
-  // The same run with every particle on the finest level's step.
+  // Every star on dt_max (Integration:fixed_step).
   DeviceParticles fp(*rt, p0);
   FixedStepIntegrator fixed(rt, solver, fp, units::G);
-  const long sub = 1L << cfg.max_level;
-  const double dt_min = cfg.dt_max / sub;
-  fixed.advance(sub, dt_min);
   fixed.compute_forces();
   const double f0 = energy_from(*rt, fp, fixed.acc_pot());
   double worst_fixed = 0;
-  for (long s = 1; s < big_steps; s += 4) {
-    fixed.advance(4 * sub, dt_min);
+  for (long s = 0; s < big_steps; s += every) {
+    fixed.advance(every, cfg.dt_max);
     fixed.compute_forces();
     worst_fixed = std::max(worst_fixed, std::fabs(energy_from(*rt, fp, fixed.acc_pot()) / f0 - 1));
   }
-  const double fixed_cost = 2000.0 * sub * big_steps;
+  const long sub = 1L << finest;
   const double block_cost = static_cast<double>(block.particle_force_evaluations());
-  std::printf("Plummer N=2000, 3 t_cross: block steps (dt_max = t_cross/64, %u levels, eta = %.2f, eta_jerk = %.2f) max |dE/E| = %.2e "
-              "with %.3g force evaluations; fixed dt_max/%ld: %.2e with %.3g (cost ratio %.2f); final levels 0-4: "
-              "%zu %zu %zu %zu %zu\n",
-              cfg.max_level, cfg.eta, cfg.eta_jerk, worst_block, block_cost, sub, worst_fixed, fixed_cost, block_cost / fixed_cost,
-              occupancy[0], occupancy[1], occupancy[2], occupancy[3], occupancy[4]);
-  // eps = 0.2 pc is ~1/6 of the core's interparticle spacing: encounters matter. The
-  // acceleration criterion alone (eta_jerk = 0) misses them and the core (3.3e-4 here
-  // against 2.6e-6); with the jerk term the block run lands within ~25% of the finest
-  // fixed step (3.2e-6) at ~64% of its force evaluations.
-  CHECK(worst_block < 1.5 * worst_fixed);
-  CHECK(block_cost < 0.7 * fixed_cost);
-  CHECK(block.time() == Approx((1 + 4 * ((big_steps - 1 + 3) / 4)) * cfg.dt_max));
+  const double fine_cost = static_cast<double>(p0.size()) * sub * big_steps;  // all on the finest level used
+  std::printf("King N=%zu, 0.1 Gyr: block steps (dt_max 0.5 Myr, eta %.2f) max |dE/E| = %.2e (%.2e at the end) with "
+              "%.3g force evaluations (%.2f of all on dt_max/%ld), levels 0-6 over the run: %zu %zu %zu %zu %zu %zu %zu; "
+              "fixed dt_max: %.2e\n",
+              p0.size(), cfg.eta, worst_block, end_block, block_cost, block_cost / fine_cost, sub, occupancy[0], occupancy[1], occupancy[2],
+              occupancy[3], occupancy[4], occupancy[5], occupancy[6], worst_fixed);
+  CHECK(deep > 0);  // really several levels
+  CHECK(worst_block < worst_fixed);
+  // The jerk criterion (removed; eta 0.2, eta_jerk 0.03) lost 2.6e-3 over 0.1 Gyr in this
+  // GC, linearly.
+  CHECK(worst_block < 3e-5);
+  CHECK(block_cost < fine_cost);
+  CHECK(block.time() == Approx(big_steps * cfg.dt_max));
 }
