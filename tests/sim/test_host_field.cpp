@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ic/king.h"
 #include "ic/rng.h"
 #include "potential/device_table.h"
 #include "sim/block_step.h"
@@ -135,4 +136,68 @@ TEST_CASE("block steps resolve an orbit plunging through the Galactic centre (ho
   // crosses the bulge in one or two 1 Myr steps (2e-2).
   CHECK(on < 2e-3);
   CHECK(on < 0.1 * off);
+}
+
+TEST_CASE("block steps on several levels with the host field keep a GC's energy on an eccentric orbit (N > 1)",
+          "[sim][host_field][block_step]") {
+  auto rt = test::runtime();
+  DeviceHostField field(rt, potential::FieldTable::from_galpot(milky_way()));
+  // A 500-star King GC (1e4 Msun, 2 pc softening) from 20 kpc on an orbit whose
+  // pericentre (~2 kpc) takes it through the bulge: the host-orbit terms and the GC's
+  // own forces both put stars on fine levels.
+  ic::KingParams k;
+  k.mass = 1e4;
+  k.particle_mass = 20;
+  Particles p = ic::sample(ic::KingModel(k), 9, 0);
+  for (std::size_t i = 0; i < p.size(); ++i) p.pos[i] += Vec3{20, 0, 0.5}, p.vel[i] += Vec3{0, 40, 0};
+  DirectSolver solver(rt);
+  const double dt_max = 1.0 / units::time_unit_myr;
+  const long steps = 300;  // 0.3 Gyr: infall, pericentre, the way out
+  auto energy = [&](const DeviceParticles& dp, const gcl::DeviceArray<cl_double4>& self,
+                    const gcl::DeviceArray<cl_double4>& ext) {
+    Particles q = p;
+    dp.download(*rt, q);
+    const auto a = self.read(*rt), e = ext.read(*rt);
+    double sum = 0;
+    for (std::size_t i = 0; i < q.size(); ++i)
+      sum += q.mass[i] * (0.5 * dot(q.vel[i], q.vel[i]) + 0.5 * a[i].s[3] + e[i].s[3]);
+    return sum;
+  };
+
+  DeviceParticles dp(*rt, p);
+  BlockStepConfig cfg;
+  cfg.dt_max = dt_max;
+  cfg.max_level = 6;
+  cfg.eta = 0.05;
+  BlockStepIntegrator block(rt, solver, dp, units::G, cfg, &field);
+  block.prepare();
+  const double e0 = energy(dp, block.acc_pot(), block.external_acc());
+  double worst_block = 0, r_min = 1e9;
+  unsigned finest = 0, coarsest = 6;
+  Particles now = p;
+  for (long s = 0; s < steps; s += 10) {
+    block.advance(10);
+    dp.download(*rt, now);
+    r_min = std::min(r_min, norm(now.pos[0]));
+    worst_block = std::max(worst_block, std::fabs(energy(dp, block.acc_pot(), block.external_acc()) / e0 - 1));
+    for (auto l : block.levels()) finest = std::max<unsigned>(finest, l), coarsest = std::min<unsigned>(coarsest, l);
+  }
+  // The same with every star on dt_max / 8.
+  DeviceParticles fp(*rt, p);
+  FixedStepIntegrator fixed(rt, solver, fp, units::G, {}, &field);
+  fixed.compute_forces();
+  const double f0 = energy(fp, fixed.acc_pot(), fixed.external_acc());
+  double worst_fixed = 0;
+  for (long s = 0; s < steps; s += 10) {
+    fixed.advance(10 * 8, dt_max / 8);
+    fixed.compute_forces();
+    worst_fixed = std::max(worst_fixed, std::fabs(energy(fp, fixed.acc_pot(), fixed.external_acc()) / f0 - 1));
+  }
+  std::printf("GC of %zu stars on an eccentric orbit, 0.3 Gyr, closest sampled approach %.1f kpc: block steps (levels %u-%u seen at sync points) max |dE/E| "
+              "%.2e with %.3g force evaluations; fixed dt_max/8: %.2e with %.3g\n",
+              p.size(), r_min, coarsest, finest, worst_block, static_cast<double>(block.particle_force_evaluations()),
+              worst_fixed, 8.0 * steps * p.size());
+  CHECK(r_min < 5);
+  CHECK(finest > coarsest);  // several levels
+  CHECK(worst_block < 3 * worst_fixed);
 }

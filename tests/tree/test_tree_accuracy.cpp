@@ -2,8 +2,10 @@
 // the direct kernel to float precision, the tree to the issue's percentiles
 // (median <= 1e-3, 99th percentile <= 1e-2 at the default theta).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <vector>
 
 #include "sim/direct_solver.h"
 #include "sim/tree_solver.h"
@@ -63,17 +65,41 @@ TEST_CASE("tree and direct solvers agree with the host direct sum on every test 
 }
 
 TEST_CASE("tree forces do not depend on the reference point beyond float rounding", "[tree]") {
-  // A GC-sized clump 60 kpc from the origin, as in a run: float32 positions relative to
-  // a nearby reference keep the 2 pc scale.
+  // A GC-sized clump: its tree forces at the origin, and moved 60 kpc out (as in a run)
+  // with the reference point moved along, agree to float rounding, far below the
+  // tree's own error; the test can tell, because the reference left at the origin,
+  // 60 kpc away, costs float32 precision.
   auto rt = test::runtime();
   TreeSolver solver(rt);
   Particles p = test::mixed_particles(3000, 12);
-  for (auto& x : p.pos) x = 0.05 * x + Vec3{60.0, 0.0, 0.0};
-  DeviceParticles dp(*rt, p);
-  gcstream::cl::DeviceArray<cl_double4> acc(*rt, p.size(), "acc");
-  solver.compute(dp, ActiveSet::everyone(*rt, p.size()), Vec3{60.0, 0.0, 0.0}, units::G, acc);
-  const auto e = test::errors_on_sample(acc.read(*rt), p, units::G, test::sample_indices(p.size(), 3000, 1));
-  std::printf("tree   60 kpc clump, local reference   %s\n", e.summary().c_str());
+  for (auto& x : p.pos) x = 0.05 * x;
+  const Vec3 shift{60.0, 0.0, 0.0};
+  Particles moved = p;
+  for (auto& x : moved.pos) x += shift;
+  auto forces = [&](const Particles& q, const Vec3& reference) {
+    DeviceParticles dp(*rt, q);
+    gcstream::cl::DeviceArray<cl_double4> acc(*rt, q.size(), "acc");
+    solver.compute(dp, ActiveSet::everyone(*rt, q.size()), reference, units::G, acc);
+    return acc.read(*rt);
+  };
+  const auto at_origin = forces(p, {}), local = forces(moved, shift + Vec3{0.01, -0.02, 0.005}),
+             distant = forces(moved, {});
+  auto median_difference = [&](const std::vector<cl_double4>& a) {
+    std::vector<double> d(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3 u{a[i].s[0], a[i].s[1], a[i].s[2]}, v{at_origin[i].s[0], at_origin[i].s[1], at_origin[i].s[2]};
+      d[i] = norm(u - v) / norm(v);
+    }
+    std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+    return d[d.size() / 2];
+  };
+  const double d_local = median_difference(local), d_distant = median_difference(distant);
+  const auto e = test::errors_on_sample(local, moved, units::G, test::sample_indices(p.size(), 3000, 1));
+  std::printf("tree   60 kpc clump: median change against the clump at the origin %.2e with a local reference, "
+              "%.2e with the reference 60 kpc away; local-reference errors %s\n",
+              d_local, d_distant, e.summary().c_str());
+  CHECK(d_local < 1e-6);
+  CHECK(d_distant > 10 * d_local);
   CHECK(e.median_acc <= 1e-3);
   CHECK(e.p99_acc <= 1e-2);
 }
