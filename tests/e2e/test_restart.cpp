@@ -127,7 +127,7 @@ struct RunDirs {
 
 }  // namespace
 
-TEST_CASE("a restart may change outputs, t_end and the step hierarchy; levels are chosen afresh",
+TEST_CASE("a restart may change outputs, t_end and the step hierarchy, whose levels are chosen afresh",
           "[e2e][restart]") {
   const RunDirs d("changes");
   REQUIRE(run_gcstream(std::string("run") + block_run + " --out " + d.original.string(), d.base / "a.log").status == 0);
