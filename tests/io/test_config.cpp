@@ -92,7 +92,7 @@ TEST_CASE("the section and key names are the documented contract", "[io][config]
         std::vector<std::string>{"model", "mass", "r0", "gamma", "particle_mass", "softening", "mass_fraction"});
   CHECK(schema_keys("Cluster") == std::vector<std::string>{"enabled", "W0", "tidal_radius", "mass", "particle_mass",
                                                            "softening", "r_p", "v_t"});
-  CHECK(schema_keys("Integration") == std::vector<std::string>{"t_end", "dt_max", "levels", "eta", "eta_jerk", "host_orbit_criterion", "fixed_step"});
+  CHECK(schema_keys("Integration") == std::vector<std::string>{"t_end", "dt_max", "levels", "eta", "host_orbit_criterion", "fixed_step"});
   CHECK(schema_keys("Output") == std::vector<std::string>{"directory", "snapshot_interval", "diagnostics_interval",
                                                           "checkpoint_interval", "overwrite"});
 }
@@ -185,6 +185,8 @@ TEST_CASE("overrides (-P): same checks, errors name the override", "[io][config]
   CHECK_THAT(error_of([&] { c.apply_override("Cluster:W1=3"); }),
              Contains("-P Cluster:W1=3") && Contains("unknown key Cluster:W1") && Contains("W0, tidal_radius"));
   CHECK_THAT(error_of([&] { c.apply_override("Clusters:W0=3"); }), Contains("unknown section 'Clusters'"));
+  // Removed (its block steps lost energy linearly): refused like any unknown key.
+  CHECK_THAT(error_of([&] { c.apply_override("Integration:eta_jerk=0.03"); }), Contains("unknown key Integration:eta_jerk"));
   CHECK_THAT(error_of([&] { c.apply_override("Gravity:solver=fmm"); }),
              Contains("Gravity:solver") && Contains("auto | direct | tree"));
   CHECK_THAT(error_of([&] { c.apply_override("Integration:levels=2.5"); }), Contains("not an integer"));
