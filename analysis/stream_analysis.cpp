@@ -1,5 +1,6 @@
 #include "analysis/stream_analysis.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -117,18 +118,29 @@ StreamAnalysis analyze_snapshot(const io::Snapshot& snap, const AnalysisOptions&
                   100.0 * a.n_stream / a.n_species, o.min_stream_stars, o.remnant.gc_mask_radius_kpc);
     a.message = line;
   } else {
-    // The species' own track for its statistics (the stars' one when the species is stars).
+    // The main wrap only (wraps.h); the species' own track for its statistics (the
+    // stars' one when the species is stars).
+    a.wraps = select_main_wrap(gather(coords.phi1_deg, stream_species), gather(view.distance, stream_species), linalg,
+                               o.wraps);
+    std::vector<std::size_t> main_wrap;
+    for (std::size_t k = 0; k < stream_species.size(); ++k)
+      if (a.wraps.main[k]) main_wrap.push_back(stream_species[k]);
     const Track species_track =
         frame_set == stream_species
             ? a.track
             : fit_track(gather(coords.phi1_deg, stream_species), gather(coords.phi2_deg, stream_species), linalg, o.track);
     StreamSample s;
-    for (std::size_t i : stream_species) {
+    for (std::size_t i : main_wrap) {
       s.phi1_deg.push_back(coords.phi1_deg[i]);
       s.dphi2_deg.push_back(coords.phi2_deg[i] - species_track(coords.phi1_deg[i]));
       s.distance_kpc.push_back(view.distance[i]);
       s.lz.push_back(angular_momentum_z(p.pos[i], p.vel[i]));
       s.vlos.push_back(view.v_los[i]);
+    }
+    if (!o.statistics.segment_kpc.empty() && !s.phi1_deg.empty()) {
+      const auto [lo, hi] = std::minmax_element(s.phi1_deg.begin(), s.phi1_deg.end());
+      const AlongStream along(species_track, a.wraps.distance_track, *lo, *hi);
+      for (double phi1 : s.phi1_deg) s.along_kpc.push_back(along(phi1));
     }
     a.statistics = stream_statistics(s, o.statistics);
     a.enough_stream_stars = false;

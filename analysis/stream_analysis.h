@@ -14,6 +14,7 @@
 #include "analysis/statistics.h"
 #include "analysis/stream_frame.h"
 #include "analysis/track.h"
+#include "analysis/wraps.h"
 #include "io/snapshot.h"
 
 namespace gcstream::analysis {
@@ -28,6 +29,7 @@ struct AnalysisOptions {
   RemnantOptions remnant;
   TrackOptions track;
   StatisticsOptions statistics;
+  WrapOptions wraps;  // stars of another wrap crossing the stream are left out of the statistics
   std::size_t min_stream_stars = 100;  // fewer unmasked particles of the species: no statistics
   double profile_half_range_deg = 10.0, profile_bin_deg = 0.1;
   double counts_bin_deg = 1.0, counts_band_deg = 1.5;
@@ -43,7 +45,8 @@ struct StreamAnalysis {
   Vec3 gc_stream_coords{}, micro_galaxy_stream_coords{};  // (phi1, phi2, distance) when found
   bool has_track = false;
   Track track;  // fitted to the unmasked cluster stars (the narrow component), else to the species
-  std::vector<StreamStatistics> statistics;  // one per segment length
+  WrapSelection wraps;  // of the species' stream stars (when there are enough of them)
+  std::vector<StreamStatistics> statistics;  // one per segment length, main-wrap stars only
   bool enough_stream_stars = false;
   std::string message;  // why there are no statistics, when there are none
   Histogram profile_stars, profile_dm, counts;

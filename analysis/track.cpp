@@ -14,6 +14,39 @@ double Track::operator()(double phi1_deg) const {
   return y;
 }
 
+namespace {
+
+// The track held at its end values outside its fitted range.
+double held(const Track& t, double phi1) { return t(std::min(std::max(phi1, t.phi1_min), t.phi1_max)); }
+
+}  // namespace
+
+AlongStream::AlongStream(const Track& phi2, const Track& distance, double lo, double hi, double step) {
+  lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);
+  lo_ = lo, step_ = step;
+  const std::size_t n = static_cast<std::size_t>(std::ceil((hi - lo) / step)) + 1;
+  s_.assign(n + 1, 0.0);
+  const double rad = 0.017453292519943295;
+  for (std::size_t k = 1; k <= n; ++k) {
+    const double a = lo + (k - 1) * step, b = a + step, m = 0.5 * (a + b);
+    const double d = held(distance, m), dd = (held(distance, b) - held(distance, a)) / (step * rad);
+    const double p2 = held(phi2, m) * rad, dp2 = (held(phi2, b) - held(phi2, a)) / step;
+    const double ds = std::sqrt(d * d * (std::cos(p2) * std::cos(p2) + dp2 * dp2) + dd * dd) * step * rad;
+    s_[k] = s_[k - 1] + ds;
+  }
+  const double zero = (*this)(0.0);
+  for (auto& v : s_) v -= zero;
+}
+
+double AlongStream::operator()(double phi1) const {
+  if (s_.empty()) return 0;
+  const double u = (phi1 - lo_) / step_;
+  if (u <= 0) return s_.front();
+  const std::size_t k = static_cast<std::size_t>(u);
+  if (k + 1 >= s_.size()) return s_.back();
+  return s_[k] + (u - k) * (s_[k + 1] - s_[k]);
+}
+
 double robust_sigma(std::vector<double> v) {
   if (v.empty()) return 0;
   auto median = [](std::vector<double>& a) {

@@ -31,6 +31,23 @@ struct Track {
 Track fit_track(const std::vector<double>& phi1_deg, const std::vector<double>& phi2_deg, const Linalg& linalg,
                 const TrackOptions& options = {});
 
+// Path length along the stream in kpc, zero at phi1 = 0 (the remnant), negative
+// behind it: the integral of ds = sqrt(D^2 (cos^2 phi2 + phi2'^2) + D'^2) dphi1 along the
+// phi2 track and the distance track D(phi1) (angles in radians). Outside a track's
+// fitted range the track is held at its end value, so the tails' polynomials are not
+// extrapolated. Tabulated once in steps of step_deg, interpolated linearly.
+class AlongStream {
+ public:
+  AlongStream() = default;
+  AlongStream(const Track& phi2_track, const Track& distance_track, double phi1_lo_deg, double phi1_hi_deg,
+              double step_deg = 0.05);
+  double operator()(double phi1_deg) const;
+
+ private:
+  double lo_ = 0, step_ = 1;
+  std::vector<double> s_;  // at lo_ + k step_
+};
+
 // Robust scale 1.4826 * median(|v - median(v)|); 0 for an empty input.
 double robust_sigma(std::vector<double> v);
 

@@ -31,21 +31,49 @@ json clump_json(const std::optional<Clump>& c, const Vec3& sky) {
           {"phi1_deg", sky.x}, {"phi2_deg", sky.y}, {"distance_kpc", sky.z}};
 }
 
+// The narrow component and the cocoon (analysis/decomposition.h); with one component
+// w_cocoon_pc is null and f_cocoon 0, and "fit" keeps the rejected two-Gaussian fit.
+json decomposition_json(const Decomposition& d) {
+  if (!d.valid()) return {{"n", d.n}, {"n_components", 0}};
+  return {{"n", d.n}, {"n_components", d.n_components}, {"definition", "two-Gaussian maximum likelihood, BIC"},
+          {"w_narrow_pc", num(d.narrow.width)}, {"w_cocoon_pc", num(d.cocoon.width)}, {"f_cocoon", d.cocoon.fraction},
+          {"sigma_lz_narrow", num(d.narrow.sigma_lz)}, {"sigma_lz_cocoon", num(d.cocoon.sigma_lz)},
+          {"sigma_vlos_narrow", num(d.narrow.sigma_vlos)}, {"sigma_vlos_cocoon", num(d.cocoon.sigma_vlos)},
+          {"delta_bic", num(d.delta_bic)}, {"ln_l_single", num(d.ln_l_single)}, {"ln_l_double", num(d.ln_l_double)},
+          {"fit", {{"w_narrow_pc", num(d.fit_narrow_width)}, {"w_cocoon_pc", num(d.fit_cocoon_width)},
+                   {"f_cocoon", num(d.fit_cocoon_fraction)}}}};
+}
+
 json statistics_json(const StreamStatistics& st) {
   json segments = json::array();
-  for (const auto& s : st.segments)
-    segments.push_back({{"phi1_lo_deg", s.phi1_lo}, {"phi1_hi_deg", s.phi1_hi}, {"n", s.n},
-                        {"distance_kpc", s.distance_kpc}, {"w_pc", num(s.w_pc)}, {"sigma_lz", num(s.sigma_lz)},
-                        {"sigma_vlos", num(s.sigma_vlos)}});
-  return {{"segmentation", st.segmentation}, {"segment_deg", st.segment_deg},
-          {"stars_per_segment", st.stars_per_segment}, {"n_segments", st.segments.size()},
+  for (const auto& s : st.segments) {
+    json seg{{"phi1_lo_deg", s.phi1_lo}, {"phi1_hi_deg", s.phi1_hi}, {"n", s.n},
+             {"distance_kpc", s.distance_kpc}, {"w_pc", num(s.w_pc)}, {"sigma_lz", num(s.sigma_lz)},
+             {"sigma_vlos", num(s.sigma_vlos)}, {"decomposition", decomposition_json(s.profile)}};
+    if (st.segment_kpc > 0) seg["along_lo_kpc"] = s.along_lo_kpc, seg["along_hi_kpc"] = s.along_hi_kpc;
+    segments.push_back(seg);
+  }
+  const Decomposition& d = st.stacked;
+  return {{"segmentation", st.segmentation}, {"definition", st.definition}, {"segment_deg", st.segment_deg},
+          {"segment_kpc", st.segment_kpc}, {"stars_per_segment", st.stars_per_segment},
+          {"n_segments", st.segments.size()},
           {"w_pc", num(st.w_pc.value)}, {"w_pc_err", num(st.w_pc.err)},
           {"sigma_lz", num(st.sigma_lz.value)}, {"sigma_lz_err", num(st.sigma_lz.err)},
           {"sigma_vlos", num(st.sigma_vlos.value)}, {"sigma_vlos_err", num(st.sigma_vlos.err)},
-          {"segments", segments}};
+          {"w_narrow_pc", d.valid() ? num(d.narrow.width) : json(nullptr)},
+          {"w_cocoon_pc", d.valid() ? num(d.cocoon.width) : json(nullptr)},
+          {"f_cocoon", d.valid() ? json(d.cocoon.fraction) : json(nullptr)},
+          {"decomposition", decomposition_json(d)}, {"segments", segments}};
 }
 
-json snapshot_json(const std::string& file, const StreamAnalysis& a, int track_degree) {
+json wraps_json(const WrapSelection& w, double window_sigma) {
+  return {{"applied", w.applied}, {"window_sigma", window_sigma}, {"excluded", w.n_other},
+          {"depth_sigma_kpc", w.depth_sigma_kpc}, {"window_kpc", w.window_kpc},
+          {"distance_track", {{"coefficients", w.distance_track.coefficients}, {"centre_deg", w.distance_track.centre},
+                              {"scale_deg", w.distance_track.scale}}}};
+}
+
+json snapshot_json(const std::string& file, const StreamAnalysis& a, int track_degree, double wrap_window_sigma) {
   json j{{"file", file}, {"time_gyr", a.time_gyr}, {"species", species_name(a.species)},
          {"n_particles", a.n_particles}, {"n_species", a.n_species}, {"n_stream", a.n_stream},
          {"status", a.enough_stream_stars ? "ok" : "too_few_stream_stars"}, {"message", a.message},
@@ -61,8 +89,12 @@ json snapshot_json(const std::string& file, const StreamAnalysis& a, int track_d
   // The headline keys are those of the first segmentation; all of them are in "statistics".
   const StreamStatistics none;
   const auto& first = a.statistics.empty() ? none : a.statistics.front();
-  for (const char* key : {"w_pc", "w_pc_err", "sigma_lz", "sigma_lz_err", "sigma_vlos", "sigma_vlos_err"})
-    j[key] = a.enough_stream_stars ? statistics_json(first)[key] : json(nullptr);
+  const json headline = statistics_json(first);
+  for (const char* key : {"w_pc", "w_pc_err", "sigma_lz", "sigma_lz_err", "sigma_vlos", "sigma_vlos_err", "w_narrow_pc",
+                          "w_cocoon_pc", "f_cocoon"})
+    j[key] = a.enough_stream_stars ? headline[key] : json(nullptr);
+  j["definition"] = headline["definition"];
+  if (a.enough_stream_stars) j["other_wrap"] = wraps_json(a.wraps, wrap_window_sigma);
   j["statistics"] = json::array();
   for (const auto& st : a.statistics) j["statistics"].push_back(statistics_json(st));
   j["profiles"] = {{"stars", histogram_json(a.profile_stars)}, {"dm", histogram_json(a.profile_dm)},
@@ -95,6 +127,16 @@ json points_json(const std::string& file, const io::Snapshot& snap, const Stream
           {"status", a.enough_stream_stars ? "ok" : "too_few_stream_stars"}};
 }
 
+// "w 41 pc + cocoon 290 pc (f 0.25)", "one component, w 40 pc" or "".
+std::string components_line(const Decomposition& d) {
+  char s[96] = "";
+  if (d.n_components == 2)
+    std::snprintf(s, sizeof s, "%.1f pc + cocoon %.1f pc (f %.3f)", d.narrow.width, d.cocoon.width, d.cocoon.fraction);
+  else if (d.n_components == 1)
+    std::snprintf(s, sizeof s, "one component, %.1f pc", d.narrow.width);
+  return s;
+}
+
 void print_snapshot(std::FILE* out, const std::string& file, const StreamAnalysis& a) {
   std::fprintf(out, "%s  t = %.3f Gyr  %s: %zu, outside the remnant masks %zu (%.1f%%)\n",
                std::filesystem::path(file).filename().c_str(), a.time_gyr, species_name(a.species), a.n_species,
@@ -115,23 +157,20 @@ void print_snapshot(std::FILE* out, const std::string& file, const StreamAnalysi
     std::fprintf(out, "  %s\n", a.message.c_str());
     return;
   }
-  std::fprintf(out, "  %-12s %6s %18s %24s %20s\n", "segments", "n_seg", "w [pc]", "sigma_Lz [kpc km/s]",
-               "sigma_vlos [km/s]");
+  if (a.wraps.n_other > 0)
+    std::fprintf(out, "  %zu stars of another wrap left out (|d - D(phi1)| > %.2f kpc)\n", a.wraps.n_other,
+                 a.wraps.window_kpc);
+  std::fprintf(out, "  %-12s %6s %18s %24s %20s   %s\n", "segments", "n_seg", "w [pc]", "sigma_Lz [kpc km/s]",
+               "sigma_vlos [km/s]", "narrow + cocoon (stacked profile)");
   for (const auto& st : a.statistics) {
     if (!st.valid()) {
       std::fprintf(out, "  %-12s %6zu  too few stars per segment\n", st.segmentation.c_str(), st.segments.size());
       continue;
     }
-    std::fprintf(out, "  %-12s %6zu %9.1f +- %6.1f %14.2f +- %7.2f %11.3f +- %6.3f\n", st.segmentation.c_str(),
+    std::fprintf(out, "  %-12s %6zu %9.1f +- %6.1f %14.2f +- %7.2f %11.3f +- %6.3f   %s\n", st.segmentation.c_str(),
                  st.segments.size(), st.w_pc.value, st.w_pc.err, st.sigma_lz.value, st.sigma_lz.err,
-                 st.sigma_vlos.value, st.sigma_vlos.err);
+                 st.sigma_vlos.value, st.sigma_vlos.err, components_line(st.stacked).c_str());
   }
-}
-
-std::string label_of(double segment_deg) {
-  char label[32];
-  std::snprintf(label, sizeof label, "%g deg", segment_deg);
-  return label;
 }
 
 // "+4.2 %/Gyr", or "n/a" without a fit.
@@ -163,7 +202,20 @@ void add_analyze_options(CLI::App* sub, AnalyzeOptions& o) {
                   "Segment lengths along phi1 in degrees, comma-separated; each gets its own statistics (default 5)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
+  sub->add_option("--segment-kpc", o.segment_kpc,
+                  "Segment lengths in kpc along the stream (path along the track, from the remnant), "
+                  "comma-separated, instead of degrees")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   sub->add_option("--stars-per-segment", o.stars_per_segment, "Segments of this many stars instead of degrees");
+  sub->add_option("--clip", o.clip_sigma,
+                  "Clip each segment's outliers iteratively at SIGMA (the earlier estimator, e.g. 4); default 0: the "
+                  "paper's plain dispersion")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--wrap-window", o.wrap_window_sigma,
+                  "Leave out stars of another wrap: |distance - distance track| beyond this many depth sigmas "
+                  "(default 10; 0 keeps every star)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--min-stars-per-segment", o.min_stars_per_segment, "Sparser segments are skipped (default 20)");
   sub->add_option("--min-stream-stars", o.min_stream_stars,
                   "Fewer stars outside the remnant masks: no statistics (default 100)");
@@ -195,7 +247,10 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
   ao.remnant.circular_speed = host_circular_speed;
   ao.track.degree = o.track_degree;
   ao.statistics.segment_deg = o.segment_deg;
+  ao.statistics.segment_kpc = o.segment_kpc;
   ao.statistics.stars_per_segment = o.stars_per_segment;
+  ao.statistics.clip_sigma = o.clip_sigma;
+  ao.wraps.window_sigma = o.wrap_window_sigma;
   ao.statistics.min_stars_per_segment = o.min_stars_per_segment;
   ao.min_stream_stars = o.min_stream_stars;
   std::shared_ptr<cl::Runtime> rt;
@@ -205,7 +260,9 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
                    {"observer", {{"name", ao.observer.name}, {"position_kpc", vec(ao.observer.position)},
                                  {"velocity_kms", vec(ao.observer.velocity)}}},
                    {"options", {{"species", o.species}, {"segment_deg", o.segment_deg},
-                                {"stars_per_segment", o.stars_per_segment},
+                                {"segment_kpc", o.segment_kpc}, {"stars_per_segment", o.stars_per_segment},
+                                {"definition", statistic_definition(o.clip_sigma)}, {"clip_sigma", o.clip_sigma},
+                                {"wrap_window_sigma", o.wrap_window_sigma},
                                 {"min_stars_per_segment", o.min_stars_per_segment},
                                 {"min_stream_stars", o.min_stream_stars}, {"track_degree", o.track_degree},
                                 {"mask_radius_kpc", o.mask_radius_kpc}, {"linalg", linalg->name()}}},
@@ -230,15 +287,14 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
       throw std::runtime_error(files[k] + ": " + e.what());
     }
     print_snapshot(out, files[k], a);
-    result.report["snapshots"].push_back(snapshot_json(files[k], a, o.track_degree));
+    result.report["snapshots"].push_back(snapshot_json(files[k], a, o.track_degree, o.wrap_window_sigma));
     times.push_back(a.time_gyr);
-    const std::size_t n_sets = o.stars_per_segment > 0 ? 1 : o.segment_deg.size();
-    per_length.resize(n_sets);
-    for (std::size_t s = 0; s < n_sets; ++s) {
+    const auto labels = segmentation_labels(ao.statistics);
+    per_length.resize(labels.size());
+    for (std::size_t s = 0; s < labels.size(); ++s) {
       StreamStatistics st;
       if (s < a.statistics.size() && a.enough_stream_stars) st = a.statistics[s];
-      st.segmentation = o.stars_per_segment > 0 ? std::to_string(o.stars_per_segment) + " stars"
-                                                : label_of(o.segment_deg[s]);
+      st.segmentation = labels[s];
       per_length[s].push_back(st);
     }
     if (last) result.points = points_json(files[k], snap, a);
@@ -248,6 +304,7 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
     for (const auto& stats : per_length) {
       const TimeSeries ts = time_series(times, stats, o.from_gyr);
       json j{{"segmentation", stats.empty() ? "" : stats.front().segmentation},
+             {"definition", statistic_definition(o.clip_sigma)},
              {"from_gyr", o.from_gyr}, {"time_gyr", ts.time_gyr}};
       for (const auto& [key, series] : {std::pair{"w_pc", &ts.w_pc}, std::pair{"sigma_lz", &ts.sigma_lz},
                                         std::pair{"sigma_vlos", &ts.sigma_vlos}}) {

@@ -15,7 +15,10 @@ struct AnalyzeOptions {
   std::string input;  // SNAPSHOT or RUN_DIR
   std::string species = "stars";
   std::vector<double> segment_deg{5.0};
+  std::vector<double> segment_kpc;  // non-empty: lengths along the stream instead of degrees
   std::size_t stars_per_segment = 0;
+  double clip_sigma = 0;            // 0: the paper's plain dispersion; > 0: the clipped estimator
+  double wrap_window_sigma = 10;    // other-wrap cut in depth sigmas (analysis/wraps.h); 0: none
   std::size_t min_stars_per_segment = 20;
   std::size_t min_stream_stars = 100;
   int track_degree = 3;

@@ -31,7 +31,8 @@ Action add_analyze_command(CLI::App& app) {
   add_analyze_options(sub, c->analysis);
   sub->add_option("--json", c->json,
                   "Write the statistics as JSON to FILE ('-' for stdout): per snapshot w_pc, w_pc_err, sigma_lz, "
-                  "sigma_lz_err, sigma_vlos, sigma_vlos_err, all segment lengths, profiles; time_series for a run dir");
+                  "sigma_lz_err, sigma_vlos, sigma_vlos_err, definition (plain or clipped), w_narrow_pc, w_cocoon_pc, "
+                  "f_cocoon, all segmentations, profiles; time_series for a run dir");
   sub->add_option("--export", c->export_path,
                   "Write the last snapshot's phi1, phi2, L_z of the stars (and a DM subsample) as JSON for plot_stream.py");
   return [c] { return run_analyze(*c); };
