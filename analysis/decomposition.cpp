@@ -16,22 +16,20 @@ struct Mixture {
   double ln_l = -std::numeric_limits<double>::infinity();
 };
 
-// ln of each component's weighted density at x; their log-sum-exp is the star's ln L.
-void component_logs(const Mixture& m, double x, double& ln_a, double& ln_b) {
-  const double za = (x - m.mu) / m.s_narrow, zb = (x - m.mu) / m.s_cocoon;
-  ln_a = std::log1p(-m.f) - std::log(m.s_narrow) - half_ln_two_pi - 0.5 * za * za;
-  ln_b = std::log(m.f) - std::log(m.s_cocoon) - half_ln_two_pi - 0.5 * zb * zb;
-}
-
 // Posterior cocoon membership of every star; returns ln L.
 double expectation(const Mixture& m, const std::vector<double>& x, std::vector<double>& r) {
+  // ln of each component's weighted density at x: a constant and -z^2/2.
+  const double ln_a0 = std::log1p(-m.f) - std::log(m.s_narrow) - half_ln_two_pi;
+  const double ln_b0 = std::log(m.f) - std::log(m.s_cocoon) - half_ln_two_pi;
+  const double ia = 0.5 / (m.s_narrow * m.s_narrow), ib = 0.5 / (m.s_cocoon * m.s_cocoon);
   double ln_l = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    double a, b;
-    component_logs(m, x[i], a, b);
-    const double top = std::max(a, b), total = top + std::log(std::exp(a - top) + std::exp(b - top));
-    r[i] = std::exp(b - total);
-    ln_l += total;
+    const double d2 = (x[i] - m.mu) * (x[i] - m.mu);
+    const double a = ln_a0 - ia * d2, b = ln_b0 - ib * d2;
+    // log-sum-exp through the smaller term only: one exp and one log1p per star.
+    const double e = std::exp(-std::fabs(a - b));
+    r[i] = b >= a ? 1 / (1 + e) : e / (1 + e);
+    ln_l += std::max(a, b) + std::log1p(e);
   }
   return ln_l;
 }
@@ -41,6 +39,7 @@ double expectation(const Mixture& m, const std::vector<double>& x, std::vector<d
 Mixture fit_two_gaussians(const std::vector<double>& x, Mixture m, double scale, int max_iterations) {
   const std::size_t n = x.size();
   std::vector<double> r(n);
+  m.ln_l = -std::numeric_limits<double>::infinity();
   for (int it = 0; it < max_iterations; ++it) {
     const double ln_l = expectation(m, x, r);
     double sr = 0, sa = 0, sb = 0;
@@ -62,9 +61,13 @@ Mixture fit_two_gaussians(const std::vector<double>& x, Mixture m, double scale,
     next.mu = swx / sw;
     const bool converged = std::fabs(next.f - m.f) < 1e-8 && std::fabs(next.s_narrow / m.s_narrow - 1) < 1e-8 &&
                            std::fabs(next.s_cocoon / m.s_cocoon - 1) < 1e-8 && std::fabs(next.mu - m.mu) < 1e-8 * scale;
+    // On a flat likelihood (a Gaussian split into two alike halves) EM creeps without
+    // end; a gain below 1e-8 n in ln L leaves the parameters ~0.1% (far less than their
+    // errors) from the maximum even where EM converges slowly.
+    const bool flat = ln_l - m.ln_l < 1e-8 * n + 1e-9;
     m = next;
     m.ln_l = ln_l;
-    if (converged) break;
+    if (converged || flat) break;
   }
   m.ln_l = expectation(m, x, r);
   return m;
@@ -102,13 +105,17 @@ std::pair<double, double> unmixed_dispersions(const std::vector<double>& v, cons
   return {var_n >= 0 ? std::sqrt(var_n) : nan, var_c >= 0 ? std::sqrt(var_c) : nan};
 }
 
-}  // namespace
+std::vector<double> strided(const std::vector<double>& v, std::size_t stride) {
+  if (stride <= 1) return v;
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); i += stride) out.push_back(v[i]);
+  return out;
+}
 
-Decomposition decompose_profile(const std::vector<double>& x, const std::vector<double>& lz,
-                                const std::vector<double>& vlos, const DecompositionOptions& o) {
+Decomposition fit(const std::vector<double>& x, const std::vector<double>& lz, const std::vector<double>& vlos,
+                  const DecompositionOptions& o) {
   Decomposition d;
-  d.n = x.size();
-  if (d.n < std::max<std::size_t>(o.min_stars, 8)) return d;
+  d.n = d.n_used = x.size();
   const double n = static_cast<double>(d.n);
   double mean = 0;
   for (double v : x) mean += v;
@@ -120,7 +127,7 @@ Decomposition decompose_profile(const std::vector<double>& x, const std::vector<
   d.ln_l_single = -n * (half_ln_two_pi + std::log(s_single) + 0.5);
 
   // The narrow part from the robust scale, the cocoon from the plain one; several
-  // starting fractions, the best likelihood wins.
+  // starting fractions, 10 iterations each, the best continued to convergence.
   const double robust = std::max(robust_sigma(x), 1e-3 * s_single);
   std::vector<double> sorted = x;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
@@ -131,8 +138,15 @@ Decomposition decompose_profile(const std::vector<double>& x, const std::vector<
     start.s_narrow = 0.8 * robust;
     start.s_cocoon = std::max(3 * robust, s_single);
     start.f = f0;
-    const Mixture m = fit_two_gaussians(x, start, s_single, o.max_iterations);
+    const Mixture m = fit_two_gaussians(x, start, s_single, 10);
     if (m.ln_l > best.ln_l) best = m;
+  }
+  // A start that has fallen below half the width ratio is a Gaussian split into two
+  // alike halves, on a flat likelihood where EM creeps: it is not followed far (its
+  // Delta BIC is then a lower bound, and it cannot be reported as a cocoon anyway).
+  if (std::isfinite(best.ln_l)) {
+    const double ratio = std::max(best.s_cocoon / best.s_narrow, best.s_narrow / best.s_cocoon);
+    best = fit_two_gaussians(x, best, s_single, ratio < 0.5 * o.min_width_ratio ? 50 : o.max_iterations);
   }
   if (best.s_narrow > best.s_cocoon) std::swap(best.s_narrow, best.s_cocoon), best.f = 1 - best.f;
   const bool fitted = std::isfinite(best.ln_l);
@@ -158,6 +172,21 @@ Decomposition decompose_profile(const std::vector<double>& x, const std::vector<
     d.narrow.sigma_lz = plain_dispersion(lz);
     d.narrow.sigma_vlos = plain_dispersion(vlos);
   }
+  return d;
+}
+
+}  // namespace
+
+Decomposition decompose_profile(const std::vector<double>& x, const std::vector<double>& lz,
+                                const std::vector<double>& vlos, const DecompositionOptions& o) {
+  if (x.size() < std::max<std::size_t>(o.min_stars, 8)) {
+    Decomposition d;
+    d.n = x.size();
+    return d;
+  }
+  const std::size_t stride = o.max_stars > 0 ? (x.size() + o.max_stars - 1) / o.max_stars : 1;
+  Decomposition d = fit(strided(x, stride), strided(lz, stride), strided(vlos, stride), o);
+  d.n = x.size();
   return d;
 }
 

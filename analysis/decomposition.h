@@ -26,9 +26,12 @@ namespace gcstream::analysis {
 
 struct DecompositionOptions {
   std::size_t min_stars = 200;  // fewer: no fit (n_components = 0)
+  // More stars than this (a DM profile, species all): the fit uses every k-th star,
+  // k = ceil(n / max_stars); the statistical errors at 20000 stars are ~1%.
+  std::size_t max_stars = 20000;
   double bic_margin = 10;       // "very strong" evidence on the usual BIC scale
   double min_width_ratio = 3;   // s_cocoon / s_narrow below this: one component
-  int max_iterations = 2000;
+  int max_iterations = 300;  // a real cocoon converges in < 100; a Gaussian split in two creeps
 };
 
 struct ProfileComponent {
@@ -39,7 +42,8 @@ struct ProfileComponent {
 };
 
 struct Decomposition {
-  std::size_t n = 0;
+  std::size_t n = 0;       // stars offered
+  std::size_t n_used = 0;  // stars fitted (n, or the strided subsample)
   int n_components = 0;  // 0: too few stars; 1; 2
   double centre = std::numeric_limits<double>::quiet_NaN();
   ProfileComponent narrow;  // with one component: the single Gaussian, fraction 1

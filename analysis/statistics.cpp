@@ -53,7 +53,9 @@ SegmentStatistics measure(const StreamSample& s, const std::vector<std::size_t>&
   seg.sigma_vlos = detrended_dispersion(t, vlos, o.clip_sigma);
   Residuals r{line_residuals(t, dphi2), line_residuals(t, lz), line_residuals(t, vlos)};
   for (auto& x : r.offset_pc) x *= pc_per_rad;
-  seg.profile = decompose_profile(r.offset_pc, r.lz, r.vlos, o.decomposition);
+  DecompositionOptions per_segment = o.decomposition;
+  per_segment.max_stars = o.segment_profile_max_stars;
+  seg.profile = decompose_profile(r.offset_pc, r.lz, r.vlos, per_segment);
   if (std::isfinite(seg.w_pc) && std::isfinite(seg.sigma_lz) && std::isfinite(seg.sigma_vlos)) {
     stack.offset_pc.insert(stack.offset_pc.end(), r.offset_pc.begin(), r.offset_pc.end());
     stack.lz.insert(stack.lz.end(), r.lz.begin(), r.lz.end());

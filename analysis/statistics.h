@@ -56,7 +56,8 @@ struct StatisticsOptions {
   std::size_t min_stars_per_segment = 20;  // sparser segments are skipped
   std::size_t min_segments = 2;            // fewer usable segments: no estimate
   double clip_sigma = 0.0;               // 0: the plain dispersion (default); > 0: clipped at this many sigma
-  DecompositionOptions decomposition;
+  DecompositionOptions decomposition;   // of the stacked profile
+  std::size_t segment_profile_max_stars = 5000;  // each segment's own decomposition: a strided subsample beyond
 };
 
 // "plain" or "clipped 4 sigma".

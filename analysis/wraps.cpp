@@ -11,7 +11,14 @@ WrapSelection select_main_wrap(const std::vector<double>& phi1, const std::vecto
   s.main.assign(phi1.size(), 1);
   TrackOptions to;
   to.degree = o.distance_degree;
-  s.distance_track = fit_track(phi1, distance, linalg, to);
+  const std::size_t stride = o.max_track_stars > 0 ? (phi1.size() + o.max_track_stars - 1) / o.max_track_stars : 1;
+  if (stride <= 1) {
+    s.distance_track = fit_track(phi1, distance, linalg, to);
+  } else {
+    std::vector<double> p, d;
+    for (std::size_t i = 0; i < phi1.size(); i += stride) p.push_back(phi1[i]), d.push_back(distance[i]);
+    s.distance_track = fit_track(p, d, linalg, to);
+  }
   if (!(o.window_sigma > 0)) return s;
   std::vector<double> r(phi1.size());
   for (std::size_t i = 0; i < r.size(); ++i) r[i] = distance[i] - s.distance_track(phi1[i]);

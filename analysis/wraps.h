@@ -24,6 +24,7 @@ struct WrapOptions {
   double window_sigma = 10;    // 0: keep every star (no wrap exclusion)
   double min_window_kpc = 1.0;  // the distance track's misfit must not cut a narrow stream
   int distance_degree = 5;     // distance varies more along an eccentric orbit than phi2
+  std::size_t max_track_stars = 50000;  // the distance track from every k-th star beyond this
 };
 
 struct WrapSelection {

@@ -54,10 +54,31 @@ TEST_CASE("membership-weighted velocity dispersions of the narrow component and 
     x.push_back((cocoon ? 300 : 40) * g(rng));
     v.push_back((cocoon ? 4.0 : 1.0) * g(rng));
   }
-  const auto d = decompose_profile(x, v, v);
+  // All 30000 stars: the narrow component's dispersion is the noisier one, since
+  // ~2000 cocoon stars with 16x its variance share its core and are subtracted.
+  DecompositionOptions o;
+  o.max_stars = 0;
+  const auto d = decompose_profile(x, v, v, o);
   REQUIRE(d.n_components == 2);
+  CHECK(d.n_used == 30000);
   CHECK(d.narrow.sigma_vlos == Approx(1.0).epsilon(0.05));
   CHECK(d.cocoon.sigma_vlos == Approx(4.0).epsilon(0.05));
+  // The plain membership-weighted dispersion would mix in the cocoon's core stars.
+  double sw = 0, swv = 0;
+  std::vector<double> r(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double za = x[i] / d.narrow.width, zb = x[i] / d.cocoon.width;
+    const double a = d.narrow.fraction / d.narrow.width * std::exp(-0.5 * za * za);
+    const double b = d.cocoon.fraction / d.cocoon.width * std::exp(-0.5 * zb * zb);
+    sw += a / (a + b), swv += a / (a + b) * v[i] * v[i];
+  }
+  CHECK(std::sqrt(swv / sw) > 1.3);
+  // Beyond max_stars the fit uses every k-th star.
+  o.max_stars = 10000;
+  const auto sub = decompose_profile(x, v, v, o);
+  CHECK(sub.n == 30000);
+  CHECK(sub.n_used == 10000);
+  CHECK(sub.narrow.width == Approx(40).epsilon(0.05));
   CHECK(d.narrow.sigma_lz == d.narrow.sigma_vlos);
 }
 

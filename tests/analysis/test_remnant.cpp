@@ -72,10 +72,17 @@ TEST_CASE("a micro-galaxy (stars bound to a surviving subhalo) is found apart fr
   CHECK(r.subhalo->jacobi_radius == Approx(1.3).epsilon(0.1));
   CHECK(r.micro_galaxy->bound_count > 250);  // ~92% of the tracers lie within r_J
   CHECK(r.micro_galaxy->bound_count <= 300);
-  const auto a = analyze_snapshot(snap, test::default_analysis(), cpu_linalg());
+  // ~22 tracers of the Plummer tails lie beyond r_J, unmasked, up to 6 kpc off the
+  // stream: the paper's plain dispersion counts them (as debris of the micro-galaxy),
+  // the clipped estimator leaves them out and sees the stream alone.
+  auto o = test::default_analysis();
+  o.statistics.clip_sigma = 4;
+  const auto a = analyze_snapshot(snap, o, cpu_linalg());
   REQUIRE(a.enough_stream_stars);
   CHECK(a.statistics[0].w_pc.value == Approx(100).epsilon(0.03));
   CHECK(a.micro_galaxy_stream_coords.x > 10);  // ahead of the GC along phi1
+  const auto plain = analyze_snapshot(snap, test::default_analysis(), cpu_linalg());
+  CHECK(plain.statistics[0].w_pc.value > a.statistics[0].w_pc.value);
 }
 
 TEST_CASE("a cluster that has not made a stream reports too few stream stars instead of a width", "[analysis]") {
