@@ -200,6 +200,15 @@ TEST_CASE("analyze and plot a run directory, and refuse bad input with one line"
   for (const char* key : {"w_pc", "w_pc_err", "sigma_lz", "sigma_lz_err", "sigma_vlos", "sigma_vlos_err"})
     CHECK(doc["snapshots"][2].contains(key));
   CHECK(doc.contains("time_series"));
+  for (const char* key : {"w_narrow_pc", "w_cocoon_pc", "f_cocoon"}) CHECK(doc["snapshots"][2].contains(key));
+  CHECK(doc["snapshots"][2]["definition"] == "plain");
+  const auto clipped = gcstream("analyze " + dir.string() + "/snapshot_002.hdf5 --clip 4 --segment-kpc 1,2 --json -");
+  INFO(clipped.err);
+  REQUIRE(clipped.status == 0);
+  const auto cdoc = nlohmann::json::parse(clipped.out);
+  CHECK(cdoc["options"]["definition"] == "clipped 4 sigma");
+  CHECK(cdoc["options"]["segment_kpc"] == nlohmann::json::array({1.0, 2.0}));
+  CHECK(cdoc["snapshots"][0]["definition"] == "clipped 4 sigma");
   const auto p = gcstream("plot " + dir.string());
   INFO(p.err);
   CHECK(p.status == 0);

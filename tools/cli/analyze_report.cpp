@@ -73,7 +73,7 @@ json wraps_json(const WrapSelection& w, double window_sigma) {
                               {"scale_deg", w.distance_track.scale}}}};
 }
 
-json snapshot_json(const std::string& file, const StreamAnalysis& a, int track_degree, double wrap_window_sigma) {
+json snapshot_json(const std::string& file, const StreamAnalysis& a, const AnalyzeOptions& o) {
   json j{{"file", file}, {"time_gyr", a.time_gyr}, {"species", species_name(a.species)},
          {"n_particles", a.n_particles}, {"n_species", a.n_species}, {"n_stream", a.n_stream},
          {"status", a.enough_stream_stars ? "ok" : "too_few_stream_stars"}, {"message", a.message},
@@ -82,7 +82,7 @@ json snapshot_json(const std::string& file, const StreamAnalysis& a, int track_d
          {"micro_galaxy", clump_json(a.remnants.micro_galaxy, a.micro_galaxy_stream_coords)},
          {"frame", {{"rotation", a.frame.rotation}, {"pole", vec(a.frame.pole())}, {"origin", vec(a.frame.origin())}}}};
   if (a.has_track)
-    j["track"] = {{"degree", track_degree}, {"coefficients", a.track.coefficients}, {"centre_deg", a.track.centre},
+    j["track"] = {{"degree", o.track_degree}, {"coefficients", a.track.coefficients}, {"centre_deg", a.track.centre},
                   {"scale_deg", a.track.scale}, {"phi1_min_deg", a.track.phi1_min},
                   {"phi1_max_deg", a.track.phi1_max}, {"scatter_deg", a.track.scatter_deg},
                   {"n_used", a.track.n_used}};
@@ -93,8 +93,8 @@ json snapshot_json(const std::string& file, const StreamAnalysis& a, int track_d
   for (const char* key : {"w_pc", "w_pc_err", "sigma_lz", "sigma_lz_err", "sigma_vlos", "sigma_vlos_err", "w_narrow_pc",
                           "w_cocoon_pc", "f_cocoon"})
     j[key] = a.enough_stream_stars ? headline[key] : json(nullptr);
-  j["definition"] = headline["definition"];
-  if (a.enough_stream_stars) j["other_wrap"] = wraps_json(a.wraps, wrap_window_sigma);
+  j["definition"] = statistic_definition(o.clip_sigma);
+  if (a.enough_stream_stars) j["other_wrap"] = wraps_json(a.wraps, o.wrap_window_sigma);
   j["statistics"] = json::array();
   for (const auto& st : a.statistics) j["statistics"].push_back(statistics_json(st));
   j["profiles"] = {{"stars", histogram_json(a.profile_stars)}, {"dm", histogram_json(a.profile_dm)},
@@ -287,7 +287,7 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
       throw std::runtime_error(files[k] + ": " + e.what());
     }
     print_snapshot(out, files[k], a);
-    result.report["snapshots"].push_back(snapshot_json(files[k], a, o.track_degree, o.wrap_window_sigma));
+    result.report["snapshots"].push_back(snapshot_json(files[k], a, o));
     times.push_back(a.time_gyr);
     const auto labels = segmentation_labels(ao.statistics);
     per_length.resize(labels.size());
