@@ -75,6 +75,10 @@ StreamStatistics summarise(StreamStatistics st, const Residuals& stack, const St
     st.sigma_vlos = mean_and_spread(v);
     st.stacked = decompose_profile(stack.offset_pc, stack.lz, stack.vlos, o.decomposition);
   }
+  for (const auto& seg : st.segments) {
+    st.n_segments_fitted += seg.profile.valid();
+    st.n_segments_two_components += seg.profile.n_components == 2;
+  }
   return st;
 }
 

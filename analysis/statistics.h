@@ -93,6 +93,10 @@ struct StreamStatistics {
   // The transverse offsets (pc, about each segment's line) of every star of the used
   // segments, decomposed together.
   Decomposition stacked;
+  // Segments whose own profile is two-component, of those with a fit: a check on the
+  // stacked verdict where the width changes along the stream (a stack of different
+  // widths is itself heavy-tailed).
+  std::size_t n_segments_two_components = 0, n_segments_fitted = 0;
   bool valid() const { return w_pc.valid(); }
 };
 

@@ -125,9 +125,8 @@ TEST_CASE("narrow stream plus cocoon: the default statistic gives the total disp
     CHECK(d.narrow.sigma_vlos == Approx(1.0).epsilon(0.15));
     CHECK(d.cocoon.sigma_vlos == Approx(4.0).epsilon(0.15));
     // Each segment's own fit says the same, with fewer stars.
-    std::size_t bimodal = 0;
-    for (const auto& seg : st.segments) bimodal += seg.profile.n_components == 2;
-    CHECK(bimodal >= st.segments.size() - 1);
+    CHECK(st.n_segments_fitted == st.segments.size());
+    CHECK(st.n_segments_two_components >= st.segments.size() - 1);
   }
 }
 
@@ -144,6 +143,7 @@ TEST_CASE("a single-Gaussian stream (in-situ like) and a broad DM-like stream ar
     CHECK(d.n_components == 1);
     CHECK(d.narrow.width == Approx(s * 1000).epsilon(0.03));
     CHECK(d.cocoon.fraction == 0);
-    for (const auto& seg : a.statistics[0].segments) CHECK(seg.profile.n_components == 1);
+    CHECK(a.statistics[0].n_segments_fitted == a.statistics[0].segments.size());
+    CHECK(a.statistics[0].n_segments_two_components == 0);
   }
 }

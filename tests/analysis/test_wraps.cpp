@@ -130,4 +130,7 @@ TEST_CASE("segments of a fixed length in kpc along the stream", "[analysis][wrap
   for (const auto& st : a.statistics) CHECK(st.w_pc.value == Approx(0.1 / deg_per_rad * 30000).epsilon(0.03));
   const auto labels = segmentation_labels(o.statistics);
   CHECK(labels == std::vector<std::string>{"2 kpc", "4 kpc"});
+  StreamSample no_path;
+  no_path.phi1_deg = {1, 2, 3};
+  CHECK_THROWS_AS(stream_statistics(no_path, o.statistics), std::invalid_argument);
 }

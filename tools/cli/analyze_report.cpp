@@ -35,7 +35,8 @@ json clump_json(const std::optional<Clump>& c, const Vec3& sky) {
 // w_cocoon_pc is null and f_cocoon 0, and "fit" keeps the rejected two-Gaussian fit.
 json decomposition_json(const Decomposition& d) {
   if (!d.valid()) return {{"n", d.n}, {"n_components", 0}};
-  return {{"n", d.n}, {"n_components", d.n_components}, {"definition", "two-Gaussian maximum likelihood, BIC"},
+  return {{"n", d.n}, {"n_used", d.n_used}, {"n_components", d.n_components},
+          {"definition", "two-Gaussian maximum likelihood, BIC"},
           {"w_narrow_pc", num(d.narrow.width)}, {"w_cocoon_pc", num(d.cocoon.width)}, {"f_cocoon", d.cocoon.fraction},
           {"sigma_lz_narrow", num(d.narrow.sigma_lz)}, {"sigma_lz_cocoon", num(d.cocoon.sigma_lz)},
           {"sigma_vlos_narrow", num(d.narrow.sigma_vlos)}, {"sigma_vlos_cocoon", num(d.cocoon.sigma_vlos)},
@@ -63,7 +64,8 @@ json statistics_json(const StreamStatistics& st) {
           {"w_narrow_pc", d.valid() ? num(d.narrow.width) : json(nullptr)},
           {"w_cocoon_pc", d.valid() ? num(d.cocoon.width) : json(nullptr)},
           {"f_cocoon", d.valid() ? json(d.cocoon.fraction) : json(nullptr)},
-          {"decomposition", decomposition_json(d)}, {"segments", segments}};
+          {"decomposition", decomposition_json(d)}, {"n_segments_fitted", st.n_segments_fitted},
+          {"n_segments_two_components", st.n_segments_two_components}, {"segments", segments}};
 }
 
 json wraps_json(const WrapSelection& w, double window_sigma) {
@@ -160,6 +162,10 @@ void print_snapshot(std::FILE* out, const std::string& file, const StreamAnalysi
   if (a.wraps.n_other > 0)
     std::fprintf(out, "  %zu stars of another wrap left out (|d - D(phi1)| > %.2f kpc)\n", a.wraps.n_other,
                  a.wraps.window_kpc);
+  if (!a.statistics.empty())
+    std::fprintf(out, "  dispersions: %s\n", a.statistics.front().definition == "plain"
+                                                 ? "plain (every stream star, the paper's definition)"
+                                                 : a.statistics.front().definition.c_str());
   std::fprintf(out, "  %-12s %6s %18s %24s %20s   %s\n", "segments", "n_seg", "w [pc]", "sigma_Lz [kpc km/s]",
                "sigma_vlos [km/s]", "narrow + cocoon (stacked profile)");
   for (const auto& st : a.statistics) {
@@ -198,15 +204,17 @@ std::unique_ptr<Linalg> make_linalg(const AnalyzeOptions& o, std::shared_ptr<cl:
 void add_analyze_options(CLI::App* sub, AnalyzeOptions& o) {
   sub->add_option("--species", o.species, "Particles measured: stars (GC, PartType4), dm (PartType1) or all")
       ->check(CLI::IsMember({"stars", "dm", "all"}));
-  sub->add_option("--segment-deg", o.segment_deg,
-                  "Segment lengths along phi1 in degrees, comma-separated; each gets its own statistics (default 5)")
-      ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+  auto* deg = sub->add_option("--segment-deg", o.segment_deg,
+                               "Segment lengths along phi1 in degrees, comma-separated; each gets its own statistics "
+                               "(default 5)")
+                   ->delimiter(',')
+                   ->check(CLI::PositiveNumber);
   sub->add_option("--segment-kpc", o.segment_kpc,
                   "Segment lengths in kpc along the stream (path along the track, from the remnant), "
                   "comma-separated, instead of degrees")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->excludes(deg);
   sub->add_option("--stars-per-segment", o.stars_per_segment, "Segments of this many stars instead of degrees");
   sub->add_option("--clip", o.clip_sigma,
                   "Clip each segment's outliers iteratively at SIGMA (the earlier estimator, e.g. 4); default 0: the "
