@@ -80,6 +80,35 @@ TEST_CASE("a second wrap crossing the stream at another distance is left out of 
   CHECK(all.statistics[0].w_pc.value > 2 * expected);
 }
 
+TEST_CASE("the depth window grows from the narrow core to take in a wide cocoon, not another wrap", "[analysis][wraps]") {
+  // Depth offsets about a distance gradient: a 100 pc core (90%), a 1 kpc cocoon (10%)
+  // and another wrap 12 kpc behind; the floor of the window (1 kpc) is far too small
+  // for the cocoon, so only the iteration can keep it.
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_real_distribution<double> along(-30, 30);
+  std::vector<double> phi1, d;
+  const std::size_t n_core = 27000, n_cocoon = 3000, n_wrap = 2000;
+  for (std::size_t i = 0; i < n_core + n_cocoon + n_wrap; ++i) {
+    const double p = along(rng);
+    const double offset = i < n_core ? 0.1 * g(rng) : i < n_core + n_cocoon ? 1.0 * g(rng) : 12 + 0.1 * g(rng);
+    phi1.push_back(p), d.push_back(40 + 0.2 * p + offset);
+  }
+  const auto w = select_main_wrap(phi1, d, cpu_linalg());
+  std::size_t cocoon_lost = 0, wrap_kept = 0;
+  for (std::size_t i = n_core; i < n_core + n_cocoon; ++i) cocoon_lost += !w.main[i];
+  for (std::size_t i = n_core + n_cocoon; i < w.main.size(); ++i) wrap_kept += w.main[i];
+  std::printf("depth window: sigma_depth %.3f kpc, window %.2f kpc; cocoon stars lost %zu of %zu, wrap stars kept %zu\n",
+              w.depth_sigma_kpc, w.window_kpc, cocoon_lost, n_cocoon, wrap_kept);
+  CHECK(w.depth_sigma_kpc == Approx(std::sqrt(0.9 * 0.01 + 0.1 * 1.0)).epsilon(0.05));
+  CHECK(cocoon_lost <= 9);  // 10 sigma_depth = 3.3 cocoon sigmas: 0.1% (3 stars) expected
+  CHECK(wrap_kept == 0);
+  CHECK(w.n_other == n_wrap + cocoon_lost);
+  WrapOptions none;
+  none.window_sigma = 0;
+  CHECK(select_main_wrap(phi1, d, cpu_linalg(), none).n_other == 0);
+}
+
 TEST_CASE("path length along the stream follows the distance track and the sphere's metric", "[analysis][wraps]") {
   Track flat;  // phi2 = 0
   flat.coefficients = {0.0};
