@@ -4,6 +4,7 @@ add_library(gcstream_analysis STATIC
   energy.cpp centre.cpp
   linalg.cpp linalg_clblast.cpp
   observer.cpp stream_frame.cpp remnant.cpp track.cpp statistics.cpp profiles.cpp
-  stream_analysis.cpp time_series.cpp)
+  stream_analysis.cpp time_series.cpp
+  population.cpp population_sampler.cpp population_classify.cpp population_table.cpp)
 target_include_directories(gcstream_analysis PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/host)
 target_link_libraries(gcstream_analysis PUBLIC gcstream_core clblast)

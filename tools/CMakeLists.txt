@@ -3,6 +3,8 @@ file(GLOB GCSTREAM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli
 add_library(gcstream_cli STATIC ${GCSTREAM_CLI_SOURCES})
 target_include_directories(gcstream_cli PUBLIC ${CMAKE_SOURCE_DIR}/tools)
 target_link_libraries(gcstream_cli PUBLIC gcstream_run gcstream_core gcstream_analysis CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Where the tools/*.py scripts and analysis/data/ are found (__FILE__ is relative under ccache).
+target_compile_definitions(gcstream_cli PRIVATE GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(gcstream gcstream.cpp)
 target_link_libraries(gcstream PRIVATE gcstream_cli)

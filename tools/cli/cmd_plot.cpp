@@ -8,6 +8,7 @@
 #include "cli/analyze_report.h"
 #include "cli/commands.h"
 #include "cli/json_output.h"
+#include "cli/python_scripts.h"
 
 namespace gcstream::cli {
 namespace {
@@ -21,27 +22,12 @@ struct PlotCommand {
   std::string scripts;  // default: the tools/ folder of this source tree
 };
 
-std::string scripts_dir(const std::string& given) {
-  if (!given.empty()) return given;
-  if (const char* env = std::getenv("GCSTREAM_SCRIPTS")) return env;
-  // This file is tools/cli/cmd_plot.cpp; the scripts sit in tools/.
-  const fs::path here = fs::path(__FILE__).parent_path().parent_path();
-  if (fs::exists(here / "plot_stream.py")) return here.string();
-  throw std::runtime_error("cannot find the plot_*.py scripts; pass --scripts DIR or set GCSTREAM_SCRIPTS");
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 int run_plot(PlotCommand c) {
   if (!fs::is_directory(c.analysis.input)) throw std::runtime_error(c.analysis.input + ": not a run directory");
   const fs::path out = c.out.empty() ? fs::path(c.analysis.input) / "figures" : fs::path(c.out);
   fs::create_directories(out);
   const std::string scripts = scripts_dir(c.scripts);
-  const std::string python = !c.python.empty() ? c.python : fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string python = python_interpreter(c.python);
   const auto result = run_analysis(c.analysis, stdout);
   const std::string report = (out / "analysis.json").string(), points = (out / "stream.json").string();
   write_json(report, result.report);

@@ -15,5 +15,7 @@ Action add_ic_command(CLI::App& app);
 Action add_table1_command(CLI::App& app);
 Action add_analyze_command(CLI::App& app);
 Action add_plot_command(CLI::App& app);
+Action add_population_command(CLI::App& app);
+Action add_classify_command(CLI::App& app);
 
 }  // namespace gcstream::cli

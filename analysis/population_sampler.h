@@ -1,0 +1,44 @@
+#pragma once
+// The eq. 1 posterior (population.h) explored by the affine-invariant ensemble sampler
+// of Goodman & Weare (2010), the "stretch move" of emcee: walker k moves to
+// Y = X_j + z (X_k - X_j) towards/away from a random other walker j, z ~ g(z) ∝ 1/sqrt(z)
+// on [1/a, a], accepted with probability min(1, z^(d-1) p(Y) / p(X_k)).
+//
+// The walkers move in (<x>, ln sigma_x) with the Jacobian sigma_x in the target, so no
+// walker can stick at the sigma_x = 0 boundary when the scatter is all measurement error.
+// The integrated autocorrelation time tau follows emcee (walker-averaged autocorrelation,
+// Sokal's automatic window M >= 5 tau); a chain shorter than 50 tau is flagged.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "analysis/population.h"
+
+namespace gcstream::analysis {
+
+struct SamplerOptions {
+  std::size_t walkers = 32;
+  std::size_t steps = 3000;  // per walker, burn-in included
+  std::size_t burn = 0;      // 0: steps / 4
+  std::size_t max_samples = 2000;  // thinned samples kept for output (the summary uses all)
+  double stretch = 2.0;            // a
+  std::uint64_t seed = 1;
+  DispersionPrior prior = DispersionPrior::flat;
+};
+
+struct SamplerResult {
+  PosteriorSummary summary;
+  std::vector<double> mean_samples, dispersion_samples;  // thinned, after burn-in
+  double acceptance = 0;                  // fraction of accepted moves after burn-in
+  double tau_mean = 0, tau_dispersion = 0;  // integrated autocorrelation times [steps]
+  std::size_t steps_kept = 0;             // per walker, after burn-in
+  double effective_samples = 0;           // walkers * steps_kept / max tau
+  bool long_enough = false;               // steps_kept >= 50 max tau
+};
+
+SamplerResult sample_posterior(const Measurements& m, const SamplerOptions& options);
+
+// chains[w][t]: one parameter of walker w at step t.
+double integrated_autocorrelation_time(const std::vector<std::vector<double>>& chains, double window_c = 5.0);
+
+}  // namespace gcstream::analysis

@@ -1,0 +1,127 @@
+#include "analysis/population_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace gcstream::analysis {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// One CSV line: comma separated, double-quoted cells may hold commas ("" is a quote).
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cell += '"', ++i;
+      else if (c == '"') quoted = false;
+      else cell += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.push_back(trim(cell)), cell.clear();
+    } else {
+      cell += c;
+    }
+  }
+  cells.push_back(trim(cell));
+  return cells;
+}
+
+std::string format_deg(double deg) {
+  std::ostringstream s;
+  s << deg;
+  return s.str();
+}
+
+}  // namespace
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+CsvTable read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the results table");
+  CsvTable t;
+  t.source = path;
+  std::string text;
+  for (std::size_t n = 1; std::getline(in, text); ++n) {
+    if (trim(text).empty() || trim(text)[0] == '#') continue;
+    auto cells = split_csv(text);
+    if (t.header.empty()) {
+      t.header = std::move(cells);
+      continue;
+    }
+    if (cells.size() != t.header.size())
+      throw std::runtime_error(path + " line " + std::to_string(n) + ": " + std::to_string(cells.size()) +
+                               " cells where the header has " + std::to_string(t.header.size()));
+    t.rows.push_back(std::move(cells));
+    t.line.push_back(n);
+  }
+  if (t.header.empty()) throw std::runtime_error(path + ": empty results table (no header row)");
+  return t;
+}
+
+std::string statistic_column(const CsvTable& t, const std::string& statistic, double segment_deg) {
+  const std::string suffixed = statistic + "_" + format_deg(segment_deg) + "deg";
+  if (t.column(suffixed) >= 0) return suffixed;
+  if (segment_deg == 5.0 && t.column(statistic) >= 0) return statistic;
+  throw std::runtime_error(t.source + ": no column '" + (segment_deg == 5.0 ? statistic : suffixed) + "' for " +
+                           statistic + " with " + format_deg(segment_deg) + "-degree segments");
+}
+
+double cell_number(const CsvTable& t, std::size_t row, int column) {
+  const std::string& cell = t.rows[row][column];
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end != '\0' || !std::isfinite(v))
+    throw std::runtime_error(t.source + " line " + std::to_string(t.line[row]) + ": " + t.header[column] + " = '" +
+                             cell + "' is not a finite number");
+  return v;
+}
+
+std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column) {
+  const int g = t.column(group_column), v = t.column(value_column), e = t.column(value_column + "_err");
+  const int name = t.column("name");
+  if (g < 0) throw std::runtime_error(t.source + ": no group column '" + group_column + "'");
+  if (v < 0) throw std::runtime_error(t.source + ": no column '" + value_column + "'");
+  if (e < 0) throw std::runtime_error(t.source + ": no column '" + value_column + "_err' (the uncertainties of " + value_column + ")");
+  std::vector<Group> groups;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string& key = t.rows[r][g];
+    if (key.empty()) throw std::runtime_error(t.source + " line " + std::to_string(t.line[r]) + ": empty " + group_column);
+    const double x = cell_number(t, r, v), err = cell_number(t, r, e);
+    if (err <= 0)
+      throw std::runtime_error(t.source + " line " + std::to_string(t.line[r]) + ": " + t.header[e] + " = " + t.rows[r][e] +
+                               ": uncertainties must be positive");
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& gr) { return gr.name == key; });
+    if (it == groups.end()) it = groups.insert(groups.end(), Group{key, {}, {}});
+    it->stream_names.push_back(name >= 0 && !t.rows[r][name].empty() ? t.rows[r][name] : "row " + std::to_string(t.line[r]));
+    it->m.x.push_back(x);
+    it->m.err.push_back(err);
+  }
+  if (groups.empty()) throw std::runtime_error(t.source + ": no rows");
+  for (const auto& gr : groups)
+    if (gr.m.size() < 3)
+      throw std::runtime_error(t.source + ": group '" + gr.name + "' has " + std::to_string(gr.m.size()) + " stream" +
+                               (gr.m.size() == 1 ? "" : "s") + " with " + value_column +
+                               "; eq. 1 needs at least 3 per group");
+  return groups;
+}
+
+}  // namespace gcstream::analysis

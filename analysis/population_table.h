@@ -1,0 +1,47 @@
+#pragma once
+// The results table that `gcstream population` and `gcstream classify --streams` read:
+// a CSV with a header row. Its column names are a contract shared with `suite collect`:
+// the group column (`model` by default), `name`, and per statistic `w_pc`, `w_pc_err`,
+// `sigma_lz`, `sigma_lz_err`, `sigma_vlos`, `sigma_vlos_err` for the default 5-degree
+// segments, `w_pc_10deg`, `w_pc_10deg_err`, ... for other segment lengths.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "analysis/population.h"
+
+namespace gcstream::analysis {
+
+struct CsvTable {
+  std::string source;  // the file, for error messages
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::size_t> line;  // file line of each row
+  int column(const std::string& name) const;  // -1 when absent
+};
+
+// Throws std::runtime_error naming the file (and line) when it cannot be read or a row
+// has the wrong number of cells. Blank lines and lines starting with '#' are skipped.
+CsvTable read_csv(const std::string& path);
+
+// The column of `statistic` for segments of `segment_deg` degrees: `w_pc_10deg`, or for
+// 5 degrees (the default of gcstream analyze) `w_pc_5deg` when present, else `w_pc`.
+// Throws when the table has no such column.
+std::string statistic_column(const CsvTable& t, const std::string& statistic, double segment_deg);
+
+// A cell as a number: throws "FILE line N: COLUMN = 'cell' is not a finite number".
+double cell_number(const CsvTable& t, std::size_t row, int column);
+
+struct Group {
+  std::string name;
+  std::vector<std::string> stream_names;  // the `name` column, or "row N"
+  Measurements m;
+};
+
+// The rows grouped by `group_column` (in order of first appearance), each with the values
+// of `value_column` and their uncertainties `value_column`_err (> 0). Throws on a missing
+// column, a value that is not a finite number, an uncertainty <= 0, or a group of fewer
+// than 3 streams.
+std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column);
+
+}  // namespace gcstream::analysis

@@ -1,0 +1,159 @@
+// gcstream population RESULTS.csv|SUITE_DIR: the eq. 1 fit (mean <x> and intrinsic
+// dispersion sigma_x) of w, sigma_Lz and sigma_vlos per group of a results table, by the
+// ensemble sampler and on the reference grid; with --plot, the comparison figure.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/population.h"
+#include "analysis/population_classify.h"
+#include "analysis/population_sampler.h"
+#include "analysis/population_table.h"
+#include "cli/commands.h"
+#include "cli/json_output.h"
+#include "cli/python_scripts.h"
+
+namespace gcstream::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace gcstream::analysis;
+
+struct PopulationCommand {
+  std::string input;
+  std::string group_by = "model";
+  double segment_deg = 5;
+  std::vector<std::string> statistics = population_statistics();
+  std::string prior = "flat";
+  SamplerOptions sampler;
+  std::size_t grid_cells = 200;
+  std::string json, plot, python, scripts;
+};
+
+std::string results_path(const std::string& input) {
+  if (!fs::is_directory(input)) return input;
+  const fs::path csv = fs::path(input) / "results.csv";
+  if (!fs::exists(csv)) throw std::runtime_error(input + ": no results.csv in this suite directory (run gcstream suite collect)");
+  return csv.string();
+}
+
+nlohmann::json interval_json(const PosteriorSummary& s) {
+  return {{"mean_median", s.mean.median},          {"mean_p16", s.mean.p16},
+          {"mean_p84", s.mean.p84},                {"dispersion_median", s.dispersion.median},
+          {"dispersion_p16", s.dispersion.p16},    {"dispersion_p84", s.dispersion.p84}};
+}
+
+// The fit of one group and statistic: the sampler's summary as the headline (the paper's
+// method), the grid's beside it, the diagnostics and thinned samples for classify.
+nlohmann::json fit_group(const Group& g, const std::string& statistic, const std::string& column,
+                         const PopulationCommand& c, std::FILE* table) {
+  SamplerOptions so = c.sampler;
+  so.prior = parse_dispersion_prior(c.prior);
+  GridOptions go;
+  go.prior = so.prior;
+  go.cells = c.grid_cells;
+  const auto grid = posterior_grid(g.m, go);
+  const auto s = sample_posterior(g.m, so);
+  const double tau = std::max(s.tau_mean, s.tau_dispersion);
+  if (!s.long_enough)
+    std::fprintf(stderr,
+                 "gcstream: warning: %s %s: %zu steps after burn-in are fewer than 50 autocorrelation times (tau = %.0f); "
+                 "raise --steps\n",
+                 g.name.c_str(), statistic.c_str(), s.steps_kept, tau);
+  std::fprintf(table, "%-12s %-10s %4zu  %10.4g [%10.4g, %10.4g]  %10.4g [%10.4g, %10.4g]  grid %10.4g %10.4g  tau %5.1f acc %.2f\n",
+               g.name.c_str(), statistic.c_str(), g.m.size(), s.summary.mean.median, s.summary.mean.p16, s.summary.mean.p84,
+               s.summary.dispersion.median, s.summary.dispersion.p16, s.summary.dispersion.p84, grid.summary.mean.median,
+               grid.summary.dispersion.median, tau, s.acceptance);
+  nlohmann::json r = {{"group", g.name}, {"statistic", statistic}, {"column", column}, {"n", g.m.size()}};
+  r.update(interval_json(s.summary));
+  r["prior"] = c.prior;
+  r["segment_deg"] = c.segment_deg;
+  r["grid"] = interval_json(grid.summary);
+  r["grid"]["cells"] = grid.cells;
+  r["sampler"] = {{"walkers", so.walkers},
+                  {"steps", so.steps},
+                  {"steps_after_burn_in", s.steps_kept},
+                  {"seed", so.seed},
+                  {"acceptance", s.acceptance},
+                  {"tau_mean", s.tau_mean},
+                  {"tau_dispersion", s.tau_dispersion},
+                  {"effective_samples", s.effective_samples},
+                  {"long_enough", s.long_enough}};
+  r["samples"] = {{"mean", s.mean_samples}, {"dispersion", s.dispersion_samples}};
+  return r;
+}
+
+void draw_figure(const PopulationCommand& c, const nlohmann::json& records, const nlohmann::json& points) {
+  fs::create_directories(c.plot);
+  nlohmann::json doc = {{"group_by", c.group_by}, {"segment_deg", c.segment_deg}, {"points", points}, {"records", nlohmann::json::array()}};
+  for (auto r : records) {
+    r.erase("samples");
+    doc["records"].push_back(r);
+  }
+  const std::string data = (fs::path(c.plot) / "population_plot.json").string();
+  const std::string png = (fs::path(c.plot) / "population_comparison.png").string();
+  write_json(data, doc);
+  const std::string cmd =
+      quote(python_interpreter(c.python)) + " " + quote(scripts_dir(c.scripts) + "/plot_population.py") + " " + quote(data) + " " + quote(png);
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plot script failed: " + cmd);
+  std::printf("figure %s\n", png.c_str());
+}
+
+int run_population(const PopulationCommand& c) {
+  if (!(c.segment_deg > 0)) throw std::runtime_error("--segment-deg must be positive");
+  const auto table_file = read_csv(results_path(c.input));
+  std::FILE* table = table_stream(c.json);
+  std::fprintf(table, "%-12s %-10s %4s  %-35s  %-35s\n", c.group_by.c_str(), "statistic", "n", "<x> median [p16, p84]",
+               "sigma_x median [p16, p84]");
+  nlohmann::json records = nlohmann::json::array(), points = nlohmann::json::array();
+  for (const auto& statistic : c.statistics) {
+    const auto& known = population_statistics();
+    if (std::find(known.begin(), known.end(), statistic) == known.end())
+      throw std::runtime_error("unknown statistic '" + statistic + "' (w_pc, sigma_lz or sigma_vlos)");
+    const std::string column = statistic_column(table_file, statistic, c.segment_deg);
+    for (const auto& g : group_measurements(table_file, c.group_by, column)) {
+      records.push_back(fit_group(g, statistic, column, c, table));
+      points.push_back({{"group", g.name}, {"statistic", statistic}, {"name", g.stream_names}, {"value", g.m.x}, {"err", g.m.err}});
+    }
+  }
+  if (!c.json.empty()) write_json(c.json, records);
+  if (!c.plot.empty()) draw_figure(c, records, points);
+  return 0;
+}
+
+}  // namespace
+
+Action add_population_command(CLI::App& app) {
+  auto c = std::make_shared<PopulationCommand>();
+  auto* sub = app.add_subcommand("population",
+                                 "Eq. 1 population fit (mean and intrinsic dispersion of w, sigma_Lz, sigma_vlos) per group "
+                                 "of a results table, by an ensemble sampler and on a grid");
+  sub->add_option("results", c->input,
+                  "RESULTS.csv (columns name, the group column, w_pc, w_pc_err, sigma_lz, sigma_lz_err, sigma_vlos, "
+                  "sigma_vlos_err; _10deg-style suffixes for other segment lengths) or SUITE_DIR (its results.csv)")
+      ->required();
+  sub->add_option("--group-by", c->group_by, "Column that names the group of each run (default model)");
+  sub->add_option("--segment-deg", c->segment_deg, "Segment length of the statistics: columns w_pc_<L>deg, ... (default 5: w_pc, ...)");
+  sub->add_option("--statistics", c->statistics, "Statistics to fit (default w_pc,sigma_lz,sigma_vlos)")->delimiter(',');
+  sub->add_option("--prior", c->prior, "Prior of sigma_x > 0: flat (default) or jeffreys (sigma_x sqrt(2 sum 1/s_i^4))")
+      ->check(CLI::IsMember({"flat", "jeffreys"}));
+  sub->add_option("--walkers", c->sampler.walkers, "Ensemble sampler walkers (default 32)")->check(CLI::Range(4, 100000));
+  sub->add_option("--steps", c->sampler.steps, "Steps per walker, the first quarter burn-in (default 3000)")->check(CLI::Range(100, 100000000));
+  sub->add_option("--seed", c->sampler.seed, "Sampler seed (default 1)");
+  sub->add_option("--samples", c->sampler.max_samples, "Thinned posterior samples kept per fit in the JSON (default 2000)")
+      ->check(CLI::Range(1, 1000000));
+  sub->add_option("--grid-cells", c->grid_cells, "Cells per axis of the reference grid (default 200)")->check(CLI::Range(20, 4000));
+  sub->add_option("--json", c->json,
+                  "Write one record per group and statistic to FILE ('-' for stdout): group, statistic, n, mean_median, "
+                  "mean_p16, mean_p84, dispersion_median, dispersion_p16, dispersion_p84, grid, sampler, samples");
+  sub->add_option("--plot", c->plot, "Write the comparison figure population_comparison.png (and its data) to DIR");
+  sub->add_option("--python", c->python, "Python 3 with matplotlib and numpy (default /usr/bin/python3)");
+  sub->add_option("--scripts", c->scripts, "Folder of plot_population.py (default: this source tree's tools/)");
+  return [c] { return run_population(*c); };
+}
+
+}  // namespace gcstream::cli
