@@ -21,7 +21,7 @@ foreach(area cl kernels sim potential orbit ic tree io analysis)
   endif()
 endforeach()
 
-gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp)
+gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp e2e/test_population_cli.cpp)
 target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_e2e gcstream)

@@ -64,10 +64,13 @@ nlohmann::json fit_group(const Group& g, const std::string& statistic, const std
                  "gcstream: warning: %s %s: %zu steps after burn-in are fewer than 50 autocorrelation times (tau = %.0f); "
                  "raise --steps\n",
                  g.name.c_str(), statistic.c_str(), s.steps_kept, tau);
-  std::fprintf(table, "%-12s %-10s %4zu  %10.4g [%10.4g, %10.4g]  %10.4g [%10.4g, %10.4g]  grid %10.4g %10.4g  tau %5.1f acc %.2f\n",
-               g.name.c_str(), statistic.c_str(), g.m.size(), s.summary.mean.median, s.summary.mean.p16, s.summary.mean.p84,
-               s.summary.dispersion.median, s.summary.dispersion.p16, s.summary.dispersion.p84, grid.summary.mean.median,
-               grid.summary.dispersion.median, tau, s.acceptance);
+  char mean[80], disp[80];
+  std::snprintf(mean, sizeof mean, "%.4g [%.4g, %.4g]", s.summary.mean.median, s.summary.mean.p16, s.summary.mean.p84);
+  std::snprintf(disp, sizeof disp, "%.4g [%.4g, %.4g]", s.summary.dispersion.median, s.summary.dispersion.p16,
+                s.summary.dispersion.p84);
+  std::fprintf(table, "%-12s %-10s %4zu  %-28s %-28s grid %-9.4g %-9.4g tau %5.1f  acc %.2f\n", g.name.c_str(),
+               statistic.c_str(), g.m.size(), mean, disp, grid.summary.mean.median, grid.summary.dispersion.median, tau,
+               s.acceptance);
   nlohmann::json r = {{"group", g.name}, {"statistic", statistic}, {"column", column}, {"n", g.m.size()}};
   r.update(interval_json(s.summary));
   r["prior"] = c.prior;
@@ -100,15 +103,15 @@ void draw_figure(const PopulationCommand& c, const nlohmann::json& records, cons
   const std::string cmd =
       quote(python_interpreter(c.python)) + " " + quote(scripts_dir(c.scripts) + "/plot_population.py") + " " + quote(data) + " " + quote(png);
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plot script failed: " + cmd);
-  std::printf("figure %s\n", png.c_str());
+  std::fprintf(table_stream(c.json), "figure %s\n", png.c_str());
 }
 
 int run_population(const PopulationCommand& c) {
   if (!(c.segment_deg > 0)) throw std::runtime_error("--segment-deg must be positive");
   const auto table_file = read_csv(results_path(c.input));
   std::FILE* table = table_stream(c.json);
-  std::fprintf(table, "%-12s %-10s %4s  %-35s  %-35s\n", c.group_by.c_str(), "statistic", "n", "<x> median [p16, p84]",
-               "sigma_x median [p16, p84]");
+  std::fprintf(table, "%-12s %-10s %4s  %-28s %-28s grid <x>  sigma_x   (sampler: tau [steps], acceptance)\n",
+               c.group_by.c_str(), "statistic", "n", "<x> median [p16, p84]", "sigma_x median [p16, p84]");
   nlohmann::json records = nlohmann::json::array(), points = nlohmann::json::array();
   for (const auto& statistic : c.statistics) {
     const auto& known = population_statistics();
