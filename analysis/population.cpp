@@ -1,6 +1,7 @@
 #include "analysis/population.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -76,16 +77,26 @@ Interval sample_interval(std::vector<double> values) {
 namespace {
 
 struct Box {
-  double m_lo, m_hi, d_lo, d_hi;
+  double t_lo, t_hi, u_lo, u_hi;
 };
 
-// ln p at the cell centres, index i * n + j (i along <x>, j along sigma_x).
-std::vector<double> evaluate(const Measurements& m, const Box& b, std::size_t n, DispersionPrior prior) {
+// The (t, u) coordinates of population.h: <x> = centre + t scale(u), sigma_x = e^u.
+struct Coordinates {
+  double centre, err2;  // mean of the values, mean of delta_i^2
+  double scale(double u) const { return std::sqrt(std::exp(2 * u) + err2); }
+};
+
+// ln p(t, u) = ln p(<x>, sigma_x) + ln |Jacobian| at the cell centres, index i * n + j
+// (i along t, j along u).
+std::vector<double> evaluate(const Measurements& m, const Coordinates& c, const Box& b, std::size_t n,
+                             DispersionPrior prior) {
   std::vector<double> lp(n * n);
-  const double dm = (b.m_hi - b.m_lo) / n, dd = (b.d_hi - b.d_lo) / n;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j)
-      lp[i * n + j] = log_posterior(m, b.m_lo + (i + 0.5) * dm, b.d_lo + (j + 0.5) * dd, prior);
+  const double dt = (b.t_hi - b.t_lo) / n, du = (b.u_hi - b.u_lo) / n;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double u = b.u_lo + (j + 0.5) * du, scale = c.scale(u), jacobian = std::log(scale) + u;
+    for (std::size_t i = 0; i < n; ++i)
+      lp[i * n + j] = log_posterior(m, c.centre + (b.t_lo + (i + 0.5) * dt) * scale, std::exp(u), prior) + jacobian;
+  }
   return lp;
 }
 
@@ -100,21 +111,39 @@ double cell_quantile(const std::vector<double>& mass, double lo, double hi, doub
   return hi;
 }
 
-Interval cell_interval(const std::vector<double>& mass, double lo, double hi) {
-  return {cell_quantile(mass, lo, hi, 0.5), cell_quantile(mass, lo, hi, 0.16), cell_quantile(mass, lo, hi, 0.84)};
+// Quantiles of a mixture of uniform distributions (mass w on [a, b]): its CDF is piecewise
+// linear between the sorted interval ends, so one sweep finds each quantile exactly.
+std::vector<double> mixture_quantiles(const std::vector<std::array<double, 3>>& pieces, const std::vector<double>& qs) {
+  std::vector<std::pair<double, double>> events;  // (position, change of the density)
+  for (const auto& [a, b, w] : pieces) {
+    events.push_back({a, w / (b - a)});
+    events.push_back({b, -w / (b - a)});
+  }
+  std::sort(events.begin(), events.end());
+  std::vector<double> out;
+  std::size_t next = 0;
+  double cdf = 0, density = 0;
+  for (std::size_t e = 0; e + 1 < events.size() && next < qs.size(); ++e) {
+    density += events[e].second;
+    const double step = density * (events[e + 1].first - events[e].first);
+    while (next < qs.size() && cdf + step >= qs[next] && density > 0)
+      out.push_back(events[e].first + (qs[next] - cdf) / density), ++next;
+    cdf += step;
+  }
+  while (out.size() < qs.size()) out.push_back(events.back().first);
+  return out;
 }
 
 }  // namespace
 
 PosteriorGrid posterior_grid(const Measurements& m, const GridOptions& o) {
   check_measurements(m);
-  const auto [xmin, xmax] = std::minmax_element(m.x.begin(), m.x.end());
-  const double emax = *std::max_element(m.err.begin(), m.err.end());
-  const double mu = std::accumulate(m.x.begin(), m.x.end(), 0.0) / m.size();
+  Coordinates c{std::accumulate(m.x.begin(), m.x.end(), 0.0) / m.size(), 0.0};
   double var = 0;
-  for (double x : m.x) var += (x - mu) * (x - mu);
-  const double spread = std::sqrt(var / (m.size() - 1)) + emax;
-  Box box{*xmin - emax, *xmax + emax, 0.0, 2 * spread};
+  for (std::size_t i = 0; i < m.size(); ++i) var += (m.x[i] - c.centre) * (m.x[i] - c.centre), c.err2 += m.err[i] * m.err[i];
+  c.err2 /= m.size();
+  const double spread = std::sqrt(var / (m.size() - 1) + c.err2);
+  Box box{-3.0, 3.0, std::log(1e-2 * spread), std::log(10 * spread)};
 
   const std::size_t coarse = 64;
   bool fine = false;
@@ -123,7 +152,7 @@ PosteriorGrid posterior_grid(const Measurements& m, const GridOptions& o) {
   for (;; ++round) {
     if (round > o.max_refinements) throw std::runtime_error("posterior grid did not settle; the posterior may be improper");
     const std::size_t n = fine ? o.cells : coarse;
-    lp = evaluate(m, box, n, o.prior);
+    lp = evaluate(m, c, box, n, o.prior);
     const double top = *std::max_element(lp.begin(), lp.end());
     if (!std::isfinite(top)) throw std::runtime_error("posterior is zero everywhere on the grid");
     std::size_t i0 = n, i1 = 0, j0 = n, j1 = 0;
@@ -132,42 +161,49 @@ PosteriorGrid posterior_grid(const Measurements& m, const GridOptions& o) {
         if (lp[i * n + j] > top - o.log_threshold) {
           i0 = std::min(i0, i), i1 = std::max(i1, i), j0 = std::min(j0, j), j1 = std::max(j1, j);
         }
-    const double dm = (box.m_hi - box.m_lo) / n, dd = (box.d_hi - box.d_lo) / n;
-    const double range_m = box.m_hi - box.m_lo, range_d = box.d_hi - box.d_lo;
-    // The region reaches an edge that can move: widen the grid that way.
+    const double dt = (box.t_hi - box.t_lo) / n, du = (box.u_hi - box.u_lo) / n;
+    const double range_t = box.t_hi - box.t_lo, range_u = box.u_hi - box.u_lo;
+    // The region reaches an edge: widen the grid that way.
     bool widened = false;
-    if (i0 == 0) box.m_lo -= range_m, widened = true;
-    if (i1 == n - 1) box.m_hi += range_m, widened = true;
-    if (j1 == n - 1) box.d_hi += range_d, widened = true;
-    if (j0 == 0 && box.d_lo > 0) box.d_lo = std::max(0.0, box.d_lo - range_d), widened = true;
+    if (i0 == 0) box.t_lo -= range_t, widened = true;
+    if (i1 == n - 1) box.t_hi += range_t, widened = true;
+    if (j0 == 0) box.u_lo -= range_u, widened = true;
+    if (j1 == n - 1) box.u_hi += range_u, widened = true;
     if (widened) continue;
     // Otherwise shrink to the region plus a cell on each side.
-    Box tight{box.m_lo + (i0 - 1.0) * dm, box.m_lo + (i1 + 2.0) * dm, j0 == 0 ? box.d_lo : box.d_lo + (j0 - 1.0) * dd,
-              box.d_lo + (j1 + 2.0) * dd};
-    const bool fills = (tight.m_hi - tight.m_lo) > 0.5 * range_m && (tight.d_hi - tight.d_lo) > 0.5 * range_d;
+    const Box tight{box.t_lo + (i0 - 1.0) * dt, box.t_lo + (i1 + 2.0) * dt, box.u_lo + (j0 - 1.0) * du,
+                    box.u_lo + (j1 + 2.0) * du};
+    const bool fills = (tight.t_hi - tight.t_lo) > 0.5 * range_t && (tight.u_hi - tight.u_lo) > 0.5 * range_u;
     if (fine && fills) break;
     if (!fine && fills) fine = true;
-    box = fills ? box : tight;
+    if (!fills) box = tight;
   }
 
   PosteriorGrid g;
-  g.mean_lo = box.m_lo, g.mean_hi = box.m_hi, g.disp_lo = box.d_lo, g.disp_hi = box.d_hi;
+  g.t_lo = box.t_lo, g.t_hi = box.t_hi, g.u_lo = box.u_lo, g.u_hi = box.u_hi;
   g.cells = o.cells;
   g.refinements = round;
   const std::size_t n = o.cells;
   const double top = *std::max_element(lp.begin(), lp.end());
-  g.mean_marginal.assign(n, 0.0);
-  g.disp_marginal.assign(n, 0.0);
+  const double dt = (box.t_hi - box.t_lo) / n, du = (box.u_hi - box.u_lo) / n;
+  g.u_marginal.assign(n, 0.0);
+  std::vector<std::array<double, 3>> pieces;  // each cell's <x>-interval and mass
   double total = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) {
+  for (std::size_t j = 0; j < n; ++j) {
+    const double scale = c.scale(box.u_lo + (j + 0.5) * du);
+    for (std::size_t i = 0; i < n; ++i) {
       const double w = std::exp(lp[i * n + j] - top);
-      g.mean_marginal[i] += w, g.disp_marginal[j] += w, total += w;
+      g.u_marginal[j] += w, total += w;
+      if (w > 1e-14)
+        pieces.push_back({c.centre + (box.t_lo + i * dt) * scale, c.centre + (box.t_lo + (i + 1) * dt) * scale, w});
     }
-  for (auto& v : g.mean_marginal) v /= total;
-  for (auto& v : g.disp_marginal) v /= total;
-  g.summary.mean = cell_interval(g.mean_marginal, g.mean_lo, g.mean_hi);
-  g.summary.dispersion = cell_interval(g.disp_marginal, g.disp_lo, g.disp_hi);
+  }
+  for (auto& v : g.u_marginal) v /= total;
+  for (auto& p : pieces) p[2] /= total;
+  const auto mean_q = mixture_quantiles(pieces, {0.16, 0.5, 0.84});
+  g.summary.mean = {mean_q[1], mean_q[0], mean_q[2]};
+  auto sigma = [&](double q) { return std::exp(cell_quantile(g.u_marginal, box.u_lo, box.u_hi, q)); };
+  g.summary.dispersion = {sigma(0.5), sigma(0.16), sigma(0.84)};
   return g;
 }
 

@@ -15,6 +15,7 @@
 //
 // The posterior is two-dimensional, so it is evaluated on an adaptive grid (the exact
 // reference, posterior_grid) and explored by an ensemble sampler (population_sampler.h).
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -54,21 +55,25 @@ Interval sample_interval(std::vector<double> values);
 struct GridOptions {
   std::size_t cells = 200;       // per axis of the final grid
   double log_threshold = 16.0;   // the grid spans where ln p > max - this (e^-16 ~ 1e-7)
-  int max_refinements = 12;
+  int max_refinements = 40;
   DispersionPrior prior = DispersionPrior::flat;
 };
 
-// The posterior on a regular grid of cells over [mean_lo, mean_hi] x [disp_lo, disp_hi],
-// moved and resized until it contains all cells within log_threshold of the maximum and
-// that region fills it (sigma_x's lower edge stays at 0 when the posterior reaches it).
+// The posterior on a regular grid of cells in (t, u), u = ln sigma_x and
+// <x> = xbar + t sqrt(sigma_x^2 + mean delta^2): in these coordinates the posterior is
+// compact even when it is not in (<x>, sigma_x) -- for 3 streams and the flat prior the
+// marginals fall only as sigma_x^-2 and |<x>|^-2, but in u the tails are exponential and
+// t's conditional width is ~1/sqrt(n) at every sigma_x; sigma_x -> 0 is u -> -infinity.
+// The box is moved and resized until it holds every cell within log_threshold of the
+// maximum and that region fills it. Marginal quantiles are exact for the piecewise-uniform
+// cells: sigma_x's from the u-marginal, <x>'s from each cell's <x>-interval.
 struct PosteriorGrid {
-  double mean_lo = 0, mean_hi = 0, disp_lo = 0, disp_hi = 0;
+  double t_lo = 0, t_hi = 0, u_lo = 0, u_hi = 0;
   std::size_t cells = 0;
-  std::vector<double> mean_marginal, disp_marginal;  // cell masses, each summing to 1
+  std::vector<double> u_marginal;  // cell masses along u, summing to 1
   PosteriorSummary summary;
   int refinements = 0;
-  double mean_cell() const { return (mean_hi - mean_lo) / cells; }
-  double disp_cell() const { return (disp_hi - disp_lo) / cells; }
+  double dispersion_lo() const { return std::exp(u_lo); }  // the grid's smallest sigma_x
 };
 PosteriorGrid posterior_grid(const Measurements& m, const GridOptions& options);
 

@@ -90,8 +90,21 @@ SamplerResult sample_posterior(const Measurements& m, const SamplerOptions& o) {
   SamplerResult r;
   r.steps_kept = kept;
   r.acceptance = double(accepted) / (nw * kept);
-  r.tau_mean = integrated_autocorrelation_time(chain_mu);
-  r.tau_dispersion = integrated_autocorrelation_time(chain_s);
+  // The autocorrelation sum costs steps x window x walkers: on long chains estimate it on
+  // every k-th step (at most 5000) and scale back by k, which overestimates tau only when
+  // tau < k (then the chain is hundreds of tau long anyway).
+  const std::size_t k = (kept + 4999) / 5000;
+  auto every_kth = [k](const std::vector<std::vector<double>>& chains) {
+    if (k == 1) return chains;
+    std::vector<std::vector<double>> out;
+    for (const auto& c : chains) {
+      out.emplace_back();
+      for (std::size_t t = 0; t < c.size(); t += k) out.back().push_back(c[t]);
+    }
+    return out;
+  };
+  r.tau_mean = k * integrated_autocorrelation_time(every_kth(chain_mu));
+  r.tau_dispersion = k * integrated_autocorrelation_time(every_kth(chain_s));
   const double tau = std::max(r.tau_mean, r.tau_dispersion);
   r.long_enough = std::isfinite(tau) && kept >= 50 * tau;
   r.effective_samples = std::isfinite(tau) ? nw * kept / tau : 0;

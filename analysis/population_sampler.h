@@ -7,7 +7,8 @@
 // The walkers move in (<x>, ln sigma_x) with the Jacobian sigma_x in the target, so no
 // walker can stick at the sigma_x = 0 boundary when the scatter is all measurement error.
 // The integrated autocorrelation time tau follows emcee (walker-averaged autocorrelation,
-// Sokal's automatic window M >= 5 tau); a chain shorter than 50 tau is flagged.
+// Sokal's automatic window M >= 5 tau; on every k-th step of chains longer than 5000 steps);
+// a chain shorter than 50 tau is flagged.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

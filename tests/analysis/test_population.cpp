@@ -145,7 +145,7 @@ TEST_CASE("sigma_x -> 0 when the scatter is all measurement error, and the sampl
                 prior_name(prior), g.summary.dispersion.median, g.summary.dispersion.p16, g.summary.dispersion.p84,
                 s.summary.dispersion.median, s.summary.dispersion.p16, s.summary.dispersion.p84, s.acceptance,
                 s.tau_dispersion);
-    CHECK(g.disp_lo == 0.0);               // the grid reaches the boundary
+    CHECK(g.dispersion_lo() < 1e-3);        // the grid reaches down towards the boundary
     CHECK(g.summary.dispersion.p84 < 0.6);  // well below the errors of 1-3
     CHECK(s.summary.dispersion.p84 < 0.6);
     const double sd = 0.5 * (g.summary.dispersion.p84 - g.summary.dispersion.p16);
@@ -178,4 +178,39 @@ TEST_CASE("the autocorrelation time of an AR(1) chain is (1 + phi) / (1 - phi)",
     for (auto& v : c) v = x = phi * x + normal(rng);
   }
   CHECK(integrated_autocorrelation_time(chains) == Approx((1 + phi) / (1 - phi)).epsilon(0.05));
+}
+
+TEST_CASE("3 and 4 streams: the heavy-tailed posterior is still gridded, and the sampler agrees", "[population]") {
+  // With the flat prior and 3 streams the marginals fall only as sigma_x^-2: the grid in
+  // (t, ln sigma_x) must still hold it, and a long chain must find the same percentiles.
+  for (const auto& m : {Measurements{{100, 130, 90}, {10, 10, 20}}, Measurements{{100, 101, 99, 120}, {10, 10, 10, 5}}})
+    for (auto prior : {DispersionPrior::flat, DispersionPrior::jeffreys}) {
+      GridOptions go;
+      go.prior = prior;
+      const auto g = posterior_grid(m, go);
+      SamplerOptions so;
+      so.prior = prior;
+      so.steps = 40000;
+      const auto s = sample_posterior(m, so);
+      INFO("n = " << m.size() << ", " << prior_name(prior) << ": tau " << s.tau_mean << ", n_eff " << s.effective_samples);
+      CHECK(s.long_enough);
+      for (const auto& [sampled, exact] : {std::pair{s.summary.mean, g.summary.mean}, std::pair{s.summary.dispersion, g.summary.dispersion}}) {
+        // Heavy tails: bound the error by the 16-84 half-widths on each side.
+        const double lower = exact.median - exact.p16, upper = exact.p84 - exact.median;
+        CHECK(std::abs(sampled.median - exact.median) < 4 * quantile_error(0.5, 0.5 * (lower + upper), s.effective_samples));
+        CHECK(std::abs(sampled.p16 - exact.p16) < 4 * quantile_error(0.16, lower, s.effective_samples));
+        CHECK(std::abs(sampled.p84 - exact.p84) < 4 * quantile_error(0.84, upper, s.effective_samples));
+      }
+    }
+}
+
+TEST_CASE("the grid is converged in its resolution when sigma_x runs to 0", "[population]") {
+  const auto m = draw_population(80, 20, 0.0, 1.0, 3.0, 5);
+  GridOptions coarse, fine;
+  coarse.cells = 200, fine.cells = 800;
+  const auto a = posterior_grid(m, coarse), b = posterior_grid(m, fine);
+  const double width = b.summary.dispersion.p84 - b.summary.dispersion.p16;
+  CHECK(std::abs(a.summary.dispersion.median - b.summary.dispersion.median) < 0.01 * width);
+  CHECK(std::abs(a.summary.dispersion.p16 - b.summary.dispersion.p16) < 0.01 * width);
+  CHECK(std::abs(a.summary.dispersion.p84 - b.summary.dispersion.p84) < 0.01 * width);
 }
