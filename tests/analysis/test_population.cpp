@@ -38,6 +38,22 @@ double quantile_error(double q, double sd, double n_eff) {
   return std::sqrt(q * (1 - q) / n_eff) / density;
 }
 
+struct Fits {
+  PosteriorGrid grid;
+  SamplerResult sampler;
+};
+
+// The same posterior on the grid and by the sampler.
+Fits fit_both(const Measurements& m, DispersionPrior prior, std::size_t steps = 3000, std::uint64_t seed = 1) {
+  GridOptions go;
+  go.prior = prior;
+  SamplerOptions so;
+  so.prior = prior;
+  so.steps = steps;
+  so.seed = seed;
+  return {posterior_grid(m, go), sample_posterior(m, so)};
+}
+
 }  // namespace
 
 TEST_CASE("eq. 1 log-likelihood matches the closed form", "[population]") {
@@ -104,13 +120,7 @@ TEST_CASE("the ensemble sampler agrees with the grid within its Monte Carlo erro
   for (const auto& c : {Case{20, 5, 1, 4, DispersionPrior::flat}, Case{60, 2, 1, 3, DispersionPrior::jeffreys},
                         Case{150, 10, 2, 8, DispersionPrior::flat}}) {
     const auto m = draw_population(c.n, 100, c.disp, c.err_lo, c.err_hi, 11 * c.n);
-    GridOptions go;
-    go.prior = c.prior;
-    const auto g = posterior_grid(m, go);
-    SamplerOptions so;
-    so.prior = c.prior;
-    so.seed = c.n;
-    const auto s = sample_posterior(m, so);
+    const auto [g, s] = fit_both(m, c.prior, 3000, c.n);
     INFO("n = " << c.n << ", prior " << prior_name(c.prior) << ": acceptance " << s.acceptance << ", tau " << s.tau_mean
                 << " / " << s.tau_dispersion << ", n_eff " << s.effective_samples);
     std::printf("sampler vs grid, n = %zu (%s): <x> %.3f vs %.3f, sigma_x %.3f [%.3f, %.3f] vs %.3f [%.3f, %.3f]; "
@@ -127,19 +137,14 @@ TEST_CASE("the ensemble sampler agrees with the grid within its Monte Carlo erro
       CHECK(std::abs(sampled.p16 - exact.p16) < 4 * quantile_error(0.16, sd, s.effective_samples));
       CHECK(std::abs(sampled.p84 - exact.p84) < 4 * quantile_error(0.84, sd, s.effective_samples));
     }
-    CHECK(s.mean_samples.size() == so.max_samples);
+    CHECK(s.mean_samples.size() == SamplerOptions{}.max_samples);
   }
 }
 
 TEST_CASE("sigma_x -> 0 when the scatter is all measurement error, and the sampler follows it there", "[population]") {
   const auto m = draw_population(80, 20, 0.0, 1.0, 3.0, 5);
   for (auto prior : {DispersionPrior::flat, DispersionPrior::jeffreys}) {
-    GridOptions go;
-    go.prior = prior;
-    const auto g = posterior_grid(m, go);
-    SamplerOptions so;
-    so.prior = prior;
-    const auto s = sample_posterior(m, so);
+    const auto [g, s] = fit_both(m, prior);
     std::printf("no intrinsic scatter (%s): grid sigma_x %.3f [%.3f, %.3f], sampler %.3f [%.3f, %.3f], acceptance %.2f, "
                 "tau %.1f\n",
                 prior_name(prior), g.summary.dispersion.median, g.summary.dispersion.p16, g.summary.dispersion.p84,
@@ -185,13 +190,7 @@ TEST_CASE("3 and 4 streams: the heavy-tailed posterior is still gridded, and the
   // (t, ln sigma_x) must still hold it, and a long chain must find the same percentiles.
   for (const auto& m : {Measurements{{100, 130, 90}, {10, 10, 20}}, Measurements{{100, 101, 99, 120}, {10, 10, 10, 5}}})
     for (auto prior : {DispersionPrior::flat, DispersionPrior::jeffreys}) {
-      GridOptions go;
-      go.prior = prior;
-      const auto g = posterior_grid(m, go);
-      SamplerOptions so;
-      so.prior = prior;
-      so.steps = 40000;
-      const auto s = sample_posterior(m, so);
+      const auto [g, s] = fit_both(m, prior, 40000);
       INFO("n = " << m.size() << ", " << prior_name(prior) << ": tau " << s.tau_mean << ", n_eff " << s.effective_samples);
       CHECK(s.long_enough);
       for (const auto& [sampled, exact] : {std::pair{s.summary.mean, g.summary.mean}, std::pair{s.summary.dispersion, g.summary.dispersion}}) {
