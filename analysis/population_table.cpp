@@ -96,11 +96,17 @@ double cell_number(const CsvTable& t, std::size_t row, int column) {
 }
 
 std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column) {
-  const int g = t.column(group_column), v = t.column(value_column), e = t.column(value_column + "_err");
+  // The uncertainty of w_pc_10deg is w_pc_10deg_err, or w_pc_err_10deg.
+  std::string err_column = value_column + "_err";
+  if (const auto at = value_column.rfind('_'); t.column(err_column) < 0 && at != std::string::npos &&
+                                               value_column.size() > 3 && value_column.compare(value_column.size() - 3, 3, "deg") == 0)
+    if (t.column(value_column.substr(0, at) + "_err" + value_column.substr(at)) >= 0)
+      err_column = value_column.substr(0, at) + "_err" + value_column.substr(at);
+  const int g = t.column(group_column), v = t.column(value_column), e = t.column(err_column);
   const int name = t.column("name");
   if (g < 0) throw std::runtime_error(t.source + ": no group column '" + group_column + "'");
   if (v < 0) throw std::runtime_error(t.source + ": no column '" + value_column + "'");
-  if (e < 0) throw std::runtime_error(t.source + ": no column '" + value_column + "_err' (the uncertainties of " + value_column + ")");
+  if (e < 0) throw std::runtime_error(t.source + ": no column '" + err_column + "' (the uncertainties of " + value_column + ")");
   std::vector<Group> groups;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string& key = t.rows[r][g];

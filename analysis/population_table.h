@@ -39,7 +39,8 @@ struct Group {
 };
 
 // The rows grouped by `group_column` (in order of first appearance), each with the values
-// of `value_column` and their uncertainties `value_column`_err (> 0). Throws on a missing
+// of `value_column` and their uncertainties `value_column`_err (> 0; for a suffixed column
+// such as w_pc_10deg also w_pc_err_10deg). Throws on a missing
 // column, a value that is not a finite number, an uncertainty <= 0, or a group of fewer
 // than 3 streams.
 std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column);

@@ -1,0 +1,51 @@
+// The results-table contract read by gcstream population and classify.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "analysis/population_table.h"
+
+using namespace gcstream::analysis;
+
+namespace {
+
+std::string write_table(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("gcstream-table-" + std::to_string(::getpid()) + "-" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+}  // namespace
+
+TEST_CASE("results tables: columns per segment length, quoted cells, groups in order", "[population]") {
+  const auto path = write_table("ok.csv",
+                                "# a comment\n"
+                                "name,model,w_pc,w_pc_err,w_pc_10deg,w_pc_err_10deg\n"
+                                "\"run, 1\",SCo,100,10,150,15\n"
+                                "r2,SCo,110,10,160,16\n"
+                                "r3,SCu,700,70,900,90\r\n"
+                                "r4,SCo,120,12,170,17\n"
+                                "r5,SCu,720,72,950,95\n"
+                                "r6,SCu,750,75,990,99\n");
+  const auto t = read_csv(path);
+  CHECK(t.rows.size() == 6);
+  CHECK(statistic_column(t, "w_pc", 5) == "w_pc");
+  CHECK(statistic_column(t, "w_pc", 10) == "w_pc_10deg");
+  CHECK_THROWS_WITH(statistic_column(t, "w_pc", 20), Catch::Contains("no column 'w_pc_20deg'"));
+  CHECK_THROWS_WITH(statistic_column(t, "sigma_lz", 5), Catch::Contains("no column 'sigma_lz'"));
+  const auto groups = group_measurements(t, "model", "w_pc_10deg");  // errors from w_pc_err_10deg
+  REQUIRE(groups.size() == 2);
+  CHECK(groups[0].name == "SCo");
+  CHECK(groups[0].stream_names[0] == "run, 1");
+  CHECK(groups[0].m.x == std::vector<double>{150, 160, 170});
+  CHECK(groups[1].m.err == std::vector<double>{90, 95, 99});
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("results tables: a row with the wrong number of cells names its line", "[population]") {
+  const auto path = write_table("bad.csv", "name,model,w_pc,w_pc_err\nr1,SCo,100\n");
+  CHECK_THROWS_WITH(read_csv(path), Catch::Contains("line 2: 3 cells where the header has 4"));
+  std::filesystem::remove(path);
+}
