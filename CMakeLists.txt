@@ -22,7 +22,11 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
 
+option(GCSTREAM_WERROR "Treat compiler warnings as errors (CI: tools/setup --werror)" OFF)
 add_compile_options(-Wall -Wextra)
+if(GCSTREAM_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 include(cmake/EmbedKernels.cmake)
 configure_file(host/version.h.in ${CMAKE_BINARY_DIR}/generated/gcstream_version.h @ONLY)

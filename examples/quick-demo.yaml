@@ -1,9 +1,12 @@
-# Quick demo: the built-in run of `gcstream run` with no config (the README's main job).
-# An in-situ globular cluster, King (1966) W0 = 2.5, r_t = 0.1 kpc, 5e4 Msun in 1e4 stars of
-# 5 Msun (the paper's resolution), alone on a 60 kpc circular orbit in the DB98 model-1
-# Milky Way; no subhalo. To stay near a minute or two on 2 CPU cores it runs 1.5 Gyr (under
-# one 1.8 Gyr orbit) with a fixed 0.5 Myr step (the GC's crossing time is ~70 Myr) and
-# direct summation: 3000 steps of 1e8 pair interactions, ~80 steps/s with PoCL there.
+# The main job: the built-in run of `gcstream run` with no config (the README's first command).
+# An in-situ globular cluster that fills its Jacobi radius at apocentre, King (1966) W0 = 2.5,
+# 5e4 Msun in 5000 stars of 10 Msun, r_t = 0.2 kpc (r_J = 0.22 kpc at 60 kpc), on the orbit of
+# insitu-eccentric.yaml (apocentre 60 kpc, pericentre 20 kpc, where r_J is ~0.1 kpc) in the DB98
+# model-1 Milky Way; no subhalo. Every pericentre strips it: within 3 Gyr about half of its stars
+# form a narrow, cold stream beside the bound remnant. (The paper's denser GC, r_t = 0.1 kpc,
+# keeps 95% of its stars on this orbit for 8 Gyr: insitu-eccentric.yaml.) Fixed 1 Myr steps
+# (1/50 of the cluster's core dynamical time) and direct summation: 3000 steps of 2.5e7 pair
+# interactions.
 HostGalaxy:
   model: DB98
 Subhalo:
@@ -11,16 +14,16 @@ Subhalo:
 Cluster:
   enabled: true
   W0: 2.5
-  tidal_radius: 0.1
+  tidal_radius: 0.2
   mass: 5e4
-  particle_mass: 5
+  particle_mass: 10
   softening: 0.002
 Orbit:
   radius: 60
-  eccentricity: 0
+  eccentricity: 0.5
 Integration:
-  t_end: 1.5
-  dt_max: 0.5
+  t_end: 3
+  dt_max: 1
   fixed_step: true
 Gravity:
   solver: direct

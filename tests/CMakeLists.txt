@@ -14,12 +14,14 @@ function(gcstream_test name)
 endfunction()
 
 # One test program per folder: tests/<area>/*.cpp -> test_<area>.
-foreach(area cl kernels sim potential orbit ic tree io analysis)
+foreach(area cl kernels sim potential orbit ic tree io analysis run)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     gcstream_test(test_${area} ${sources})
   endif()
 endforeach()
+
+target_link_libraries(test_run PRIVATE gcstream_run)  # the run driver's parts (progress)
 
 gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp)
 target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)

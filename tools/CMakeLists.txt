@@ -6,3 +6,6 @@ target_link_libraries(gcstream_cli PUBLIC gcstream_run gcstream_core gcstream_an
 
 add_executable(gcstream gcstream.cpp)
 target_link_libraries(gcstream PRIVATE gcstream_cli)
+
+# `gcstream plot` finds the tools/plot_*.py scripts of this source tree.
+set_source_files_properties(cli/cmd_plot.cpp PROPERTIES COMPILE_DEFINITIONS GCSTREAM_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -221,7 +221,7 @@ RunSummary run_simulation(const RunRequest& req) {
   install_stop_handlers();
   integ.prepare();
   if (!restart) observe(true, true);
-  Progress progress(t_end * units::time_unit_gyr, req.log);
+  Progress progress(t_end * units::time_unit_gyr, req.log, step * bc.dt_max * units::time_unit_gyr);
   auto last_checkpoint = Clock::now();
   bool interrupted = false;
   const long first_step = step;
@@ -232,7 +232,9 @@ RunSummary run_simulation(const RunRequest& req) {
     const bool snap = step % snap_every == 0 || step == total_steps;
     const bool diag = step % diag_every == 0;
     if (diag || snap || stop_requested()) observe(diag, snap);
-    progress.update(step * bc.dt_max * units::time_unit_gyr, step - first_step);
+    progress.update(step * bc.dt_max * units::time_unit_gyr,
+                    run_progress_detail(step * bc.dt_max * units::time_unit_gyr, t_end * units::time_unit_gyr,
+                                        (step - first_step) / std::max(1e-9, progress.elapsed_seconds())));
     const bool due = std::chrono::duration<double>(Clock::now() - last_checkpoint).count() > checkpoint_every_s;
     if (stop_requested() || due) {
       if (!(diag || snap)) observe(false, false);

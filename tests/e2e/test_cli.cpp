@@ -87,7 +87,7 @@ TEST_CASE("bench direct reports interactions per second as JSON records", "[e2e]
   CHECK(doc[1]["cpu_loop_interactions_per_second"].get<double>() > 0);
 }
 
-TEST_CASE("run (the quick demo, shortened) writes snapshots, diagnostics and used parameters", "[e2e][run]") {
+TEST_CASE("run (the main job, shortened) writes snapshots, diagnostics, used parameters and figures", "[e2e][run]") {
   const fs::path dir = fs::temp_directory_path() / ("gcstream-run-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const auto r = gcstream("run -P Integration:t_end=0.02 -P Output:snapshot_interval=0.01 --out " + dir.string() +
@@ -95,11 +95,15 @@ TEST_CASE("run (the quick demo, shortened) writes snapshots, diagnostics and use
   INFO(r.err);
   REQUIRE(r.status == 0);
   const auto doc = nlohmann::json::parse(r.out);
-  CHECK(doc["particles"] == 10000);
+  CHECK(doc["particles"] == 5000);
   CHECK(doc["snapshots"] == 3);
   CHECK(std::fabs(doc["energy_drift"].get<double>()) < 1e-6);
   for (const char* f : {"used_parameters.yaml", "diagnostics.csv", "snapshot_000.hdf5", "snapshot_002.hdf5", "checkpoint.h5"})
     CHECK(fs::exists(dir / f));
+  // The main job ends with the figures of `gcstream plot`.
+  CHECK(doc["figures"]["failed"].empty());
+  for (const char* f : {"stream_phi1_phi2.png", "statistics_vs_time.png", "diagnostics.png", "analysis.json"})
+    CHECK(fs::exists(dir / "figures" / f));
   // A second run into the same directory is refused and leaves the first one intact.
   const auto size = fs::file_size(dir / "snapshot_002.hdf5");
   const auto again = gcstream("run -P Integration:t_end=0.02 --out " + dir.string());
@@ -191,7 +195,8 @@ TEST_CASE("bench host-field reports evaluations per second as JSON records", "[e
 TEST_CASE("analyze and plot a run directory, and refuse bad input with one line", "[e2e][analysis]") {
   const fs::path dir = fs::temp_directory_path() / ("gcstream-analyze-" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  REQUIRE(gcstream("run -P Integration:t_end=0.02 -P Output:snapshot_interval=0.01 --out " + dir.string()).status == 0);
+  REQUIRE(gcstream("run -P Integration:t_end=0.02 -P Output:snapshot_interval=0.01 --no-plot --out " + dir.string()).status == 0);
+  CHECK(!fs::exists(dir / "figures"));
   const auto a = gcstream("analyze " + dir.string() + " --segment-deg 5,10 --json -");
   INFO(a.err);
   REQUIRE(a.status == 0);

@@ -51,7 +51,9 @@ void check_restart(const std::string& name, const std::string& args, const std::
 }  // namespace
 
 TEST_CASE("SIGTERM writes a checkpoint, --restart continues, and the final state is bitwise the same", "[e2e][restart]") {
-  check_restart("fixed", " -P Integration:t_end=0.2 -P Output:snapshot_interval=0.2 -P Output:diagnostics_interval=50",
+  // 1e4 stars and 0.5 Myr steps: long enough that the SIGTERM comes before the end.
+  check_restart("fixed", " -P Integration:t_end=0.2 -P Output:snapshot_interval=0.2 -P Output:diagnostics_interval=50"
+                " -P Cluster:particle_mass=5 -P Integration:dt_max=0.5 --no-plot",
                 "2");
 }
 
@@ -61,6 +63,6 @@ TEST_CASE("a block-step run (levels and jerk history) restarts to the bitwise sa
   check_restart("block",
                 " -P Integration:t_end=0.5 -P Integration:fixed_step=false -P Integration:levels=3"
                 " -P Integration:eta_jerk=0.03 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.5"
-                " -P Output:diagnostics_interval=50",
+                " -P Output:diagnostics_interval=50 -P Integration:dt_max=0.5 --no-plot",
                 "3");
 }

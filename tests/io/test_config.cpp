@@ -108,7 +108,8 @@ TEST_CASE("every example loads, and quick-demo.yaml is the built-in demo", "[io]
     CHECK(c.source() == path);
     CHECK(c.boolean("Cluster", "enabled"));
     CHECK(c.real("Cluster", "W0") == 2.5);
-    CHECK(c.real("Cluster", "mass") / c.real("Cluster", "particle_mass") == 1e4);
+    // The paper's resolution, 5 Msun stars; the main job halves it to stay within minutes.
+    CHECK(c.real("Cluster", "mass") / c.real("Cluster", "particle_mass") == (name == std::string("quick-demo") ? 5e3 : 1e4));
   }
   CHECK(RunConfig::load((kExamples / "quick-demo.yaml").string()) == RunConfig::quick_demo());
 
@@ -117,6 +118,9 @@ TEST_CASE("every example loads, and quick-demo.yaml is the built-in demo", "[io]
   CHECK_FALSE(demo.has_subhalo());
   CHECK(demo.string("Gravity", "solver") == "direct");
   CHECK(demo.boolean("Integration", "fixed_step"));
+  // It fills its Jacobi radius at apocentre on the eccentric in-situ orbit.
+  CHECK(demo.real("Cluster", "tidal_radius") == 0.2);
+  CHECK(demo.real("Orbit", "eccentricity") == 0.5);
 
   const auto ecc = RunConfig::load((kExamples / "insitu-eccentric.yaml").string());
   const double e = ecc.real("Orbit", "eccentricity"), r_apo = ecc.real("Orbit", "radius");
@@ -277,7 +281,7 @@ TEST_CASE("flat() lists Section:key and value text for snapshot headers", "[io][
   CHECK(flat.front().second == "DB98");
   bool seen = false;
   for (const auto& [k, v] : flat)
-    if (k == "Integration:t_end") seen = (v == "1.5");
+    if (k == "Integration:t_end") seen = (v == "3");
   CHECK(seen);
 }
 

@@ -8,6 +8,7 @@
 #include "cli/bench_direct.h"
 #include "cli/json_output.h"
 #include "ic/rng.h"
+#include "run/progress.h"
 #include "sim/direct_solver.h"
 #include "units.h"
 
@@ -79,7 +80,12 @@ int run_bench_direct(const BenchDirectOptions& o) {
                "C++ loop", "speedup");
 
   nlohmann::json records = nlohmann::json::array();
+  // Progress in pair interactions, the work that grows as N^2.
+  double work = 0, done = 0;
+  for (std::size_t n : o.sizes) work += static_cast<double>(n) * static_cast<double>(n);
+  run::Progress progress(work);
   for (std::size_t n : o.sizes) {
+    progress.update(done, "N = " + std::to_string(n));
     const Particles p = random_cluster(n, 42 + n);
     DeviceParticles dp(*rt, p);
     ActiveSet all = ActiveSet::everyone(*rt, n);
@@ -93,6 +99,8 @@ int run_bench_direct(const BenchDirectOptions& o) {
     const double t = median(times);
     const double rate = static_cast<double>(n) * static_cast<double>(n) / t;
     const double cpu_rate = o.cpu_targets > 0 ? cpu_loop_rate(p, o.cpu_targets, units::G) : 0.0;
+    progress.clear();
+    done += static_cast<double>(n) * static_cast<double>(n);
     std::fprintf(out, "%9zu %14.3f %16.4g %14.1f %9.3g %8.1f\n", n, t * 1e3, rate, rate * 20e-9, cpu_rate,
                  cpu_rate > 0 ? rate / cpu_rate : 0.0);
     records.push_back({{"benchmark", "direct"},
@@ -110,6 +118,7 @@ int run_bench_direct(const BenchDirectOptions& o) {
                        {"repeats", o.common.repeats},
                        {"warmup", o.common.warmup}});
   }
+  progress.finish();
   write_json(o.common.json, records);
   return 0;
 }

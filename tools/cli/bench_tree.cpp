@@ -17,6 +17,7 @@
 #include "ic/dehnen_sphere.h"
 #include "ic/king.h"
 #include "ic/rng.h"
+#include "run/progress.h"
 #include "sim/direct_reference.h"
 #include "sim/tree_solver.h"
 #include "units.h"
@@ -119,7 +120,14 @@ int run_bench_tree(const BenchTreeOptions& o) {
     std::fprintf(out, "solver: %s, theta per row\n", TreeSolver(rt, c).config().describe().c_str());
   }
   nlohmann::json records = nlohmann::json::array();
+  // Progress in cases (subhalo mass x theta) weighted by particle number.
+  double work = 0, done = 0;
+  for (double m0 : o.sizes) work += m0 * static_cast<double>(o.thetas.size());
+  run::Progress progress(work);
+  char what[64];
   for (double m0 : o.sizes) {
+    std::snprintf(what, sizeof what, "M0 = %.3g: reference forces", m0);
+    progress.update(done, what);
     const Particles p = standard_body(m0);
     const std::size_t n = p.size();
     const auto sample = random_sample(n, o.sample);
@@ -130,6 +138,7 @@ int run_bench_tree(const BenchTreeOptions& o) {
     for (std::uint32_t i = 0; i < gc_stars; i += 10) gc_sample.push_back(i);
     const ReferenceForces gc_ref = reference(p, gc_sample);
     const double ref_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    progress.clear();
     std::fprintf(out, "\nbody: King GC 1e4 x 5 Msun at 0.5 kpc in a Dehnen gamma=1 subhalo M0=%.3g, r0=%.3g kpc: N=%zu "
                       "(reference on %zu particles: %.1f s)\n",
                  m0, scale_radius(m0), n, sample.size(), ref_s);
@@ -144,6 +153,8 @@ int run_bench_tree(const BenchTreeOptions& o) {
     const ActiveSet gc_set = ActiveSet::subset(*rt, gc), one_set = ActiveSet::subset(*rt, one);
     cl::DeviceArray<cl_double4> acc(*rt, n, "tree accelerations");
     for (double theta : o.thetas) {
+      std::snprintf(what, sizeof what, "M0 = %.3g, theta = %.2f", m0, theta);
+      progress.update(done, what);
       TreeConfig config;
       config.theta = theta;
       if (o.leaf_size > 0) config.leaf_size = o.leaf_size;
@@ -170,6 +181,8 @@ int run_bench_tree(const BenchTreeOptions& o) {
           median_seconds(*rt, o.common, [&] { rebuilding.compute(dp, one_set, origin, units::G, acc); });
       const double active_rebuilt =
           median_seconds(*rt, o.common, [&] { rebuilding.compute(dp, gc_set, origin, units::G, acc); });
+      progress.clear();
+      done += m0;
       std::fprintf(out, "%6.2f %10.4f %10.4f %10.4f %12.0f %8.0f %8.0f %10.2e %10.2e %10.2e %11.4f %8.2f %11.4f %10.2e\n", theta,
                    full, full_cpu, build, stats.interactions(), stats.particle_interactions, stats.cell_interactions,
                    err.median, err.p99, err.max, active, active / full, active_rebuilt, gc_err.median);
@@ -203,6 +216,7 @@ int run_bench_tree(const BenchTreeOptions& o) {
                          {"warmup", o.common.warmup}});
     }
   }
+  progress.finish();
   write_json(o.common.json, records);
   return 0;
 }

@@ -5,27 +5,20 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "cli/analyze_report.h"
 #include "cli/commands.h"
 #include "cli/json_output.h"
+#include "cli/plot_figures.h"
 
 namespace gcstream::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct PlotCommand {
-  AnalyzeOptions analysis;
-  std::string out;      // default RUN_DIR/figures
-  std::string python;   // default /usr/bin/python3 (Debian's, which has matplotlib and h5py)
-  std::string scripts;  // default: the tools/ folder of this source tree
-};
-
 std::string scripts_dir(const std::string& given) {
   if (!given.empty()) return given;
   if (const char* env = std::getenv("GCSTREAM_SCRIPTS")) return env;
-  // This file is tools/cli/cmd_plot.cpp; the scripts sit in tools/.
-  const fs::path here = fs::path(__FILE__).parent_path().parent_path();
+  // The tools/ folder of the source tree this program was built from.
+  const fs::path here = GCSTREAM_TOOLS_DIR;
   if (fs::exists(here / "plot_stream.py")) return here.string();
   throw std::runtime_error("cannot find the plot_*.py scripts; pass --scripts DIR or set GCSTREAM_SCRIPTS");
 }
@@ -36,39 +29,54 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
-int run_plot(PlotCommand c) {
+struct Job {
+  std::string script;
+  std::vector<std::string> args, pngs;
+};
+
+int run_plot(const FigureRequest& request) {
+  const auto figures = write_figures(request, stdout);
+  std::printf("figures in %s\n", figures.folder.c_str());
+  return figures.failed.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+Figures write_figures(const FigureRequest& c, std::FILE* table) {
   if (!fs::is_directory(c.analysis.input)) throw std::runtime_error(c.analysis.input + ": not a run directory");
   const fs::path out = c.out.empty() ? fs::path(c.analysis.input) / "figures" : fs::path(c.out);
   fs::create_directories(out);
   const std::string scripts = scripts_dir(c.scripts);
   const std::string python = !c.python.empty() ? c.python : fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const auto result = run_analysis(c.analysis, stdout);
+  const auto result = run_analysis(c.analysis, table);
   const std::string report = (out / "analysis.json").string(), points = (out / "stream.json").string();
   write_json(report, result.report);
   write_json(points, result.points);
+  auto png = [&](const char* name) { return (out / name).string(); };
   const fs::path csv = fs::path(c.analysis.input) / "diagnostics.csv";
-  std::vector<std::string> jobs = {
-      "plot_stream.py " + quote(points) + " " + quote((out / "stream_phi1_phi2.png").string()),
-      "plot_profiles.py " + quote(report) + " " + quote((out / "transverse_profiles.png").string()) + " " +
-          quote((out / "counts_phi1.png").string()),
-      "plot_time_series.py " + quote(report) + " " + quote((out / "statistics_vs_time.png").string())};
-  if (fs::exists(csv)) jobs.push_back("plot_diagnostics.py " + quote(csv.string()) + " " + quote((out / "diagnostics.png").string()));
-  int failures = 0;
+  std::vector<Job> jobs = {
+      {"plot_stream.py", {points}, {png("stream_phi1_phi2.png")}},
+      {"plot_profiles.py", {report}, {png("transverse_profiles.png"), png("counts_phi1.png")}},
+      {"plot_time_series.py", {report}, {png("statistics_vs_time.png")}}};
+  if (fs::exists(csv)) jobs.push_back({"plot_diagnostics.py", {csv.string()}, {png("diagnostics.png")}});
+  Figures figures;
+  figures.folder = out.string();
   for (const auto& job : jobs) {
-    const std::string cmd = quote(python) + " " + quote(scripts) + "/" + job;
+    std::string cmd = quote(python) + " " + quote(scripts + "/" + job.script);
+    for (const auto& a : job.args) cmd += " " + quote(a);
+    for (const auto& p : job.pngs) cmd += " " + quote(p);
     if (std::system(cmd.c_str()) != 0) {
       std::fprintf(stderr, "gcstream: plot script failed: %s\n", cmd.c_str());
-      ++failures;
+      figures.failed.push_back(job.script);
+    } else {
+      figures.pngs.insert(figures.pngs.end(), job.pngs.begin(), job.pngs.end());
     }
   }
-  std::printf("figures in %s\n", out.c_str());
-  return failures ? 1 : 0;
+  return figures;
 }
 
-}  // namespace
-
 Action add_plot_command(CLI::App& app) {
-  auto c = std::make_shared<PlotCommand>();
+  auto c = std::make_shared<FigureRequest>();
   auto* sub = app.add_subcommand("plot", "Analyse a run directory and draw its figures (PNG) with tools/plot_*.py");
   sub->add_option("run_dir", c->analysis.input, "RUN_DIR of gcstream run")->required();
   add_analyze_options(sub, c->analysis);

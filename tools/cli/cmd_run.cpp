@@ -1,24 +1,110 @@
 // gcstream run [CONFIG] [-P Section:key=value ...] [--device D] [--out DIR] [--restart DIR]
-// With no config: the built-in quick demo (an in-situ GC on a 60 kpc circular orbit).
+// With no config: the built-in main job (io::RunConfig::quick_demo), which ends with the
+// stream statistics, the figures of `gcstream plot` and what to run next.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <utility>
+#include <vector>
 
-#include "cli/commands.h"
 #include "cli/analyze_report.h"
+#include "cli/commands.h"
 #include "cli/json_output.h"
+#include "cli/plot_figures.h"
 #include "run/run.h"
 
 namespace gcstream::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct RunOptions {
   run::RunRequest request;
   std::string json;
+  bool plot = false, no_plot = false;  // default: figures for the built-in main job only
+  const CLI::App* app = nullptr;       // for the program's name and its subcommands
 };
+
+bool has_command(const CLI::App& app, const std::string& name) {
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->get_name() == name) return true;
+  return false;
+}
+
+// What a new user can do next, with the commands of this build (a command that is not
+// built in is not advertised).
+void print_next_steps(std::FILE* out, const CLI::App& app, const std::string& dir) {
+  const std::string g = app.get_name().empty() ? "gcstream" : app.get_name();
+  std::vector<std::pair<std::string, std::string>> steps = {
+      {g + " plot " + dir + " --segment-deg 5,10,20", "the figures again, for three segment lengths"},
+      {g + " analyze " + dir, "every snapshot's statistics and their trends in time"},
+      {g + " run examples/SCo.yaml", "a GC accreted in a cored subhalo (1.4e5 particles, ~18 min on 2 cores)"},
+      {g + " run examples/SCu.yaml", "the same in a cuspy subhalo (~19 min; examples/README.md lists all)"}};
+  if (has_command(app, "suite")) {
+    steps.push_back({g + " suite plan examples/suites/paper-table1.yaml --out SUITE", "the paper's grid of runs"});
+    steps.push_back({g + " suite run SUITE", "... run here (suite submit: on a Slurm cluster)"});
+    steps.push_back({g + " suite collect SUITE", "... their statistics in one table (suite status: how far)"});
+  }
+  if (has_command(app, "population"))
+    steps.push_back({g + " population SUITE", "each model's mean and intrinsic dispersion (eq. 1)"});
+  if (has_command(app, "classify"))
+    steps.push_back({g + " classify --w 60+-10 --sigma-lz 12+-3 --sigma-vlos 1+-0.3", "a stream's origin: in situ, cored or cuspy"});
+  std::size_t width = 0;
+  for (const auto& s : steps) width = std::max(width, s.first.size());
+  std::fprintf(out, "next:\n");
+  for (const auto& s : steps) std::fprintf(out, "  %-*s  %s\n", static_cast<int>(width), s.first.c_str(), s.second.c_str());
+}
+
+// The statistics of the last snapshot (as `gcstream analyze SNAPSHOT` prints them).
+nlohmann::json final_statistics(const run::RunSummary& s, std::FILE* out) {
+  char name[40];
+  std::snprintf(name, sizeof name, "snapshot_%03zu.hdf5", s.snapshots - 1);
+  AnalyzeOptions a;
+  a.input = (fs::path(s.directory) / name).string();
+  std::fprintf(out, "stream statistics of %s (gcstream analyze; %s for the whole run):\n", a.input.c_str(),
+               ("gcstream analyze " + s.directory).c_str());
+  try {
+    return run_analysis(a, out).report;
+  } catch (const std::exception& e) {
+    std::fprintf(out, "  no statistics: %s\n", e.what());
+    return nullptr;
+  }
+}
+
+// The figures of `gcstream plot` in RUN_DIR/figures; the analysis table of every
+// snapshot goes to figures/analysis.txt rather than the terminal.
+nlohmann::json figures_of(const std::string& dir, std::FILE* out) {
+  FigureRequest f;
+  f.analysis.input = dir;
+  try {
+    fs::create_directories(fs::path(dir) / "figures");
+    const std::string table_path = (fs::path(dir) / "figures" / "analysis.txt").string();
+    std::FILE* table = std::fopen(table_path.c_str(), "w");
+    if (!table) throw std::runtime_error("cannot write " + table_path);
+    Figures figs;
+    try {
+      figs = write_figures(f, table);
+    } catch (...) {
+      std::fclose(table);
+      throw;
+    }
+    std::fclose(table);
+    std::fprintf(out, "figures (gcstream plot %s) in %s/:", dir.c_str(), figs.folder.c_str());
+    for (const auto& p : figs.pngs) std::fprintf(out, " %s", fs::path(p).filename().c_str());
+    std::fprintf(out, "%s\n", figs.failed.empty() ? "" : "  (some plot scripts failed, see above)");
+    return {{"folder", figs.folder}, {"pngs", figs.pngs}, {"failed", figs.failed}};
+  } catch (const std::exception& e) {
+    std::fprintf(out, "no figures: %s\n", e.what());
+    return nullptr;
+  }
+}
 
 int run_command(const RunOptions& o) {
   std::FILE* out = table_stream(o.json);
   run::RunRequest request = o.request;
   request.log = out;
+  const bool main_job = request.config_path.empty() && request.restart_dir.empty();
+  const bool plot = o.plot || (main_job && !o.no_plot);
   const auto s = run::run_simulation(request);
   if (s.interrupted)
     std::fprintf(out, "stopped at t = %.4f Gyr after a signal; checkpoint written. Continue with: gcstream run --restart %s\n",
@@ -28,22 +114,15 @@ int run_command(const RunOptions& o) {
                  "diagnostics.csv and used_parameters.yaml in %s\n",
                  s.particles, s.t_end_gyr, s.steps, s.wall_seconds, s.energy_drift, s.snapshots, s.directory.c_str());
   // The run ends with the stream statistics of its last snapshot (gcstream analyze).
-  nlohmann::json stats;
+  nlohmann::json stats, figures;
   if (!s.interrupted && s.snapshots > 0) {
-    char name[32];
-    std::snprintf(name, sizeof name, "/snapshot_%03zu.hdf5", s.snapshots - 1);
-    AnalyzeOptions a;
-    a.input = s.directory + name;
-    std::fprintf(out, "stream statistics of %s (gcstream analyze; %s for the whole run):\n", a.input.c_str(),
-                 ("gcstream analyze " + s.directory).c_str());
-    try {
-      stats = run_analysis(a, out).report;
-    } catch (const std::exception& e) {
-      std::fprintf(out, "  no statistics: %s\n", e.what());
-    }
+    stats = final_statistics(s, out);
+    if (plot) figures = figures_of(s.directory, out);
+    if (main_job) print_next_steps(out, *o.app, s.directory);
   }
   write_json(o.json, {{"directory", s.directory},
                       {"analysis", stats},
+                      {"figures", figures},
                       {"particles", s.particles},
                       {"t_end_gyr", s.t_end_gyr},
                       {"steps", s.steps},
@@ -58,13 +137,17 @@ int run_command(const RunOptions& o) {
 
 Action add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
-  auto* sub = app.add_subcommand("run", "Run a simulation from a YAML config (no config: the built-in quick demo)");
+  o->app = &app;
+  auto* sub = app.add_subcommand("run", "Run a simulation from a YAML config (no config: the built-in main job)");
   sub->add_option("config", o->request.config_path, "Parameter file (YAML, SWIFT-style sections)");
   sub->add_option("-P", o->request.overrides, "Override a parameter: Section:key=value (repeatable)");
   sub->add_option("--device", o->request.device, "OpenCL device: index or name substring (default $GCSTREAM_DEVICE, GPU, PoCL)");
   sub->add_option("--out", o->request.out_dir, "Output directory (default Output:directory)");
   sub->add_option("--restart", o->request.restart_dir, "Continue the run in DIR from its latest checkpoint");
   sub->add_option("--json", o->json, "Also write the run summary as JSON to FILE ('-' for stdout)");
+  auto* plot = sub->add_flag("--plot", o->plot, "Draw the figures of `gcstream plot` into RUN_DIR/figures at the end "
+                                                "(the default for the built-in main job)");
+  sub->add_flag("--no-plot", o->no_plot, "No figures at the end")->excludes(plot);
   return [o] { return run_command(*o); };
 }
 
