@@ -5,8 +5,8 @@
 # model-1 Milky Way; no subhalo. Every pericentre strips it: within 3 Gyr about half of its stars
 # form a narrow, cold stream beside the bound remnant. (The paper's denser GC, r_t = 0.1 kpc,
 # keeps 95% of its stars on this orbit for 8 Gyr: insitu-eccentric.yaml.) Fixed 1 Myr steps
-# (1/50 of the cluster's core dynamical time) and direct summation: 3000 steps of 2.5e7 pair
-# interactions.
+# (1/40 of the dynamical time sqrt(r_h^3 / (G M / 2)) at the half-mass radius, 56 pc) and
+# direct summation: 3000 steps of 2.5e7 pair interactions.
 HostGalaxy:
   model: DB98
 Subhalo:
