@@ -104,6 +104,11 @@ TEST_CASE("run (the main job, shortened) writes snapshots, diagnostics, used par
   CHECK(doc["figures"]["failed"].empty());
   for (const char* f : {"stream_phi1_phi2.png", "statistics_vs_time.png", "diagnostics.png", "analysis.json"})
     CHECK(fs::exists(dir / "figures" / f));
+  // ... says where they are and what to run next (the table goes to stderr with --json -).
+  CHECK(r.err.find("figures (gcstream plot " + dir.string() + ") in " + (dir / "figures").string()) != std::string::npos);
+  CHECK(r.err.find("\nnext:\n") != std::string::npos);
+  CHECK(r.err.find(" analyze " + dir.string()) != std::string::npos);
+  CHECK(r.err.find(" run examples/SCo.yaml") != std::string::npos);
   // A second run into the same directory is refused and leaves the first one intact.
   const auto size = fs::file_size(dir / "snapshot_002.hdf5");
   const auto again = gcstream("run -P Integration:t_end=0.02 --out " + dir.string());
