@@ -25,6 +25,9 @@ struct RunOptions {
   const CLI::App* app = nullptr;       // for the program's name and its subcommands
 };
 
+// The program as it was called (build/tools/gcstream), for commands to copy.
+std::string program(const CLI::App& app) { return app.get_name().empty() ? "gcstream" : app.get_name(); }
+
 bool has_command(const CLI::App& app, const std::string& name) {
   for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
     if (sub->get_name() == name) return true;
@@ -34,7 +37,7 @@ bool has_command(const CLI::App& app, const std::string& name) {
 // What a new user can do next, with the commands of this build (a command that is not
 // built in is not advertised).
 void print_next_steps(std::FILE* out, const CLI::App& app, const std::string& dir) {
-  const std::string g = app.get_name().empty() ? "gcstream" : app.get_name();
+  const std::string g = program(app);
   std::vector<std::pair<std::string, std::string>> steps = {
       {g + " plot " + dir + " --segment-deg 5,10,20", "the figures again, for three segment lengths"},
       {g + " analyze " + dir, "every snapshot's statistics and their trends in time"},
@@ -118,6 +121,7 @@ int run_command(const RunOptions& o) {
   if (!s.interrupted && s.snapshots > 0) {
     stats = final_statistics(s, out);
     if (plot) figures = figures_of(s.directory, out);
+    else std::fprintf(out, "figures: %s plot %s\n", program(*o.app).c_str(), s.directory.c_str());
     if (main_job) print_next_steps(out, *o.app, s.directory);
   }
   write_json(o.json, {{"directory", s.directory},
