@@ -58,7 +58,9 @@ void check_restart(const std::string& name, const std::string& args, const std::
 }  // namespace
 
 TEST_CASE("SIGTERM writes a checkpoint, --restart continues, and the final state is bitwise the same", "[e2e][restart]") {
-  check_restart("fixed", " -P Integration:t_end=0.2 -P Output:snapshot_interval=0.2 -P Output:diagnostics_interval=50",
+  // 1e4 stars and 0.5 Myr steps: long enough that the SIGTERM comes before the end.
+  check_restart("fixed", " -P Integration:t_end=0.2 -P Output:snapshot_interval=0.2 -P Output:diagnostics_interval=50"
+                " -P Cluster:particle_mass=5 -P Integration:dt_max=0.5 --no-plot",
                 "2");
 }
 
@@ -67,7 +69,7 @@ TEST_CASE("a block-step run (levels) restarts to the bitwise same state", "[e2e]
   check_restart("block",
                 " -P Integration:t_end=0.5 -P Integration:fixed_step=false -P Integration:levels=3"
                 " -P Integration:eta=0.03 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.5"
-                " -P Output:diagnostics_interval=50",
+                " -P Output:diagnostics_interval=50 -P Integration:dt_max=0.5 --no-plot",
                 "3");
 }
 
@@ -106,7 +108,7 @@ std::vector<std::pair<double, double>> diagnostics(const fs::path& dir) {
 // on levels above 1.
 const char* const block_run = " -P Integration:t_end=0.02 -P Integration:fixed_step=false -P Integration:levels=4"
                               " -P Integration:eta=0.03 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.01"
-                              " -P Output:diagnostics_interval=5";
+                              " -P Output:diagnostics_interval=5 --no-plot";
 
 struct RunDirs {
   fs::path base, original;
@@ -250,7 +252,7 @@ TEST_CASE("a tree-gravity block-step run stopped at t_end and extended ends bitw
   const RunDirs d("tree");
   const std::string args = " -P Gravity:solver=tree -P Integration:fixed_step=false -P Integration:levels=3"
                            " -P Integration:eta=0.05 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.02"
-                           " -P Output:diagnostics_interval=5";
+                           " -P Output:diagnostics_interval=5 --no-plot";
   const fs::path whole = d.base / "whole", cut = d.base / "cut";
   REQUIRE(run_gcstream("run" + args + " -P Integration:t_end=0.02 --out " + whole.string(), d.base / "w.log").status == 0);
   REQUIRE(run_gcstream("run" + args + " -P Integration:t_end=0.01 --out " + cut.string(), d.base / "c.log").status == 0);
