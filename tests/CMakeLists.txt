@@ -10,19 +10,27 @@ target_link_libraries(gcstream_test_main PUBLIC Catch2::Catch2 gcstream_core gcs
 function(gcstream_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE gcstream_test_main)
+  # POCL_SIGFPE_HANDLER=0: PoCL's handler would silently skip integer division faults.
   # Labelled by program, so that CI passes can pick areas (ctest -L test_kernels).
-  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache" LABELS ${name})
+  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache"
+                       ENVIRONMENT_MODIFICATION "POCL_SIGFPE_HANDLER=set:0" LABELS ${name})
 endfunction()
 
 # One test program per folder: tests/<area>/*.cpp -> test_<area>.
-foreach(area cl kernels sim potential orbit ic tree io analysis)
+foreach(area cl kernels sim potential orbit ic tree io analysis run)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     gcstream_test(test_${area} ${sources})
   endif()
 endforeach()
 
-gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp)
+target_link_libraries(test_sim PRIVATE gcstream_run)  # the run's force-reference choice
+target_link_libraries(test_run PRIVATE gcstream_run)  # the run driver's parts (progress)
+
+gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp e2e/test_population_cli.cpp)
 target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_e2e gcstream)
+
+# pynbody, yt, astropy and gala on gcstream's outputs (tests/python/CMakeLists.txt).
+add_subdirectory(python)

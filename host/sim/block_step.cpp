@@ -2,11 +2,22 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "cl/error.h"
 #include "sim/direct_solver.h"
 
 namespace gcstream {
+
+std::string block_levels_problem(const std::vector<std::uint8_t>& levels, std::size_t n, unsigned max_level) {
+  if (levels.size() != n)
+    return std::to_string(levels.size()) + " block levels for " + std::to_string(n) + " particles";
+  for (std::size_t i = 0; i < n; ++i)
+    if (levels[i] > max_level)
+      return "particle " + std::to_string(i) + " on block level " + std::to_string(levels[i]) +
+             ", above the configured maximum " + std::to_string(max_level) + " (Integration:levels)";
+  return "";
+}
 
 BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceSolver& solver,
                                          DeviceParticles& particles, double G, BlockStepConfig config,
@@ -24,9 +35,8 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
       desired_buf_(*rt, particles.n, "desired block levels"),
       levels_(particles.n, 0),
       all_(ActiveSet::everyone(*rt, particles.n)) {
-  if (!(config_.dt_max > 0) || config_.max_level > 30 || !(config_.eta > 0) || !(config_.eta_jerk >= 0))
-    throw std::invalid_argument("block steps need dt_max > 0, eta > 0, eta_jerk >= 0 and at most 30 levels");
-  if (config_.eta_jerk > 0) acc_prev_ = cl::DeviceArray<cl_double4>(*rt, particles.n, "previous accelerations");
+  if (!(config_.dt_max > 0) || config_.max_level > 30 || !(config_.eta > 0))
+    throw std::invalid_argument("block steps need dt_max > 0, eta > 0 and at most 30 levels");
   ticks_per_step_ = std::uint64_t{1} << config_.max_level;
   tick_dt_ = config_.dt_max / static_cast<double>(ticks_per_step_);
   const auto& program = rt_->program({"common.cl", "leapfrog.cl"}, "");
@@ -39,10 +49,6 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
 }
 
 void BlockStepIntegrator::forces(const ActiveSet& active) {
-  if (config_.eta_jerk > 0)
-    cl::checked("keeping the previous accelerations", [&] {
-      rt_->queue().enqueueCopyBuffer(acc_pot_.buffer(), acc_prev_.buffer(), 0, 0, p_.n * sizeof(cl_double4));
-    });
   solver_.compute(p_, active, reference_, G_, acc_pot_);
   if (external_) external_->evaluate(p_, active, ext_);
   evaluations_ += active.count;
@@ -73,17 +79,13 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
     desired_levels_.setArg(a++, static_cast<cl_uint>(active.count));
     desired_levels_.setArg(a++, active.index.buffer());
     desired_levels_.setArg(a++, static_cast<cl_int>(active.all ? 0 : 1));
-    const bool jerk = config_.eta_jerk > 0 && !free_choice;
     desired_levels_.setArg(a++, acc_pot_.buffer());
-    desired_levels_.setArg(a++, jerk ? acc_prev_.buffer() : acc_pot_.buffer());
-    desired_levels_.setArg(a++, level_buf_.buffer());
     desired_levels_.setArg(a++, p_.softening.buffer());
     desired_levels_.setArg(a++, p_.pos.buffer());
     desired_levels_.setArg(a++, p_.vel.buffer());
     desired_levels_.setArg(a++, ext_.buffer());
     desired_levels_.setArg(a++, static_cast<cl_int>(external_ && config_.host_orbit_criterion ? 1 : 0));
     desired_levels_.setArg(a++, config_.eta);
-    desired_levels_.setArg(a++, jerk ? config_.eta_jerk : 0.0);
     desired_levels_.setArg(a++, config_.dt_max);
     desired_levels_.setArg(a++, static_cast<cl_uint>(config_.max_level));
     desired_levels_.setArg(a++, desired_buf_.buffer());
@@ -116,7 +118,8 @@ void BlockStepIntegrator::prepare() {
 }
 
 void BlockStepIntegrator::restore(std::uint64_t tick, const std::vector<std::uint8_t>& levels) {
-  if (levels.size() != p_.n) throw std::invalid_argument("restore: one block level per particle needed");
+  const std::string problem = block_levels_problem(levels, p_.n, config_.max_level);
+  if (!problem.empty()) throw std::invalid_argument(problem);
   if (tick % ticks_per_step_ != 0) throw std::invalid_argument("restore: checkpoints are taken at full steps");
   tick_ = tick;
   levels_ = levels;
@@ -124,6 +127,12 @@ void BlockStepIntegrator::restore(std::uint64_t tick, const std::vector<std::uin
   forces(all_);
   opening_pending_ = true;
   started_ = true;
+}
+
+void BlockStepIntegrator::resume(std::uint64_t tick) {
+  if (tick % ticks_per_step_ != 0) throw std::invalid_argument("resume: restarts happen at full steps");
+  tick_ = tick;
+  start();
 }
 
 void BlockStepIntegrator::advance(long steps) {

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sim/external_field.h"
@@ -13,11 +14,14 @@ struct BlockStepConfig {
   double dt_max = 1e-3;     // internal time units (kpc/(km/s))
   unsigned max_level = 6;   // finest step dt_max / 2^max_level
   double eta = 0.02;        // dt_i = eta sqrt(eps_i / |a_i|)
-  double eta_jerk = 0;      // > 0: also dt_i <= eta_jerk |a_i| / |da_i/dt| (see leapfrog.cl)
   // With an external field centred on the origin: also dt_i <= eta sqrt(r_i / |a_ext,i|)
   // and dt_i <= eta r_i / |v_i| (see leapfrog.cl).
   bool host_orbit_criterion = true;
 };
+
+// Why `levels` (say, from a checkpoint) cannot serve n particles on at most max_level
+// levels (a level above it would make its step ticks_per_step >> level zero); "" if they can.
+std::string block_levels_problem(const std::vector<std::uint8_t>& levels, std::size_t n, unsigned max_level);
 
 // Kick-drift-kick leapfrog with hierarchical block time steps (dt_k = dt_max / 2^k).
 // Time runs in integer ticks of the finest step; every substep drifts all particles
@@ -53,14 +57,18 @@ class BlockStepIntegrator {
   const cl::DeviceArray<cl_double4>& acc_pot() const { return acc_pot_; }
   const cl::DeviceArray<cl_double4>& external_acc() const { return ext_; }
 
-  // Restart support: the levels and the time, as a checkpoint stores them.
+  // Restart support: the levels and the time, as a checkpoint stores them. Throws
+  // std::invalid_argument (one line) for levels that do not fit this configuration
+  // (wrong count, a level above max_level) or a tick between full steps.
   void restore(std::uint64_t tick, const std::vector<std::uint8_t>& levels);
+  // Restart with a changed step hierarchy: the synchronised state at `tick` (a full
+  // step) continues with every level chosen afresh, as at a start.
+  void resume(std::uint64_t tick);
 
  private:
   void forces(const ActiveSet& active);
   void kick(const ActiveSet& active, double factor);
-  // free_choice: the first choice, from forces alone (no previous step for the jerk),
-  // any level; otherwise at most one level coarser than now.
+  // free_choice: the first choice, any level; otherwise at most one level coarser than now.
   void choose_levels(const ActiveSet& active, const std::vector<std::uint32_t>& indices, bool free_choice);
   void start();
 
@@ -73,7 +81,6 @@ class BlockStepIntegrator {
   Leapfrog leapfrog_;
   ::cl::Kernel kick_levels_, desired_levels_;
   cl::DeviceArray<cl_double4> acc_pot_, ext_;
-  cl::DeviceArray<cl_double4> acc_prev_;  // a before the latest evaluation (for the jerk)
   cl::DeviceArray<cl_uchar> level_buf_, desired_buf_;
   std::vector<std::uint8_t> levels_;
   ActiveSet all_, subset_;

@@ -12,40 +12,7 @@
 
 namespace fs = std::filesystem;
 
-namespace {
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `gcstream args` with an optional environment prefix; captures stdout and stderr.
-Result gcstream(const std::string& args, const std::string& env = "") {
-  const fs::path err_file = fs::temp_directory_path() / ("gcstream-e2e-" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = env + " " + GCSTREAM_EXE + " " + args + " 2>" + err_file.string();
-  Result r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> buf;
-  std::size_t got;
-  while ((got = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), got);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  fs::remove(err_file);
-  return r;
-}
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
-
-}  // namespace
+#include "e2e/gcstream_process.h"
 
 TEST_CASE("gcstream devices lists devices, also as JSON", "[e2e]") {
   const auto r = gcstream("devices --json -");
@@ -110,7 +77,7 @@ TEST_CASE("bench direct reports interactions per second as JSON records", "[e2e]
   CHECK(doc[1]["cpu_loop_interactions_per_second"].get<double>() > 0);
 }
 
-TEST_CASE("run (the quick demo, shortened) writes snapshots, diagnostics and used parameters", "[e2e][run]") {
+TEST_CASE("run (the main job, shortened) writes snapshots, diagnostics, used parameters and figures", "[e2e][run]") {
   const fs::path dir = fs::temp_directory_path() / ("gcstream-run-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const auto r = gcstream("run -P Integration:t_end=0.02 -P Output:snapshot_interval=0.01 --out " + dir.string() +
@@ -118,11 +85,20 @@ TEST_CASE("run (the quick demo, shortened) writes snapshots, diagnostics and use
   INFO(r.err);
   REQUIRE(r.status == 0);
   const auto doc = nlohmann::json::parse(r.out);
-  CHECK(doc["particles"] == 10000);
+  CHECK(doc["particles"] == 5000);
   CHECK(doc["snapshots"] == 3);
   CHECK(std::fabs(doc["energy_drift"].get<double>()) < 1e-6);
   for (const char* f : {"used_parameters.yaml", "diagnostics.csv", "snapshot_000.hdf5", "snapshot_002.hdf5", "checkpoint.h5"})
     CHECK(fs::exists(dir / f));
+  // The main job ends with the figures of `gcstream plot`.
+  CHECK(doc["figures"]["failed"].empty());
+  for (const char* f : {"stream_phi1_phi2.png", "statistics_vs_time.png", "diagnostics.png", "analysis.json"})
+    CHECK(fs::exists(dir / "figures" / f));
+  // ... says where they are and what to run next (the table goes to stderr with --json -).
+  CHECK(r.err.find("figures (gcstream plot " + dir.string() + ") in " + (dir / "figures").string()) != std::string::npos);
+  CHECK(r.err.find("\nnext:\n") != std::string::npos);
+  CHECK(r.err.find(" analyze " + dir.string()) != std::string::npos);
+  CHECK(r.err.find(" run examples/SCo.yaml") != std::string::npos);
   // A second run into the same directory is refused and leaves the first one intact.
   const auto size = fs::file_size(dir / "snapshot_002.hdf5");
   const auto again = gcstream("run -P Integration:t_end=0.02 --out " + dir.string());
@@ -214,7 +190,8 @@ TEST_CASE("bench host-field reports evaluations per second as JSON records", "[e
 TEST_CASE("analyze and plot a run directory, and refuse bad input with one line", "[e2e][analysis]") {
   const fs::path dir = fs::temp_directory_path() / ("gcstream-analyze-" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  REQUIRE(gcstream("run -P Integration:t_end=0.02 -P Output:snapshot_interval=0.01 --out " + dir.string()).status == 0);
+  REQUIRE(gcstream("run -P Integration:t_end=0.02 -P Output:snapshot_interval=0.01 --no-plot --out " + dir.string()).status == 0);
+  CHECK(!fs::exists(dir / "figures"));
   const auto a = gcstream("analyze " + dir.string() + " --segment-deg 5,10 --json -");
   INFO(a.err);
   REQUIRE(a.status == 0);
@@ -223,6 +200,15 @@ TEST_CASE("analyze and plot a run directory, and refuse bad input with one line"
   for (const char* key : {"w_pc", "w_pc_err", "sigma_lz", "sigma_lz_err", "sigma_vlos", "sigma_vlos_err"})
     CHECK(doc["snapshots"][2].contains(key));
   CHECK(doc.contains("time_series"));
+  for (const char* key : {"w_narrow_pc", "w_cocoon_pc", "f_cocoon"}) CHECK(doc["snapshots"][2].contains(key));
+  CHECK(doc["snapshots"][2]["definition"] == "plain");
+  const auto clipped = gcstream("analyze " + dir.string() + "/snapshot_002.hdf5 --clip 4 --segment-kpc 1,2 --json -");
+  INFO(clipped.err);
+  REQUIRE(clipped.status == 0);
+  const auto cdoc = nlohmann::json::parse(clipped.out);
+  CHECK(cdoc["options"]["definition"] == "clipped 4 sigma");
+  CHECK(cdoc["options"]["segment_kpc"] == nlohmann::json::array({1.0, 2.0}));
+  CHECK(cdoc["snapshots"][0]["definition"] == "clipped 4 sigma");
   const auto p = gcstream("plot " + dir.string());
   INFO(p.err);
   CHECK(p.status == 0);

@@ -92,7 +92,7 @@ TEST_CASE("the section and key names are the documented contract", "[io][config]
         std::vector<std::string>{"model", "mass", "r0", "gamma", "particle_mass", "softening", "mass_fraction"});
   CHECK(schema_keys("Cluster") == std::vector<std::string>{"enabled", "W0", "tidal_radius", "mass", "particle_mass",
                                                            "softening", "r_p", "v_t"});
-  CHECK(schema_keys("Integration") == std::vector<std::string>{"t_end", "dt_max", "levels", "eta", "eta_jerk", "host_orbit_criterion", "fixed_step"});
+  CHECK(schema_keys("Integration") == std::vector<std::string>{"t_end", "dt_max", "levels", "eta", "host_orbit_criterion", "fixed_step"});
   CHECK(schema_keys("Output") == std::vector<std::string>{"directory", "snapshot_interval", "diagnostics_interval",
                                                           "checkpoint_interval", "overwrite"});
 }
@@ -108,7 +108,8 @@ TEST_CASE("every example loads, and quick-demo.yaml is the built-in demo", "[io]
     CHECK(c.source() == path);
     CHECK(c.boolean("Cluster", "enabled"));
     CHECK(c.real("Cluster", "W0") == 2.5);
-    CHECK(c.real("Cluster", "mass") / c.real("Cluster", "particle_mass") == 1e4);
+    // The paper's resolution, 5 Msun stars; the main job halves it to stay within minutes.
+    CHECK(c.real("Cluster", "mass") / c.real("Cluster", "particle_mass") == (name == std::string("quick-demo") ? 5e3 : 1e4));
   }
   CHECK(RunConfig::load((kExamples / "quick-demo.yaml").string()) == RunConfig::quick_demo());
 
@@ -117,6 +118,9 @@ TEST_CASE("every example loads, and quick-demo.yaml is the built-in demo", "[io]
   CHECK_FALSE(demo.has_subhalo());
   CHECK(demo.string("Gravity", "solver") == "direct");
   CHECK(demo.boolean("Integration", "fixed_step"));
+  // It fills its Jacobi radius at apocentre on the eccentric in-situ orbit.
+  CHECK(demo.real("Cluster", "tidal_radius") == 0.2);
+  CHECK(demo.real("Orbit", "eccentricity") == 0.5);
 
   const auto ecc = RunConfig::load((kExamples / "insitu-eccentric.yaml").string());
   const double e = ecc.real("Orbit", "eccentricity"), r_apo = ecc.real("Orbit", "radius");
@@ -185,6 +189,8 @@ TEST_CASE("overrides (-P): same checks, errors name the override", "[io][config]
   CHECK_THAT(error_of([&] { c.apply_override("Cluster:W1=3"); }),
              Contains("-P Cluster:W1=3") && Contains("unknown key Cluster:W1") && Contains("W0, tidal_radius"));
   CHECK_THAT(error_of([&] { c.apply_override("Clusters:W0=3"); }), Contains("unknown section 'Clusters'"));
+  // Removed (its block steps lost energy linearly): refused like any unknown key.
+  CHECK_THAT(error_of([&] { c.apply_override("Integration:eta_jerk=0.03"); }), Contains("unknown key Integration:eta_jerk"));
   CHECK_THAT(error_of([&] { c.apply_override("Gravity:solver=fmm"); }),
              Contains("Gravity:solver") && Contains("auto | direct | tree"));
   CHECK_THAT(error_of([&] { c.apply_override("Integration:levels=2.5"); }), Contains("not an integer"));
@@ -277,7 +283,7 @@ TEST_CASE("flat() lists Section:key and value text for snapshot headers", "[io][
   CHECK(flat.front().second == "DB98");
   bool seen = false;
   for (const auto& [k, v] : flat)
-    if (k == "Integration:t_end") seen = (v == "1.5");
+    if (k == "Integration:t_end") seen = (v == "3");
   CHECK(seen);
 }
 
