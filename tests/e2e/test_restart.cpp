@@ -106,7 +106,7 @@ std::vector<std::pair<double, double>> diagnostics(const fs::path& dir) {
 
 // 2500 stars on 5 block levels with small eta: the checkpoint at 20 Myr has particles
 // on levels above 1.
-const char* const block_run = " -P Integration:t_end=0.02 -P Integration:fixed_step=false -P Integration:levels=4"
+const char* const block_run = " -P Integration:t_end=0.02 -P Integration:fixed_step=false -P Integration:levels=4 -P Integration:dt_max=0.5"
                               " -P Integration:eta=0.03 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.01"
                               " -P Output:diagnostics_interval=5 --no-plot";
 
