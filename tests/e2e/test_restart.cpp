@@ -20,8 +20,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Runs the quick demo with `args` whole, and again stopped by SIGTERM after `sleep_s`
-// and restarted; the final snapshots must agree bitwise (same device, deterministic kernels).
+// Runs the quick demo with `args` whole, and again stopped by SIGTERM `sleep_s` seconds
+// after its first snapshot (so the stop handler is in place however slow the set-up) and
+// restarted; the final snapshots must agree bitwise (same device, deterministic kernels).
 void check_restart(const std::string& name, const std::string& args, const std::string& sleep_s) {
   const fs::path base = fs::temp_directory_path() / ("gcstream-restart-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(base);
@@ -31,7 +32,9 @@ void check_restart(const std::string& name, const std::string& args, const std::
   REQUIRE(std::system((exe + " run" + args + " --out " + whole.string() + " > /dev/null").c_str()) == 0);
   // The same run, stopped by SIGTERM part of the way through, then restarted.
   const std::string stop = "(" + exe + " run" + args + " --out " + cut.string() + " > " + (base / "cut.log").string() +
-                           " 2>&1 & pid=$!; sleep " + sleep_s + "; kill -TERM $pid; wait $pid)";
+                           " 2>&1 & pid=$!; while [ ! -e " + (cut / "snapshot_000.hdf5").string() +
+                           " ] && kill -0 $pid 2>/dev/null; do sleep 0.05; done; sleep " + sleep_s +
+                           "; kill -TERM $pid; wait $pid)";
   REQUIRE(std::system(stop.c_str()) == 0);
   REQUIRE(fs::exists(cut / "checkpoint.h5"));
   {
@@ -61,7 +64,7 @@ TEST_CASE("SIGTERM writes a checkpoint, --restart continues, and the final state
   // 1e4 stars and 0.5 Myr steps: long enough that the SIGTERM comes before the end.
   check_restart("fixed", " -P Integration:t_end=0.2 -P Output:snapshot_interval=0.2 -P Output:diagnostics_interval=50"
                 " -P Cluster:particle_mass=5 -P Integration:dt_max=0.5 --no-plot",
-                "2");
+                "1");
 }
 
 TEST_CASE("a block-step run (levels) restarts to the bitwise same state", "[e2e][restart]") {
@@ -70,7 +73,7 @@ TEST_CASE("a block-step run (levels) restarts to the bitwise same state", "[e2e]
                 " -P Integration:t_end=0.5 -P Integration:fixed_step=false -P Integration:levels=3"
                 " -P Integration:eta=0.03 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.5"
                 " -P Output:diagnostics_interval=50 -P Integration:dt_max=0.5 --no-plot",
-                "3");
+                "1");
 }
 
 namespace {
