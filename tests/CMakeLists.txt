@@ -6,6 +6,15 @@ add_library(gcstream_test_main STATIC support/test_main.cpp support/test_runtime
 target_include_directories(gcstream_test_main PUBLIC ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(gcstream_test_main PUBLIC Catch2::Catch2 gcstream_core gcstream_analysis)
 
+# ctest splits a discovered test's name at ';', and each half then runs nothing and passes.
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(file ${test_sources})
+  file(STRINGS ${file} split_names REGEX "TEST_CASE\\(\"[^\"]*;")
+  if(split_names)
+    message(FATAL_ERROR "${file}: a TEST_CASE name holds ';', which ctest would split into tests that run nothing")
+  endif()
+endforeach()
+
 # One executable per area, as in host/ and analysis/.
 function(gcstream_test name)
   add_executable(${name} ${ARGN})

@@ -59,7 +59,7 @@ TEST_CASE("a stream drawn from one of two separated populations is assigned to i
   CHECK(confident_partial >= 0.95 * draws);
 }
 
-TEST_CASE("equal populations get equal probabilities; the prior weights kinds", "[population]") {
+TEST_CASE("equal populations get equal probabilities, and the prior weights kinds", "[population]") {
   const std::vector<Population> pops = {point_population("SCo", 200, 30, 30, 5, 2, 0.5),
                                         point_population("SCu", 200, 30, 30, 5, 2, 0.5)};
   const Observation obs{"x", {{"w_pc", {230, 20}}, {"sigma_vlos", {2.4, 0.3}}}};

@@ -24,7 +24,7 @@ TEST_CASE("gcstream devices lists devices, also as JSON", "[e2e]") {
   CHECK(r.err.find("default") != std::string::npos);  // the table moved to stderr
 }
 
-TEST_CASE("gcstream devices --kernels says what each kernel gets; GCSTREAM_KERNEL_PROFILE=gpu switches it", "[e2e]") {
+TEST_CASE("gcstream devices --kernels says what each kernel gets, and GCSTREAM_KERNEL_PROFILE=gpu switches it", "[e2e]") {
   const auto table = gcstream("devices --kernels --json -", "GCSTREAM_KERNEL_PROFILE=auto");
   REQUIRE(table.status == 0);
   const auto doc = nlohmann::json::parse(table.out);
