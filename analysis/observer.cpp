@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "potential/galpot.h"
 
 namespace gcstream::analysis {
 
@@ -11,20 +10,13 @@ Observer schoenrich2010_observer(double circular_speed_at_r0) {
   return {"schoenrich2010", {-8.0, 0.0, 0.0}, {11.1, circular_speed_at_r0 + 12.24, 7.25}};
 }
 
-double host_circular_speed(double R) {
-  static const potential::GalPot host(potential::db98_model1());
-  return host.circular_speed(R);
-}
-
-double host_circular_speed_at_sun() { return host_circular_speed(8.0); }
-
 Observer astropy_v4_observer() {
   const double d = 8.122, z = 0.0208;
   return {"astropy-v4", {-std::sqrt(d * d - z * z), 0.0, z}, {12.9, 245.6, 7.78}};
 }
 
-Observer observer_by_name(const std::string& name) {
-  if (name.empty() || name == "schoenrich2010") return schoenrich2010_observer(host_circular_speed_at_sun());
+Observer observer_by_name(const std::string& name, double circular_speed_at_r0) {
+  if (name.empty() || name == "schoenrich2010") return schoenrich2010_observer(circular_speed_at_r0);
   if (name == "astropy-v4") return astropy_v4_observer();
   throw std::runtime_error("unknown observer '" + name + "' (expected schoenrich2010 or astropy-v4)");
 }

@@ -15,15 +15,14 @@ struct Observer {
 };
 
 // The default: Sun at (-8, 0, 0) kpc moving at (11.1, v_c(R0) + 12.24, 7.25) km/s
-// (Schoenrich et al. 2010 peculiar motion on the host's circular speed at R0 = 8 kpc).
+// (Schoenrich et al. 2010 peculiar motion on the host's circular speed at R0 = 8 kpc;
+// the host is the run's own galaxy, analysis::RunHostGalaxy).
 Observer schoenrich2010_observer(double circular_speed_at_r0);
-// v_c(R) of the built-in host (DB98 model 1, built once per process, ~0.3 s), and at 8 kpc.
-double host_circular_speed(double R_kpc);
-double host_circular_speed_at_sun();
 // astropy's Galactocentric v4.0 preset: 8.122 kpc, z_sun = 20.8 pc, (12.9, 245.6, 7.78) km/s.
 Observer astropy_v4_observer();
-// "schoenrich2010" (default) or "astropy-v4"; throws a one-line error otherwise.
-Observer observer_by_name(const std::string& name);
+// "schoenrich2010" (default, on the host's v_c(8 kpc)) or "astropy-v4" (fixed
+// velocity); throws a one-line error otherwise.
+Observer observer_by_name(const std::string& name, double circular_speed_at_r0);
 
 // What the observer sees: unit vectors towards the particles, heliocentric distances
 // (kpc) and line-of-sight velocities (km/s, positive receding, relative to the Sun).

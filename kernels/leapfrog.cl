@@ -42,16 +42,13 @@ __kernel void kick_levels(const uint n, __global const uint* index, const int us
 // last step's backward difference was tried and removed: its level choice is not
 // time-symmetric and block steps then lost energy linearly). Clamped to [0, max_level].
 // |a| is the self-gravity only: the host's ~600 (km/s)^2/kpc pull at 60 kpc over a 2 pc
-// softening would put every particle on the finest level.
-// The host field varies on the scale of the galactocentric radius r instead, so with
-// use_ext its terms are dt <= eta sqrt(r / |a_host|) and dt <= eta r / |v| (the time to
-// fall to the centre, which shrinks ahead of a plunge): ~60 Myr at 60 kpc (beyond
-// dt_max), well under 1 Myr for debris plunging through the bulge, which coarse steps
-// would kick out of energy balance.
+// softening would put every particle on the finest level. An external field varies on
+// a scale of its own instead, and with use_ext its limit ext_dt[k]
+// (ExternalField::timestep_limits, e.g. external_timestep.cl) caps dt too.
+// docs/time-steps.md lists every criterion.
 __kernel void desired_levels(const uint n, __global const uint* index, const int use_index,
                              __global const double4* acc_pot, __global const float* softening,
-                             __global const double4* pos, __global const double4* vel,
-                             __global const double4* ext_acc, const int use_ext,
+                             __global const double* ext_dt, const int use_ext,
                              const double eta, const double dt_max, const uint max_level,
                              __global uchar* desired) {
   const uint k = get_global_id(0);
@@ -60,11 +57,7 @@ __kernel void desired_levels(const uint n, __global const uint* index, const int
   const double3 a = acc_pot[i].xyz;
   const double amag = length(a);
   double dt = amag > 0.0 ? eta * sqrt((double)softening[i] / amag) : dt_max;
-  if (use_ext) {
-    const double r = length(pos[i].xyz), a_host = length(ext_acc[i].xyz), v = length(vel[i].xyz);
-    if (a_host > 0.0) dt = fmin(dt, eta * sqrt(r / a_host));
-    if (v > 0.0) dt = fmin(dt, eta * r / v);
-  }
+  if (use_ext) dt = fmin(dt, ext_dt[k]);
   uint level = 0;
   while (level < max_level && dt_max / (double)(1u << level) > dt) ++level;
   desired[k] = (uchar)level;

@@ -120,6 +120,7 @@ class MiyamotoNagai final : public Potential {
   double mass() const { return M_; }
   double a() const { return a_; }
   double b() const { return b_; }
+  Symmetry symmetry() const override { return Symmetry::axisymmetric; }
 
  protected:
   double eval_impl(const Vec3& x, Vec3* acc) const override;

@@ -20,7 +20,7 @@ struct FieldTableGrid {
 // (kernels/host_field.cl) evaluates: its smooth part as a bicubic Hermite table in
 // (u = ln r, theta) holding (Phi, dPhi/du, dPhi/dtheta, d2Phi/du dtheta) per node, and
 // its disks as closed-form ansatz parameters (see DiskAnsatz). One contract for every
-// model: a spherical model is a table with no disks.
+// model: any other axisymmetric potential is a table of the whole field with no disks.
 struct FieldTable {
   FieldTableGrid grid;
   double u0 = 0, du = 0, dtheta = 0;
@@ -29,8 +29,16 @@ struct FieldTable {
   std::vector<DiskParams> disks;
   double G = units::G;
 
+  // Any potential that is axisymmetric about z and symmetric in z = 0 (or spherical):
+  // a GalPot as from_galpot (its thin disks in closed form), any other as
+  // from_axisymmetric. Throws std::invalid_argument naming the potential for one that
+  // declares neither symmetry (Potential::symmetry()).
+  static FieldTable from_potential(const Potential& potential, const FieldTableGrid& grid = {});
   // GalPot: the residual multipole tabulated, the disks passed on.
   static FieldTable from_galpot(const GalPot& galpot, const FieldTableGrid& grid = {});
+  // The whole field tabulated from the potential's own values and forces (the cross
+  // derivative by a fourth-order difference of the forces in theta); no disks.
+  static FieldTable from_axisymmetric(const Potential& potential, const FieldTableGrid& grid = {});
 };
 
 }  // namespace gcstream::potential

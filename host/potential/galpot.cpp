@@ -5,19 +5,37 @@
 #include "util/quadrature.h"
 
 namespace gcstream::potential {
+namespace {
+
+// What the multipole expands: the spheroids plus each disk's density less its ansatz.
+class GalPotResidual final : public Density {
+ public:
+  GalPotResidual(std::vector<DiskAnsatz> disks, std::vector<SpheroidDensity> spheroids)
+      : disks_(std::move(disks)), spheroids_(std::move(spheroids)) {}
+  std::string name() const override { return "GalPot residual density"; }
+  Symmetry symmetry() const override { return Symmetry::axisymmetric; }
+
+ protected:
+  double density_impl(const Vec3& x) const override {
+    const double R = std::hypot(x.x, x.y);
+    double rho = 0;
+    for (const auto& s : spheroids_) rho += s(R, x.z);
+    for (const auto& d : disks_) rho += d.residual_density(R, x.z);
+    return rho;
+  }
+
+ private:
+  std::vector<DiskAnsatz> disks_;
+  std::vector<SpheroidDensity> spheroids_;
+};
+
+}  // namespace
 
 GalPot::GalPot(const GalPotParams& params, MultipoleGrid grid, double G) : params_(params), G_(G) {
   for (const auto& d : params_.disks) disks_.emplace_back(d, G);
   for (const auto& s : params_.spheroids) spheroids_.emplace_back(s);
-  auto disks = disks_;
-  auto spheroids = spheroids_;
-  auto residual = [disks, spheroids](double R, double z) {
-    double rho = 0;
-    for (const auto& s : spheroids) rho += s(R, z);
-    for (const auto& d : disks) rho += d.residual_density(R, z);
-    return rho;
-  };
-  multipole_ = std::make_shared<Multipole>(residual, grid, G, "GalPot residual multipole");
+  multipole_ = std::make_shared<Multipole>(std::make_shared<GalPotResidual>(disks_, spheroids_), grid, G,
+                                           "GalPot residual multipole");
 }
 
 double GalPot::eval_impl(const Vec3& x, Vec3* acc) const {

@@ -21,6 +21,7 @@ class GalPot final : public Potential {
   const std::vector<DiskAnsatz>& disks() const { return disks_; }
   const Multipole& multipole() const { return *multipole_; }
   double G() const { return G_; }
+  Symmetry symmetry() const override { return Symmetry::axisymmetric; }
 
   // Surface density integrated over |z| < z_max at cylindrical radius R (Msun/kpc^2).
   double surface_density(double R, double z_max) const;

@@ -52,8 +52,12 @@ struct Hermite5 {
 
 }  // namespace
 
-Multipole::Multipole(AxisymmetricDensity rho, MultipoleGrid grid, double G, std::string label)
+Multipole::Multipole(DensityPtr rho, MultipoleGrid grid, double G, std::string label)
     : rho_(std::move(rho)), grid_(grid), label_(std::move(label)) {
+  if (!rho_) throw std::invalid_argument("multipole expansion of a null density");
+  if (rho_->symmetry() == Symmetry::none)
+    throw std::invalid_argument("multipole expansion: " + rho_->name() + " is " + symmetry_name(rho_->symmetry()) +
+                                "; the even-l expansion needs an axisymmetric, z-symmetric density");
   if (grid_.n_radial < 4 || !(grid_.r_min > 0) || !(grid_.r_max > grid_.r_min))
     throw std::invalid_argument("multipole grid needs >= 4 nodes and 0 < r_min < r_max");
   if (grid_.l_max < 0 || grid_.l_max % 2 != 0 || grid_.l_max > 400)
@@ -68,7 +72,7 @@ std::vector<double> Multipole::density_moments(double r) const {
   std::vector<double> out(n_l, 0.0), p;
   for (std::size_t a = 0; a < ang_x_.size(); ++a) {
     const double x = ang_x_[a];
-    const double rho = rho_(r * std::sqrt(std::max(0.0, 1 - x * x)), r * x);
+    const double rho = rho_->density({r * std::sqrt(std::max(0.0, 1 - x * x)), 0.0, r * x});
     legendre_even(grid_.l_max, x, p, nullptr);
     for (int k = 0; k < n_l; ++k) out[k] += ang_w_[a] * rho * p[k];
   }

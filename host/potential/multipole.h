@@ -1,5 +1,4 @@
 #pragma once
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,21 +16,21 @@ struct MultipoleGrid {
   int radial_points = 8;       // Gauss points per radial interval for the radial integrals
 };
 
-// The potential of an axisymmetric density that is symmetric about z = 0, expanded in
-// even Legendre polynomials: Phi(r, theta) = sum_l Phi_l(r) P_l(cos theta).
+// The potential of any Density that is axisymmetric and symmetric about z = 0 (or
+// spherical), expanded in even Legendre polynomials: Phi(r, theta) = sum_l Phi_l(r) P_l(cos theta).
 // Each Phi_l is solved on the logarithmic grid from the exact radial Green's function
 // integrals; between nodes it is a quintic Hermite interpolant in ln r (values, first
 // and second derivatives, the latter from the radial Poisson equation). Inside r_min
 // the l = 0 term continues as a uniform-density core and higher terms as r^l; outside
-// r_max as vacuum. density() returns the density that was expanded.
+// r_max as vacuum. density() returns the density that was expanded. A density of
+// another symmetry is refused (std::invalid_argument naming it).
 class Multipole final : public Potential {
  public:
-  using AxisymmetricDensity = std::function<double(double R, double z)>;
-
-  Multipole(AxisymmetricDensity rho, MultipoleGrid grid, double G, std::string label = "multipole");
+  Multipole(DensityPtr rho, MultipoleGrid grid, double G, std::string label = "multipole");
 
   std::string name() const override { return label_; }
   const MultipoleGrid& grid() const { return grid_; }
+  Symmetry symmetry() const override { return Symmetry::axisymmetric; }
 
   // Phi at spherical radius r and x = cos(theta); optionally dPhi/dr, dPhi/dx and
   // d2Phi/dr dx (the last one for interpolation tables).
@@ -39,7 +38,7 @@ class Multipole final : public Potential {
 
  protected:
   double eval_impl(const Vec3& x, Vec3* acc) const override;
-  double density_impl(const Vec3& x) const override { return rho_(std::hypot(x.x, x.y), x.z); }
+  double density_impl(const Vec3& x) const override { return rho_->density(x); }
 
  private:
   // Phi_l and its derivatives in u = ln r at one node, for every even l.
@@ -49,7 +48,7 @@ class Multipole final : public Potential {
   void solve(double G);
   std::vector<double> density_moments(double r) const;  // rho_l(r) for even l
 
-  AxisymmetricDensity rho_;
+  DensityPtr rho_;
   MultipoleGrid grid_;
   std::string label_;
   std::vector<double> u_;  // ln r of the nodes

@@ -4,6 +4,15 @@
 
 namespace gcstream::potential {
 
+const char* symmetry_name(Symmetry s) {
+  switch (s) {
+    case Symmetry::axisymmetric: return "axisymmetric";
+    case Symmetry::spherical: return "spherical";
+    case Symmetry::none: break;
+  }
+  return "without declared symmetry";
+}
+
 double Potential::circular_speed(double R) const {
   const Vec3 a = acceleration({R, 0.0, 0.0});
   const double v2 = -R * a.x;
@@ -36,6 +45,12 @@ double CompositePotential::eval_impl(const Vec3& x, Vec3* acc) const {
     if (acc) *acc += a;
   }
   return phi;
+}
+
+Symmetry CompositePotential::symmetry() const {
+  Symmetry s = Symmetry::spherical;
+  for (const auto& p : parts_) s = weakest(s, p->symmetry());
+  return s;
 }
 
 double CompositePotential::density_impl(const Vec3& x) const {

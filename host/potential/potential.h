@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "potential/density.h"
 #include "units.h"
 #include "util/vec3.h"
 
@@ -10,14 +11,11 @@ namespace gcstream::potential {
 
 // A static gravitational potential in double precision (AGAMA's BasePotential idea):
 // immutable, shared by pointer, one public non-virtual evaluation contract that
-// forwards to protected virtuals. Units: kpc, km/s, Msun; Phi in (km/s)^2, zero at
+// forwards to protected virtuals. It is also the Density of the matter that generates
+// it (density(), symmetry()). Units: kpc, km/s, Msun; Phi in (km/s)^2, zero at
 // infinity; accelerations in (km/s)^2/kpc.
-class Potential {
+class Potential : public Density {
  public:
-  virtual ~Potential() = default;
-
-  virtual std::string name() const = 0;
-
   // Phi at x; where acc is not null it also receives the acceleration -grad Phi.
   double eval(const Vec3& x, Vec3* acc = nullptr) const { return eval_impl(x, acc); }
   double potential(const Vec3& x) const { return eval_impl(x, nullptr); }
@@ -26,16 +24,12 @@ class Potential {
     eval_impl(x, &a);
     return a;
   }
-  // Mass density (Msun/kpc^3) of the matter that generates the potential.
-  double density(const Vec3& x) const { return density_impl(x); }
-
   // Circular speed sqrt(R dPhi/dR) in the plane z = 0 at cylindrical radius R along x;
   // 0 where the radial force is repulsive.
   double circular_speed(double R) const;
 
  protected:
   virtual double eval_impl(const Vec3& x, Vec3* acc) const = 0;
-  virtual double density_impl(const Vec3& x) const = 0;
 };
 
 using PotentialPtr = std::shared_ptr<const Potential>;
@@ -48,6 +42,7 @@ class SphericalPotential : public Potential {
   virtual double dphi_dr(double r) const = 0;       // dPhi/dr = G M(<r) / r^2
   virtual double density_r(double r) const = 0;     // rho(r)
   virtual double enclosed_mass(double r) const = 0;  // M(<r)
+  Symmetry symmetry() const override { return Symmetry::spherical; }
 
  protected:
   double eval_impl(const Vec3& x, Vec3* acc) const override;
@@ -62,6 +57,7 @@ class CompositePotential final : public Potential {
   explicit CompositePotential(std::vector<PotentialPtr> parts);
   std::string name() const override;
   const std::vector<PotentialPtr>& parts() const { return parts_; }
+  Symmetry symmetry() const override;  // the weakest of the parts'
 
  protected:
   double eval_impl(const Vec3& x, Vec3* acc) const override;

@@ -14,6 +14,7 @@
 #include "io/config.h"
 #include "io/restart_settings.h"
 #include "potential/device_table.h"
+#include "potential/factory.h"
 #include "run/diagnostics.h"
 #include "run/force_reference.h"
 #include "run/output_dir.h"
@@ -135,7 +136,7 @@ RunSummary run_simulation(const RunRequest& req) {
   // Initial state: the checkpoint, or the scenario.
   Scenario sc;
   if (restart) {
-    sc.host = make_host(cfg);
+    sc.host = potential::make_host_galaxy(cfg);
     sc.initial = cp.state;
   } else {
     sc = build_scenario(cfg);
@@ -151,7 +152,7 @@ RunSummary run_simulation(const RunRequest& req) {
                rt->info().platform.c_str(), n, solver->name().c_str(), dir.c_str());
   std::fflush(req.log);
   std::unique_ptr<DeviceHostField> field;
-  if (sc.host) field = std::make_unique<DeviceHostField>(rt, potential::FieldTable::from_galpot(*sc.host));
+  if (sc.host) field = std::make_unique<DeviceHostField>(rt, potential::FieldTable::from_potential(*sc.host));
 
   BlockStepConfig bc;
   bc.dt_max = cfg.real("Integration", "dt_max") / units::time_unit_myr;

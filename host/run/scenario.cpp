@@ -9,6 +9,7 @@
 #include "ic/softened_king.h"
 #include "ic/stellar_component.h"
 #include "potential/analytic.h"
+#include "potential/factory.h"
 #include "units.h"
 
 namespace gcstream::run {
@@ -25,6 +26,18 @@ ic::KingParams king_params(const io::RunConfig& cfg) {
           cfg.real("Cluster", "particle_mass"), cfg.real("Cluster", "softening")};
 }
 
+// The five keys a Dehnen component (the subhalo, its stellar halo) shares in its section.
+template <class DehnenParams>
+DehnenParams dehnen_component(const io::RunConfig& cfg, const char* section) {
+  DehnenParams p;
+  for (auto [key, field] : {std::pair{"mass", &DehnenParams::mass}, std::pair{"r0", &DehnenParams::r0},
+                            std::pair{"gamma", &DehnenParams::gamma},
+                            std::pair{"particle_mass", &DehnenParams::particle_mass},
+                            std::pair{"softening", &DehnenParams::softening}})
+    p.*field = cfg.real(section, key);
+  return p;
+}
+
 void append(io::Snapshot& s, const Particles& p, io::Component c) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     s.particles.push_back(p.pos[i], p.vel[i], p.mass[i], p.softening[i]);
@@ -35,17 +48,9 @@ void append(io::Snapshot& s, const Particles& p, io::Component c) {
 
 }  // namespace
 
-std::shared_ptr<const potential::GalPot> make_host(const io::RunConfig& cfg) {
-  const std::string model = cfg.string("HostGalaxy", "model");
-  if (model == "none") return nullptr;
-  const auto params = model == "galpot" ? potential::read_galpot_file(cfg.string("HostGalaxy", "galpot_file"))
-                                        : potential::db98_model1();
-  return std::make_shared<potential::GalPot>(params);
-}
-
 Scenario build_scenario(const io::RunConfig& cfg) {
   Scenario sc;
-  sc.host = make_host(cfg);
+  sc.host = potential::make_host_galaxy(cfg);
   sc.log.push_back(sc.host ? "host galaxy: " + sc.host->name() : "host galaxy: none (isolated run)");
   const std::string ic_file = cfg.string("InitialConditions", "file");
   if (!ic_file.empty()) {
@@ -73,12 +78,7 @@ Scenario build_scenario(const io::RunConfig& cfg) {
 
   io::Snapshot& s = sc.initial;
   if (subhalo) {
-    ic::DehnenSphereParams h;
-    h.mass = cfg.real("Subhalo", "mass");
-    h.r0 = cfg.real("Subhalo", "r0");
-    h.gamma = cfg.real("Subhalo", "gamma");
-    h.particle_mass = cfg.real("Subhalo", "particle_mass");
-    h.softening = cfg.real("Subhalo", "softening");
+    auto h = dehnen_component<ic::DehnenSphereParams>(cfg, "Subhalo");
     h.mass_fraction = cfg.real("Subhalo", "mass_fraction");
     auto dm = ic::sample_dehnen_sphere(h, seed);
     sc.log.push_back(fmt("subhalo: Dehnen M0 = %.3g Msun, r0 = %.3g kpc, gamma = %.2g, %.0f particles", h.mass, h.r0,
@@ -86,12 +86,7 @@ Scenario build_scenario(const io::RunConfig& cfg) {
                      fmt(", sampled to r = %.1f kpc (%.2f%% of M0)", dm.truncation_radius, 100 * dm.mass_fraction));
     Particles stars_halo;
     if (cfg.boolean("StellarHalo", "enabled")) {
-      ic::StellarComponentParams st;
-      st.mass = cfg.real("StellarHalo", "mass");
-      st.r0 = cfg.real("StellarHalo", "r0");
-      st.gamma = cfg.real("StellarHalo", "gamma");
-      st.particle_mass = cfg.real("StellarHalo", "particle_mass");
-      st.softening = cfg.real("StellarHalo", "softening");
+      const auto st = dehnen_component<ic::StellarComponentParams>(cfg, "StellarHalo");
       stars_halo = ic::sample_stellar_component(st, h, seed + 1).particles;
       sc.log.push_back(fmt("stellar component: Dehnen M = %.3g Msun, r0 = %.3g kpc, %.0f particles", st.mass, st.r0,
                            static_cast<double>(stars_halo.size())));

@@ -5,7 +5,7 @@
 
 #include "io/config.h"
 #include "io/snapshot.h"
-#include "potential/galpot.h"
+#include "potential/potential.h"
 
 namespace gcstream::run {
 
@@ -13,12 +13,9 @@ namespace gcstream::run {
 // double precision, with ids and components), the host galaxy, and what was done.
 struct Scenario {
   io::Snapshot initial;
-  std::shared_ptr<const potential::GalPot> host;  // null: no host galaxy (isolated)
-  std::vector<std::string> log;                   // one line per decision, for the run log
+  potential::PotentialPtr host;   // null: no host galaxy (isolated); potential::make_host_galaxy
+  std::vector<std::string> log;  // one line per decision, for the run log
 };
-
-// The host galaxy a configuration asks for (DB98 model 1, a GalPot file, or none).
-std::shared_ptr<const potential::GalPot> make_host(const io::RunConfig& cfg);
 
 // Samples the subhalo (+ optional stellar component) and the GC and places them:
 // the subhalo (or an in-situ GC) on its host orbit, the GC at r_p with v_t inside the

@@ -33,6 +33,7 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
       ext_(*rt, particles.n, "external-field accelerations"),
       level_buf_(*rt, particles.n, "block levels"),
       desired_buf_(*rt, particles.n, "desired block levels"),
+      external_dt_(*rt, particles.n, "external-field step limits"),
       levels_(particles.n, 0),
       all_(ActiveSet::everyone(*rt, particles.n)) {
   if (!(config_.dt_max > 0) || config_.max_level > 30 || !(config_.eta > 0))
@@ -74,6 +75,8 @@ void BlockStepIntegrator::kick(const ActiveSet& active, double factor) {
 
 void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vector<std::uint32_t>& indices,
                                         bool free_choice) {
+  const bool field_limit = external_ && config_.host_orbit_criterion;
+  if (field_limit) external_->timestep_limits(p_, active, ext_, config_.eta, external_dt_);
   cl::checked("running the time-step criterion", [&] {
     int a = 0;
     desired_levels_.setArg(a++, static_cast<cl_uint>(active.count));
@@ -81,10 +84,8 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
     desired_levels_.setArg(a++, static_cast<cl_int>(active.all ? 0 : 1));
     desired_levels_.setArg(a++, acc_pot_.buffer());
     desired_levels_.setArg(a++, p_.softening.buffer());
-    desired_levels_.setArg(a++, p_.pos.buffer());
-    desired_levels_.setArg(a++, p_.vel.buffer());
-    desired_levels_.setArg(a++, ext_.buffer());
-    desired_levels_.setArg(a++, static_cast<cl_int>(external_ && config_.host_orbit_criterion ? 1 : 0));
+    desired_levels_.setArg(a++, external_dt_.buffer());
+    desired_levels_.setArg(a++, static_cast<cl_int>(field_limit ? 1 : 0));
     desired_levels_.setArg(a++, config_.eta);
     desired_levels_.setArg(a++, config_.dt_max);
     desired_levels_.setArg(a++, static_cast<cl_uint>(config_.max_level));

@@ -14,8 +14,8 @@ struct BlockStepConfig {
   double dt_max = 1e-3;     // internal time units (kpc/(km/s))
   unsigned max_level = 6;   // finest step dt_max / 2^max_level
   double eta = 0.02;        // dt_i = eta sqrt(eps_i / |a_i|)
-  // With an external field centred on the origin: also dt_i <= eta sqrt(r_i / |a_ext,i|)
-  // and dt_i <= eta r_i / |v_i| (see leapfrog.cl).
+  // With an external field: also the field's own limit (ExternalField::timestep_limits;
+  // the host galaxy's in docs/time-steps.md).
   bool host_orbit_criterion = true;
 };
 
@@ -82,6 +82,7 @@ class BlockStepIntegrator {
   ::cl::Kernel kick_levels_, desired_levels_;
   cl::DeviceArray<cl_double4> acc_pot_, ext_;
   cl::DeviceArray<cl_uchar> level_buf_, desired_buf_;
+  cl::DeviceArray<cl_double> external_dt_;  // the external field's step limits, per active particle
   std::vector<std::uint8_t> levels_;
   ActiveSet all_, subset_;
   Vec3 reference_;

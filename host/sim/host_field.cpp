@@ -12,7 +12,8 @@ DeviceHostField::DeviceHostField(std::shared_ptr<cl::Runtime> runtime, const pot
     : rt_(std::move(runtime)),
       table_(table),
       nodes_(*rt_, table.nodes.size(), "host-field table"),
-      disks_(*rt_, std::max<std::size_t>(1, table.disks.size()), "host-field disk parameters") {
+      disks_(*rt_, std::max<std::size_t>(1, table.disks.size()), "host-field disk parameters"),
+      timestep_(rt_, Vec3{0, 0, 0}) {
   if (!rt_->info().fp64)
     throw std::runtime_error("device " + rt_->info().name + " lacks cl_khr_fp64, which the host field needs");
   std::vector<cl_double4> nodes(table.nodes.size());

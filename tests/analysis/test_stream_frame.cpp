@@ -3,6 +3,7 @@
 #include <random>
 
 #include "analysis/observer.h"
+#include "analysis/run_host.h"
 #include "analysis/stream_frame.h"
 
 using namespace gcstream;
@@ -15,11 +16,13 @@ TEST_CASE("observer: distances, directions and v_los relative to the Sun", "[ana
   CHECK(view.distance[0] == Approx(20));
   CHECK(view.v_los[0] == Approx(-11.1));  // the Sun moves towards +x at 11.1 km/s
   CHECK(view.v_los[1] == Approx(-232.24));
-  const Observer astro = observer_by_name("astropy-v4");
+  const Observer astro = observer_by_name("astropy-v4", 220.0);
   CHECK(norm(astro.position) == Approx(8.122));
   CHECK(astro.position.z == Approx(0.0208));
-  CHECK_THROWS_WITH(observer_by_name("ptolemy"), Catch::Contains("unknown observer"));
-  CHECK(host_circular_speed_at_sun() == Approx(222.06).margin(0.5));
+  CHECK_THROWS_WITH(observer_by_name("ptolemy", 220.0), Catch::Contains("unknown observer"));
+  CHECK(observer_by_name("schoenrich2010", 220.0).velocity.y == Approx(232.24));
+  // A snapshot without parameters is a DB98 run: the Sun on DB98's v_c(8 kpc).
+  CHECK(RunHostGalaxy().circular_speed_at_sun(io::Snapshot{}) == Approx(222.06).margin(0.5));
 }
 
 TEST_CASE("the great-circle pole is recovered within 0.1 deg", "[analysis]") {

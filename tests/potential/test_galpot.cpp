@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "potential/analytic.h"
 #include "potential/galpot.h"
 #include "util/quadrature.h"
 
@@ -47,15 +48,45 @@ double fd_laplacian(const Potential& p, const Vec3& x, double h) {
   return lap;
 }
 
+// rho = 1 / (m (1 + m)^3), m^2 = R^2 + z^2/q^2 (rho0 = r0 = 1).
+class FlattenedHernquist final : public Density {
+ public:
+  explicit FlattenedHernquist(double q) : q_(q) {}
+  std::string name() const override { return "flattened Hernquist"; }
+  Symmetry symmetry() const override { return Symmetry::axisymmetric; }
+
+ protected:
+  double density_impl(const Vec3& x) const override {
+    const double m = std::sqrt(x.x * x.x + x.y * x.y + x.z * x.z / (q_ * q_));
+    return 1 / (m * (1 + m) * (1 + m) * (1 + m));
+  }
+
+ private:
+  double q_;
+};
+
+// A Plummer sphere moved off the origin along x: no symmetry about the z axis.
+class OffsetBlob final : public Density {
+ public:
+  std::string name() const override { return "offset blob"; }
+
+ protected:
+  double density_impl(const Vec3& x) const override { return Plummer(1, 1, 1).density(x - Vec3{2, 0, 0}); }
+};
+
 }  // namespace
+
+TEST_CASE("a multipole expansion refuses a density that is not axisymmetric", "[potential][multipole]") {
+  CHECK_THROWS_WITH(Multipole(std::make_shared<OffsetBlob>(), MultipoleGrid{}, 1.0),
+                    Catch::Contains("offset blob is without declared symmetry") &&
+                        Catch::Contains("needs an axisymmetric, z-symmetric density"));
+}
 
 TEST_CASE("multipole reproduces a spherical Dehnen sphere to 1e-7", "[potential][multipole]") {
   for (double gamma : {0.0, 1.0, 1.5}) {
     const double M = 1, r0 = 1, G = 1;
-    auto rho = [=](double R, double z) {
-      const double r = std::hypot(R, z);
-      return (3 - gamma) * M / (4 * M_PI * r0 * r0 * r0) * std::pow(r / r0, -gamma) * std::pow(1 + r / r0, gamma - 4);
-    };
+    // Built from the analytic sphere's Density (any Density serves).
+    const auto rho = std::make_shared<Dehnen>(M, r0, gamma, G);
     MultipoleGrid grid;
     grid.l_max = 8;
     const Multipole mp(rho, grid, G);
@@ -79,10 +110,7 @@ TEST_CASE("multipole reproduces a spherical Dehnen sphere to 1e-7", "[potential]
 
 TEST_CASE("multipole of a q = 0.6 spheroid converges with l_max to the shell-integral potential", "[potential][multipole]") {
   const double q = 0.6;
-  auto rho = [=](double R, double z) {
-    const double m = std::sqrt(R * R + z * z / (q * q));
-    return 1 / (m * (1 + m) * (1 + m) * (1 + m));
-  };
+  const auto rho = std::make_shared<FlattenedHernquist>(q);
   std::vector<std::pair<double, double>> points;
   for (double lr = -2; lr <= 2.01; lr += 0.25)
     for (double th : {0.0, 0.3, 0.7, 1.1, 1.5707963}) points.emplace_back(std::pow(10.0, lr) * std::sin(th), std::pow(10.0, lr) * std::cos(th));

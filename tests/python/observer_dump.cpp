@@ -13,6 +13,7 @@
 
 #include "analysis/linalg.h"
 #include "analysis/observer.h"
+#include "analysis/run_host.h"
 #include "analysis/stream_frame.h"
 
 using namespace gcstream;
@@ -23,7 +24,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const analysis::Observer sun = analysis::observer_by_name(argv[1]);
+    // The Sun on DB98 model 1, the default host (a snapshot without parameters).
+    const analysis::Observer sun =
+        analysis::observer_by_name(argv[1], analysis::RunHostGalaxy().circular_speed_at_sun(io::Snapshot{}));
     std::vector<Vec3> pos, vel;
     double x, y, z, vx, vy, vz;
     while (std::cin >> x >> y >> z >> vx >> vy >> vz) pos.push_back({x, y, z}), vel.push_back({vx, vy, vz});

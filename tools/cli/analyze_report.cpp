@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "analysis/linalg_clblast.h"
+#include "analysis/run_host.h"
 #include "analysis/stream_analysis.h"
 #include "analysis/time_series.h"
 #include "cl/runtime.h"
@@ -250,9 +251,7 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
 
   AnalysisOptions ao;
   ao.species = parse_species(o.species);
-  ao.observer = observer_by_name(o.observer);
   ao.remnant.gc_mask_radius_kpc = o.mask_radius_kpc;
-  ao.remnant.circular_speed = host_circular_speed;
   ao.track.degree = o.track_degree;
   ao.statistics.segment_deg = o.segment_deg;
   ao.statistics.segment_kpc = o.segment_kpc;
@@ -265,8 +264,6 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
   const auto linalg = make_linalg(o, rt);
 
   result.report = {{"input", o.input},
-                   {"observer", {{"name", ao.observer.name}, {"position_kpc", vec(ao.observer.position)},
-                                 {"velocity_kms", vec(ao.observer.velocity)}}},
                    {"options", {{"species", o.species}, {"segment_deg", o.segment_deg},
                                 {"segment_kpc", o.segment_kpc}, {"stars_per_segment", o.stars_per_segment},
                                 {"definition", statistic_definition(o.clip_sigma)}, {"clip_sigma", o.clip_sigma},
@@ -277,19 +274,20 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
                    {"snapshots", json::array()}};
   std::vector<double> times;
   std::vector<std::vector<StreamStatistics>> per_length;
+  RunHostGalaxy run_host;
   for (std::size_t k = 0; k < files.size(); ++k) {
     const bool last = k + 1 == files.size();
     ao.keep_coordinates = last;
     const io::Snapshot snap = io::read_snapshot(files[k]);
-    // A run without a host galaxy (Appendix A's isolated subhalos) has no tidal field:
-    // no Jacobi-radius cut, only energetically bound within the search radius.
-    bool isolated = false;
-    for (const auto& [key, value] : snap.parameters)
-      if (key == "HostGalaxy:model") isolated = value == "none" || value == "\"none\"";
-    ao.remnant.circular_speed = isolated ? std::function<double(double)>([](double) { return 0.0; })
-                                         : std::function<double(double)>(host_circular_speed);
     StreamAnalysis a;
     try {
+      // The run's own galaxy (its used parameters). Without one (Appendix A's isolated
+      // subhalos) there is no tidal field: no Jacobi-radius cut, only energetically
+      // bound within the search radius.
+      const potential::PotentialPtr host = run_host.host(snap);
+      ao.remnant.circular_speed = host ? std::function<double(double)>([host](double R) { return host->circular_speed(R); })
+                                       : std::function<double(double)>([](double) { return 0.0; });
+      ao.observer = observer_by_name(o.observer, run_host.circular_speed_at_sun(snap));
       a = analyze_snapshot(snap, ao, *linalg);
     } catch (const std::exception& e) {
       throw std::runtime_error(files[k] + ": " + e.what());
@@ -307,6 +305,9 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
     }
     if (last) result.points = points_json(files[k], snap, a);
   }
+  // The last snapshot's Sun (a run's snapshots share one galaxy).
+  result.report["observer"] = {{"name", ao.observer.name}, {"position_kpc", vec(ao.observer.position)},
+                               {"velocity_kms", vec(ao.observer.velocity)}};
   if (result.is_run_dir) {
     result.report["time_series"] = json::array();
     for (const auto& stats : per_length) {

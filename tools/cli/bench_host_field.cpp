@@ -7,18 +7,18 @@
 #include "cli/json_output.h"
 #include "ic/rng.h"
 #include "potential/device_table.h"
+#include "potential/factory.h"
 #include "sim/host_field.h"
 
 namespace gcstream::cli {
 
 int run_bench_host_field(const BenchHostFieldOptions& o) {
   auto rt = cl::Runtime::open(o.common.device);
-  const auto params = o.model.empty() ? potential::db98_model1() : potential::read_galpot_file(o.model);
-  const potential::GalPot galpot(params);
-  DeviceHostField field(rt, potential::FieldTable::from_galpot(galpot));
+  const auto spec = potential::HostGalaxySpec::from_model_option(o.model);
+  DeviceHostField field(rt, potential::FieldTable::from_potential(*potential::make_host_galaxy(spec)));
   std::FILE* out = table_stream(o.common.json);
   std::fprintf(out, "device: %s (%s)\nmodel: %s\n%10s %14s %22s\n", rt->info().name.c_str(), rt->info().platform.c_str(),
-               params.source.c_str(), "N", "kernel [ms]", "evaluations/s");
+               spec.label().c_str(), "N", "kernel [ms]", "evaluations/s");
   nlohmann::json records = nlohmann::json::array();
   for (std::size_t n : o.sizes) {
     // Particles spread as in a run: log-uniform in radius from 0.1 to 200 kpc, isotropic.
@@ -49,7 +49,7 @@ int run_bench_host_field(const BenchHostFieldOptions& o) {
                        {"kernel_seconds_median", t},
                        {"kernel_seconds", times},
                        {"device", rt->info().name},
-                       {"model", params.source}});
+                       {"model", spec.label()}});
   }
   write_json(o.common.json, records);
   return 0;

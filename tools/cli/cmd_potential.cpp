@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/json_output.h"
+#include "potential/factory.h"
 #include "potential/galpot.h"
 
 namespace gcstream::cli {
@@ -49,16 +50,21 @@ std::vector<std::pair<double, double>> read_points(const std::string& path) {
 }
 
 int run_potential(const PotentialOptions& o) {
-  const auto params = o.model.empty() ? potential::db98_model1() : potential::read_galpot_file(o.model);
-  potential::MultipoleGrid grid;
-  grid.l_max = o.l_max;
+  auto spec = potential::HostGalaxySpec::from_model_option(o.model);
+  spec.grid.l_max = o.l_max;
+  const auto& grid = spec.grid;
   const auto t0 = std::chrono::steady_clock::now();
-  const potential::GalPot pot(params, grid);
+  const auto host = potential::make_host_galaxy(spec);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const potential::Potential& pot = *host;
+  const auto* galpot = dynamic_cast<const potential::GalPot*>(host.get());  // disks and spheroids to report
   std::FILE* out = table_stream(o.json);
-  std::fprintf(out, "model: %s (%zu disks, %zu spheroids); multipole l_max = %d, %zu radial nodes %g-%g kpc; set up in %.2f s\n",
-               params.source.c_str(), params.disks.size(), params.spheroids.size(), grid.l_max, grid.n_radial,
-               grid.r_min, grid.r_max, setup);
+  if (galpot)
+    std::fprintf(out, "model: %s (%zu disks, %zu spheroids); multipole l_max = %d, %zu radial nodes %g-%g kpc; set up in %.2f s\n",
+                 spec.label().c_str(), galpot->params().disks.size(), galpot->params().spheroids.size(), grid.l_max,
+                 grid.n_radial, grid.r_min, grid.r_max, setup);
+  else
+    std::fprintf(out, "model: %s (%s); set up in %.2f s\n", spec.label().c_str(), pot.name().c_str(), setup);
   nlohmann::json records = nlohmann::json::array();
   auto row = [&](double R, double z) {
     Vec3 a;
@@ -77,10 +83,13 @@ int run_potential(const PotentialOptions& o) {
     return 0;
   }
   for (double R : o.rotation_curve) row(R, 0.0);
-  const double sigma = pot.surface_density(8.0, 1.1);
-  std::fprintf(out, "surface density within |z| < 1.1 kpc at R = 8 kpc: %.2f Msun/pc^2\n", sigma * 1e-6);
-  write_json(o.json, {{"model", params.source}, {"l_max", grid.l_max}, {"rotation_curve", records},
-                      {"surface_density_1.1kpc_at_8kpc_msun_pc2", sigma * 1e-6}});
+  nlohmann::json doc{{"model", spec.label()}, {"l_max", grid.l_max}, {"rotation_curve", records}};
+  if (galpot) {
+    const double sigma = galpot->surface_density(8.0, 1.1);
+    std::fprintf(out, "surface density within |z| < 1.1 kpc at R = 8 kpc: %.2f Msun/pc^2\n", sigma * 1e-6);
+    doc["surface_density_1.1kpc_at_8kpc_msun_pc2"] = sigma * 1e-6;
+  }
+  write_json(o.json, doc);
   return 0;
 }
 
