@@ -6,10 +6,17 @@
 #include <nlohmann/json.hpp>
 
 #include "e2e/gcstream_process.h"
-#include "potential/factory.h"
 
 namespace fs = std::filesystem;
-using namespace gcstream;
+
+namespace {
+// v_c(8 kpc) as `gcstream potential` reports it for `model_option` ("" or "--model FILE").
+double circular_speed_at_8kpc(const std::string& model_option) {
+  const auto r = gcstream("potential " + model_option + " --rotation-curve 8 --json -");
+  REQUIRE(r.status == 0);
+  return nlohmann::json::parse(r.out)["rotation_curve"][0]["v_c"].get<double>();
+}
+}  // namespace
 
 TEST_CASE("a GalPot-file run's analysis places the Sun on that galaxy's circular speed", "[e2e][analyze]") {
   const fs::path base = fs::temp_directory_path() / ("gcstream-galpot-run-" + std::to_string(::getpid()));
@@ -22,9 +29,8 @@ TEST_CASE("a GalPot-file run's analysis places the Sun on that galaxy's circular
     out << "3\n2.4824512e+09 2 0.18 0 0\n1.3188356e+08 4 0.04 4 0\n1.1828611e+08 2 1 0 0\n"
         << "2\n1.4219101e+09 0.8 -2 2.9591549 3.830477 1000\n4.271185e+08 0.6 1.8 1.8 1 1.9\n";
   }
-  const double vc_file =
-      potential::make_host_galaxy(potential::HostGalaxySpec::from_model_option(model.string()))->circular_speed(8.0);
-  const double vc_db98 = potential::make_host_galaxy(potential::HostGalaxySpec{})->circular_speed(8.0);
+  const double vc_file = circular_speed_at_8kpc("--model " + model.string());
+  const double vc_db98 = circular_speed_at_8kpc("");
   std::printf("v_c(8 kpc): GalPot file %.2f km/s, DB98 %.2f km/s\n", vc_file, vc_db98);
   REQUIRE(vc_file - vc_db98 > 30);  // the two galaxies really differ at the Sun
 
@@ -40,7 +46,8 @@ TEST_CASE("a GalPot-file run's analysis places the Sun on that galaxy's circular
     REQUIRE(a.status == 0);
     const auto sun = nlohmann::json::parse(a.out)["observer"];
     CHECK(sun["name"] == "schoenrich2010");
-    CHECK(sun["velocity_kms"][1].get<double>() == Approx(vc_file + 12.24).epsilon(1e-9));
+    const double v_sun = sun["velocity_kms"][1].get<double>();
+    CHECK(v_sun == Approx(vc_file + 12.24).epsilon(1e-9));
   }
   // A GalPot file that has gone is one clear error, not an analysis in the wrong galaxy.
   fs::remove(model);
