@@ -58,20 +58,22 @@ PointMass::PointMass(double M, double G) : M_(M), G_(G) {
   require_positive("PointMass", "G", G);
 }
 std::string PointMass::name() const { return make_name("PointMass", {{"M", M_}}, G_); }
-double PointMass::phi_r(double r) const { return -G_ * M_ / r; }
-double PointMass::dphi_dr(double r) const { return G_ * M_ / (r * r); }
 double PointMass::density_r(double r) const { return r == 0 ? kInf : 0.0; }
-double PointMass::enclosed_mass(double r) const { return r > 0 ? M_ : 0.0; }
+
+// ---- ScaledSphere ------------------------------------------------------------------
+
+ScaledSphere::ScaledSphere(Keys keys, double M, double a, double G) : M_(M), a_(a), G_(G), keys_(keys) {
+  require_positive(keys.model, keys.mass, M);
+  require_positive(keys.model, keys.radius, a);
+  require_positive(keys.model, "G", G);
+}
+std::string ScaledSphere::name() const {
+  if (extra_.first) return make_name(keys_.model, {{keys_.mass, M_}, {keys_.radius, a_}, extra_}, G_);
+  return make_name(keys_.model, {{keys_.mass, M_}, {keys_.radius, a_}}, G_);
+}
 
 // ---- Plummer -----------------------------------------------------------------------
 
-Plummer::Plummer(double M, double a, double G) : M_(M), a_(a), G_(G) {
-  require_positive("Plummer", "M", M);
-  require_positive("Plummer", "a", a);
-  require_positive("Plummer", "G", G);
-}
-std::string Plummer::name() const { return make_name("Plummer", {{"M", M_}, {"a", a_}}, G_); }
-double Plummer::phi_r(double r) const { return -G_ * M_ / std::hypot(r, a_); }
 double Plummer::dphi_dr(double r) const {
   if (std::isinf(r)) return 0.0;
   const double s = std::hypot(r, a_);
@@ -89,17 +91,6 @@ double Plummer::enclosed_mass(double r) const {
 
 // ---- Hernquist ---------------------------------------------------------------------
 
-Hernquist::Hernquist(double M, double a, double G) : M_(M), a_(a), G_(G) {
-  require_positive("Hernquist", "M", M);
-  require_positive("Hernquist", "a", a);
-  require_positive("Hernquist", "G", G);
-}
-std::string Hernquist::name() const { return make_name("Hernquist", {{"M", M_}, {"a", a_}}, G_); }
-double Hernquist::phi_r(double r) const { return -G_ * M_ / (r + a_); }
-double Hernquist::dphi_dr(double r) const {
-  const double t = r + a_;
-  return G_ * M_ / (t * t);
-}
 double Hernquist::density_r(double r) const {
   const double t = r + a_;
   return M_ * a_ / (2 * kPi * r * t * t * t);
@@ -116,41 +107,32 @@ double Hernquist::enclosed_mass(double r) const {
 //   (1 - u^p)/p = L * expm1(-p L)/(-p L),
 // whose factor expm1(z)/z is accurate for every z, also as p -> 0 (the Jaffe log).
 
-Dehnen::Dehnen(double M, double r0, double gamma, double G) : M_(M), r0_(r0), gamma_(gamma), G_(G) {
-  require_positive("Dehnen", "M", M);
-  require_positive("Dehnen", "r0", r0);
-  require_positive("Dehnen", "G", G);
+Dehnen::Dehnen(double M, double r0, double gamma, double G) : ScaledSphere({"Dehnen", "M", "r0"}, M, r0, G), gamma_(gamma) {
   if (!(gamma >= 0 && gamma < 3)) {
     throw std::invalid_argument("Dehnen: gamma must be in [0, 3), got " + fmt(gamma));
   }
-}
-std::string Dehnen::name() const {
-  return make_name("Dehnen", {{"M", M_}, {"r0", r0_}, {"gamma", gamma_}}, G_);
+  show_also("gamma", gamma);
 }
 double Dehnen::phi_r(double r) const {
-  const double L = std::log1p(r0_ / r);
-  if (std::isinf(L)) return gamma_ < 2 ? -G_ * M_ / ((2 - gamma_) * r0_) : -kInf;  // r = 0
+  const double L = std::log1p(a_ / r);
+  if (std::isinf(L)) return gamma_ < 2 ? -G_ * M_ / ((2 - gamma_) * a_) : -kInf;  // r = 0
   const double z = (gamma_ - 2) * L;
   const double e = z == 0 ? 1.0 : std::expm1(z) / z;
-  return -G_ * M_ / r0_ * L * e;
+  return -G_ * M_ / a_ * L * e;
 }
 double Dehnen::dphi_dr(double r) const {
   // G M(<r)/r^2 = G M u^(1-gamma)/(r+r0)^2: 0, G M/r0^2 or inf at r = 0 (gamma <, =, > 1).
-  const double u = 1 / (1 + r0_ / r), t = r + r0_;
+  const double u = 1 / (1 + a_ / r), t = r + a_;
   return G_ * M_ * std::pow(u, 1 - gamma_) / (t * t);
 }
 double Dehnen::density_r(double r) const {
   // (3-gamma) M r0/(4 pi) u^-gamma/(r+r0)^4.
-  const double u = 1 / (1 + r0_ / r), t = r + r0_, t2 = t * t;
-  return (3 - gamma_) * M_ * r0_ / (4 * kPi) * std::pow(u, -gamma_) / (t2 * t2);
-}
-double Dehnen::enclosed_mass(double r) const {
-  const double u = 1 / (1 + r0_ / r);
-  return M_ * std::pow(u, 3 - gamma_);
+  const double u = 1 / (1 + a_ / r), t = r + a_, t2 = t * t;
+  return (3 - gamma_) * M_ * a_ / (4 * kPi) * std::pow(u, -gamma_) / (t2 * t2);
 }
 double Dehnen::half_mass_radius() const {
   // u^(3-gamma) = 1/2  ->  r = r0 u/(1-u) = r0 / (2^(1/(3-gamma)) - 1).
-  return r0_ / std::expm1(std::log(2.0) / (3 - gamma_));
+  return a_ / std::expm1(std::log(2.0) / (3 - gamma_));
 }
 
 // ---- NFW ---------------------------------------------------------------------------
@@ -168,36 +150,30 @@ double nfw_series(double y) {
 constexpr double kSeriesMax = 0.25;
 }  // namespace
 
-NFW::NFW(double M_s, double r_s, double G) : Ms_(M_s), rs_(r_s), G_(G) {
-  require_positive("NFW", "M_s", M_s);
-  require_positive("NFW", "r_s", r_s);
-  require_positive("NFW", "G", G);
-}
-std::string NFW::name() const { return make_name("NFW", {{"M_s", Ms_}, {"r_s", rs_}}, G_); }
-double NFW::rho_s() const { return Ms_ / (4 * kPi * rs_ * rs_ * rs_); }
+double NFW::rho_s() const { return M_ / (4 * kPi * a_ * a_ * a_); }
 double NFW::phi_r(double r) const {
-  const double x = r / rs_;
-  if (x == 0) return -G_ * Ms_ / rs_;
+  const double x = r / a_;
+  if (x == 0) return -G_ * M_ / a_;
   if (std::isinf(x)) return 0.0;
-  return -G_ * Ms_ / rs_ * (std::log1p(x) / x);
+  return -G_ * M_ / a_ * (std::log1p(x) / x);
 }
 double NFW::dphi_dr(double r) const {
   if (std::isinf(r)) return 0.0;
-  const double y = 1 / (1 + rs_ / r);
+  const double y = 1 / (1 + a_ / r);
   if (y < kSeriesMax) {
-    const double t = r + rs_;  // M(<r)/r^2 = M_s g(y) y^2/r^2 = M_s g(y)/(r+r_s)^2
-    return G_ * Ms_ * nfw_series(y) / (t * t);
+    const double t = r + a_;  // M(<r)/r^2 = M_s g(y) y^2/r^2 = M_s g(y)/(r+r_s)^2
+    return G_ * M_ * nfw_series(y) / (t * t);
   }
-  return G_ * Ms_ * (std::log1p(r / rs_) - y) / (r * r);
+  return G_ * M_ * (std::log1p(r / a_) - y) / (r * r);
 }
 double NFW::density_r(double r) const {
-  const double t = r + rs_;  // rho_s/(x(1+x)^2) = M_s/(4 pi r (r+r_s)^2)
-  return Ms_ / (4 * kPi * r * t * t);
+  const double t = r + a_;  // rho_s/(x(1+x)^2) = M_s/(4 pi r (r+r_s)^2)
+  return M_ / (4 * kPi * r * t * t);
 }
 double NFW::enclosed_mass(double r) const {
-  const double y = 1 / (1 + rs_ / r);
-  if (y < kSeriesMax) return Ms_ * y * y * nfw_series(y);
-  return Ms_ * (std::log1p(r / rs_) - y);
+  const double y = 1 / (1 + a_ / r);
+  if (y < kSeriesMax) return M_ * y * y * nfw_series(y);
+  return M_ * (std::log1p(r / a_) - y);
 }
 
 // ---- Miyamoto-Nagai ----------------------------------------------------------------
