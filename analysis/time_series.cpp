@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
 
 namespace gcstream::analysis {
@@ -47,20 +46,6 @@ TimeSeries time_series(const std::vector<double>& time_gyr, const std::vector<St
   ts.sigma_lz_fit = fit_line(t, lz);
   ts.sigma_vlos_fit = fit_line(t, v);
   return ts;
-}
-
-std::vector<std::string> run_snapshots(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": not a run directory");
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("snapshot_", 0) == 0 && e.path().extension() == ".hdf5") files.push_back(e.path().string());
-  }
-  if (files.empty()) throw std::runtime_error(dir + ": no snapshot_NNN.hdf5 files in the run directory");
-  std::sort(files.begin(), files.end());
-  return files;
 }
 
 }  // namespace gcstream::analysis

@@ -36,8 +36,5 @@ struct TimeSeries {
 TimeSeries time_series(const std::vector<double>& time_gyr, const std::vector<StreamStatistics>& per_snapshot,
                        double from_gyr = 0.0);
 
-// The snapshot files of a run directory (snapshot_NNN.hdf5), in order. Throws a
-// one-line error when the directory is missing or holds none.
-std::vector<std::string> run_snapshots(const std::string& run_dir);
 
 }  // namespace gcstream::analysis

@@ -16,4 +16,4 @@ target_link_libraries(gcstream_core PUBLIC OpenCL::OpenCL Threads::Threads ${HDF
 # The run driver (host/run/): the engine plus the analysis library (diagnostics).
 file(GLOB GCSTREAM_RUN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp)
 add_library(gcstream_run STATIC ${GCSTREAM_RUN_SOURCES})
-target_link_libraries(gcstream_run PUBLIC gcstream_core gcstream_analysis)
+target_link_libraries(gcstream_run PUBLIC gcstream_core gcstream_analysis nlohmann_json::nlohmann_json)

@@ -36,7 +36,7 @@ endforeach()
 target_link_libraries(test_sim PRIVATE gcstream_run)  # the run's force-reference choice
 target_link_libraries(test_run PRIVATE gcstream_run)  # the run driver's parts (progress)
 
-gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp e2e/test_population_cli.cpp)
+gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp e2e/test_run_status.cpp e2e/test_population_cli.cpp)
 target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_e2e gcstream)

@@ -1,10 +1,10 @@
 #include "io/checkpoint.h"
+#include "io/atomic_file.h"
 #include "io/hdf5_handle.h"
+#include "io/run_directory.h"
 
-#include <fcntl.h>
 #include <hdf5.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -15,11 +15,10 @@ namespace gcstream::io {
 namespace {
 
 // Layout of the extra group (datasets in the run's particle order, not file order):
-//   Checkpoint/  attributes Step (int64), NextSnapshotTime, NextDiagnosticsTime
-//                (double), SnapshotCount (uint32), ReferenceX/Y/Z, Energy0 (double),
-//                ReferenceAnchor (int64, optional on reading); datasets Order (uint64: the run
-//                index of each particle in PartType order), Levels (uint8, run
-//                order, may be empty), ConfigYAML (scalar variable-length string).
+//   Checkpoint/  one attribute per module value (double or int64 scalars: Step,
+//                Energy0, ReferenceX, ...); datasets Order (uint64: the run index of
+//                each particle in PartType order), ConfigYAML (scalar variable-length
+//                string) and one uint8 dataset per per-particle array (Levels).
 const char* const group_name = "Checkpoint";
 
 using h5::Ctx;
@@ -49,40 +48,19 @@ void write_dataset(const Ctx& c, hid_t g, const char* name, hid_t type, const vo
   if (rank == 0 || n > 0) c.ok(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), std::string("cannot write Checkpoint/") + name);
 }
 
-// The scalar attributes of the Checkpoint group, one list for writing and reading.
-struct ScalarField {
-  const char* name;
-  hid_t type;
-  void* value;
-};
-std::vector<ScalarField> scalar_fields(Checkpoint& cp) {
-  return {{"Step", H5T_NATIVE_INT64, &cp.step},
-          {"NextSnapshotTime", H5T_NATIVE_DOUBLE, &cp.next_snapshot_time},
-          {"NextDiagnosticsTime", H5T_NATIVE_DOUBLE, &cp.next_diagnostics_time},
-          {"SnapshotCount", H5T_NATIVE_UINT32, &cp.snapshot_count},
-          {"ReferenceX", H5T_NATIVE_DOUBLE, &cp.reference[0]},
-          {"ReferenceY", H5T_NATIVE_DOUBLE, &cp.reference[1]},
-          {"ReferenceZ", H5T_NATIVE_DOUBLE, &cp.reference[2]},
-          {"Energy0", H5T_NATIVE_DOUBLE, &cp.energy0}};
-}
-
 void add_checkpoint_group(const Ctx& c, hid_t file, const Checkpoint& cp, const std::vector<std::uint64_t>& order) {
   Id g(c.id(H5Gcreate2(file, group_name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "cannot create group Checkpoint"),
        H5Gclose);
-  for (const auto& f : scalar_fields(const_cast<Checkpoint&>(cp))) write_attr(c, g, f.name, f.type, f.value);
-  write_attr(c, g, "ReferenceAnchor", H5T_NATIVE_INT64, &cp.reference_anchor);
+  for (const auto& [name, v] : cp.reals) write_attr(c, g, name.c_str(), H5T_NATIVE_DOUBLE, &v);
+  for (const auto& [name, v] : cp.integers) write_attr(c, g, name.c_str(), H5T_NATIVE_INT64, &v);
   write_dataset(c, g, "Order", H5T_NATIVE_UINT64, order.data(), order.size(), 1);
-  write_dataset(c, g, "Levels", H5T_NATIVE_UINT8, cp.levels.data(), cp.levels.size(), 1);
+  for (const auto& [name, v] : cp.per_particle) {
+    if (name == "Order" || name == "ConfigYAML") c.fail("'" + name + "' is a reserved checkpoint name");
+    write_dataset(c, g, name.c_str(), H5T_NATIVE_UINT8, v.data(), v.size(), 1);
+  }
   Id str = string_type(c);
   const char* yaml = cp.config_yaml.c_str();
   write_dataset(c, g, "ConfigYAML", str, &yaml, 0, 0);
-}
-
-void sync_directory(const std::string& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
 }
 
 bool exists(const std::string& path) {
@@ -108,6 +86,37 @@ void read_attr(const Ctx& c, hid_t g, const char* name, hid_t mem, void* v) {
   c.ok(H5Aread(a, mem, v), std::string("cannot read Checkpoint/") + name);
 }
 
+// Name collectors for HDF5's iterations (no C++ exception may cross its C code).
+herr_t add_attribute_name(hid_t, const char* name, const H5A_info_t*, void* names) {
+  static_cast<std::vector<std::string>*>(names)->push_back(name);
+  return 0;
+}
+herr_t add_link_name(hid_t, const char* name, const H5L_info_t*, void* names) {
+  static_cast<std::vector<std::string>*>(names)->push_back(name);
+  return 0;
+}
+
+// Every attribute and per-particle dataset of the group, whichever module wrote it.
+void read_module_values(const Ctx& c, hid_t g, Checkpoint& cp) {
+  std::vector<std::string> attributes, links;
+  hsize_t at = 0;
+  c.ok(H5Aiterate2(g, H5_INDEX_NAME, H5_ITER_INC, &at, add_attribute_name, &attributes),
+       "cannot list the Checkpoint attributes");
+  at = 0;
+  c.ok(H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, &at, add_link_name, &links), "cannot list the Checkpoint datasets");
+  for (const auto& name : attributes) {
+    Id a(c.id(H5Aopen(g, name.c_str(), H5P_DEFAULT), "cannot open Checkpoint/" + name), H5Aclose);
+    Id type(c.id(H5Aget_type(a), "cannot get the type of Checkpoint/" + name), H5Tclose);
+    const H5T_class_t k = H5Tget_class(type);
+    if (k == H5T_FLOAT) read_attr(c, g, name.c_str(), H5T_NATIVE_DOUBLE, &cp.reals[name]);
+    else if (k == H5T_INTEGER) read_attr(c, g, name.c_str(), H5T_NATIVE_INT64, &cp.integers[name]);
+    else c.fail("Checkpoint/" + name + " is neither a real nor an integer");
+  }
+  for (const auto& name : links)
+    if (name != "Order" && name != "ConfigYAML")
+      cp.per_particle[name] = read_vector<std::uint8_t>(c, g, name.c_str(), H5T_NATIVE_UINT8);
+}
+
 // Puts row j of `from` at position order[j] of `to` (file order -> run order).
 template <class T>
 std::vector<T> unpermute(const std::vector<T>& from, const std::vector<std::uint64_t>& order) {
@@ -120,12 +129,13 @@ std::vector<T> unpermute(const std::vector<T>& from, const std::vector<std::uint
 
 void write_checkpoint(const std::string& dir, const Checkpoint& cp) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const std::string path = dir + "/checkpoint.h5", prev = dir + "/checkpoint.prev.h5", tmp = path + ".tmp";
+  const RunDirectory run(dir);
+  const std::string path = run.checkpoint(), prev = run.previous_checkpoint(), tmp = path + ".tmp";
   const Ctx c{"cannot write checkpoint '" + path + "'"};
   const Snapshot& s = cp.state;
   const std::size_t n = s.components.size();
-  if (!cp.levels.empty() && cp.levels.size() != n)
-    c.fail("levels has " + std::to_string(cp.levels.size()) + " entries for " + std::to_string(n) + " particles");
+  for (const auto& [name, v] : cp.per_particle)
+    if (v.size() != n) c.fail(name + " has " + std::to_string(v.size()) + " entries for " + std::to_string(n) + " particles");
 
   // The snapshot layout groups particles by type; Order lets the reader restore the
   // run's own order, which the force sums (and so bitwise restarts) depend on.
@@ -162,18 +172,37 @@ void write_checkpoint(const std::string& dir, const Checkpoint& cp) {
   sync_directory(dir);
 }
 
+double Checkpoint::real(const std::string& name) const {
+  const auto it = reals.find(name);
+  if (it == reals.end()) throw std::runtime_error("checkpoint '" + source + "' has no real value Checkpoint/" + name);
+  return it->second;
+}
+
+std::int64_t Checkpoint::integer(const std::string& name) const {
+  const auto it = integers.find(name);
+  if (it == integers.end()) throw std::runtime_error("checkpoint '" + source + "' has no integer Checkpoint/" + name);
+  return it->second;
+}
+
+const std::vector<std::uint8_t>& Checkpoint::bytes(const std::string& name) const {
+  const auto it = per_particle.find(name);
+  if (it == per_particle.end()) throw std::runtime_error("checkpoint '" + source + "' has no dataset Checkpoint/" + name);
+  return it->second;
+}
+
+bool Checkpoint::has(const std::string& name) const {
+  return reals.count(name) || integers.count(name) || per_particle.count(name);
+}
+
 Checkpoint read_checkpoint(const std::string& path) {
   Checkpoint cp;
+  cp.source = path;
   cp.state = read_snapshot(path);  // checks the file and the particle layout
   const Ctx c{"cannot read checkpoint '" + path + "'"};
   Id file(c.id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open"), H5Fclose);
   if (H5Lexists(file, group_name, H5P_DEFAULT) <= 0) c.fail("not a checkpoint (no Checkpoint group)");
   Id g(c.id(H5Gopen2(file, group_name, H5P_DEFAULT), "cannot open group Checkpoint"), H5Gclose);
-  for (const auto& f : scalar_fields(cp)) read_attr(c, g, f.name, f.type, f.value);
-  // Checkpoints written before the anchor was stored lack it: the run then chooses one.
-  if (H5Aexists(g, "ReferenceAnchor") > 0) read_attr(c, g, "ReferenceAnchor", H5T_NATIVE_INT64, &cp.reference_anchor);
-  if (cp.step < 0) c.fail("Checkpoint/Step is negative (" + std::to_string(cp.step) + ")");
-  cp.levels = read_vector<std::uint8_t>(c, g, "Levels", H5T_NATIVE_UINT8);
+  read_module_values(c, g, cp);
   const std::vector<std::uint64_t> order = read_vector<std::uint64_t>(c, g, "Order", H5T_NATIVE_UINT64);
   {
     Id d(c.id(H5Dopen2(g, "ConfigYAML", H5P_DEFAULT), "no dataset Checkpoint/ConfigYAML"), H5Dclose);
@@ -186,11 +215,9 @@ Checkpoint read_checkpoint(const std::string& path) {
 
   Snapshot& s = cp.state;
   const std::size_t n = s.components.size();
-  if (!cp.levels.empty() && cp.levels.size() != n)
-    c.fail("Checkpoint/Levels has " + std::to_string(cp.levels.size()) + " entries for " + std::to_string(n) + " particles");
-  if (cp.reference_anchor >= static_cast<std::int64_t>(n))
-    c.fail("Checkpoint/ReferenceAnchor " + std::to_string(cp.reference_anchor) + " is not one of the " +
-           std::to_string(n) + " particles");
+  for (const auto& [name, v] : cp.per_particle)
+    if (v.size() != n)
+      c.fail("Checkpoint/" + name + " has " + std::to_string(v.size()) + " entries for " + std::to_string(n) + " particles");
   if (order.size() != n) c.fail("Checkpoint/Order has " + std::to_string(order.size()) + " entries for " + std::to_string(n) + " particles");
   std::vector<bool> seen(n, false);
   bool identity = true;
@@ -211,7 +238,8 @@ Checkpoint read_checkpoint(const std::string& path) {
 }
 
 Checkpoint read_latest_checkpoint(const std::string& dir) {
-  const std::string path = dir + "/checkpoint.h5", prev = dir + "/checkpoint.prev.h5";
+  const RunDirectory run(dir);
+  const std::string path = run.checkpoint(), prev = run.previous_checkpoint();
   std::string newest_error;
   try {
     return read_checkpoint(path);

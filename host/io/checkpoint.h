@@ -1,7 +1,10 @@
 #pragma once
 // Restart files: a snapshot in the GADGET-4 layout (full double precision, so a
-// restart continues bitwise) plus a `Checkpoint` group with the integrator's state.
+// restart continues bitwise) plus a `Checkpoint` group that holds each run module's
+// state under names the module chooses (SWIFT's per-module dump and restore): scalar
+// attributes (real or integer) and per-particle byte arrays in the run's own order.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -10,20 +13,20 @@
 namespace gcstream::io {
 
 struct Checkpoint {
-  Snapshot state;  // particles in the run's own order (restored exactly on reading)
-  std::int64_t step = 0;
-  std::vector<std::uint8_t> levels;  // per-particle block level; empty or one per particle
-  double next_snapshot_time = 0, next_diagnostics_time = 0;  // internal time units
-  std::uint32_t snapshot_count = 0;
-  // The float32 force reference point in effect for the forces at this time, and the
-  // run's initial total energy: both needed for a restart to continue exactly.
-  double reference[3] = {0, 0, 0};
-  // The particle the reference point follows from here on; -1: none stored (choose one).
-  std::int64_t reference_anchor = -1;
-  double energy0 = 0;
+  Snapshot state;           // particles in the run's own order (restored exactly on reading)
   std::string config_yaml;  // the run's used parameters
+  std::map<std::string, double> reals;
+  std::map<std::string, std::int64_t> integers;
+  std::map<std::string, std::vector<std::uint8_t>> per_particle;  // one entry per particle
   // Set by read_latest_checkpoint when it fell back to checkpoint.prev.h5 (says why).
   std::string note;
+  std::string source;  // the file read, for messages
+
+  // A module's value; a missing one is a one-line std::runtime_error naming the file.
+  double real(const std::string& name) const;
+  std::int64_t integer(const std::string& name) const;
+  const std::vector<std::uint8_t>& bytes(const std::string& name) const;
+  bool has(const std::string& name) const;
 };
 
 // Writes dir/checkpoint.h5.tmp completely, then renames an existing checkpoint.h5

@@ -35,6 +35,12 @@ ParamSpec text_param(const char* s, const char* k, const char* def, const char* 
   return {s, k, ParamType::String, def, Range::any(), {}, "", doc};
 }
 
+ParamSpec on_restart(OnRestart rule, ParamSpec spec) {
+  spec.on_restart = rule;
+  return spec;
+}
+constexpr OnRestart free_key = OnRestart::free, relevel = OnRestart::relevel;
+
 // The schema. Section and key names are a contract with the driver, the examples and
 // the snapshot `Parameters` group: rename nothing.
 std::vector<ParamSpec> make_schema() {
@@ -75,24 +81,26 @@ std::vector<ParamSpec> make_schema() {
            "(r_apo - r_peri) / (r_apo + r_peri); 0 circular"),
       int_param("Orbit", "direction_seed", "0", nonneg, "seed of the random launch direction; 0: use Seed:value"),
 
-      real_param("Integration", "t_end", "8", pos, "Gyr", "simulated time"),
-      real_param("Integration", "dt_max", "1", pos, "Myr", "largest (level 0) step"),
-      int_param("Integration", "levels", "6", Range::between(0, true, 20, true), "block levels: dt_k = dt_max / 2^k"),
-      real_param("Integration", "eta", "0.2", pos, "", "step criterion dt = eta sqrt(eps / |a_self|) (GADGET: ~0.22)"),
-      bool_param("Integration", "host_orbit_criterion", "true",
-                 "also dt <= eta sqrt(r / |a_host|) (debris plunging through the Galactic centre)"),
-      bool_param("Integration", "fixed_step", "false", "every particle at dt_max (tests, code comparisons)"),
+      on_restart(free_key, real_param("Integration", "t_end", "8", pos, "Gyr", "simulated time")),
+      on_restart(relevel, real_param("Integration", "dt_max", "1", pos, "Myr", "largest (level 0) step")),
+      on_restart(relevel, int_param("Integration", "levels", "6", Range::between(0, true, 20, true), "block levels: dt_k = dt_max / 2^k")),
+      on_restart(relevel, real_param("Integration", "eta", "0.2", pos, "", "step criterion dt = eta sqrt(eps / |a_self|) (GADGET: ~0.22)")),
+      on_restart(relevel, bool_param("Integration", "host_orbit_criterion", "true",
+                 "also dt <= eta sqrt(r / |a_host|) (debris plunging through the Galactic centre)")),
+      on_restart(relevel, bool_param("Integration", "fixed_step", "false", "every particle at dt_max (tests, code comparisons)")),
 
-      word_param("Gravity", "solver", "auto", {"auto", "direct", "tree"}, "auto: direct up to direct_max_particles, else tree"),
-      real_param("Gravity", "theta", "0.9", Range::between(0, true, 1, true), "",
-                 "tree opening angle on the cell side (l/theta; 0.9: median force error ~5e-4)"),
-      int_param("Gravity", "direct_max_particles", "20000", Range::ge(1), "largest N for the direct solver under auto"),
+      on_restart(free_key, word_param("Gravity", "solver", "auto", {"auto", "direct", "tree"}, "auto: direct up to direct_max_particles, else tree")),
+      on_restart(free_key, real_param("Gravity", "theta", "0.9", Range::between(0, true, 1, true), "",
+                 "tree opening angle on the cell side (l/theta; 0.9: median force error ~5e-4)")),
+      on_restart(free_key, int_param("Gravity", "direct_max_particles", "20000", Range::ge(1), "largest N for the direct solver under auto")),
 
       text_param("Output", "directory", "gcstream-run", "run directory (snapshots, diagnostics, checkpoints, logs)"),
-      real_param("Output", "snapshot_interval", "0.5", pos, "Gyr", "time between snapshots"),
-      real_param("Output", "diagnostics_interval", "10", pos, "Myr", "time between diagnostics rows"),
-      real_param("Output", "checkpoint_interval", "30", pos, "minutes", "wall-clock time between checkpoints"),
-      bool_param("Output", "overwrite", "false", "allow writing into an existing run directory"),
+      on_restart(free_key, real_param("Output", "snapshot_interval", "0.5", pos, "Gyr", "time between snapshots")),
+      on_restart(free_key, real_param("Output", "diagnostics_interval", "10", pos, "Myr", "time between diagnostics rows")),
+      on_restart(free_key, real_param("Output", "checkpoint_interval", "30", pos, "minutes", "wall-clock time between checkpoints")),
+      on_restart(free_key, real_param("Output", "max_run_time", "0", nonneg, "hours",
+                 "wall-clock limit of one invocation (SWIFT's): stop with a checkpoint; 0: none")),
+      on_restart(free_key, bool_param("Output", "overwrite", "false", "allow writing into an existing run directory")),
 
       text_param("InitialConditions", "file", "", "GADGET-layout HDF5 snapshot to start from instead of generated ICs"),
 

@@ -38,6 +38,11 @@ struct Range {
   std::string text() const;  // "> 0", ">= 0", "(0, 15]", "any"
 };
 
+// What `gcstream run --restart DIR -P ...` may do with a key (io/restart_settings.h):
+// a key of the simulated system is fixed; outputs, t_end and the force solver are free;
+// a key of the step hierarchy may change, and the block levels are then chosen afresh.
+enum class OnRestart { fixed, free, relevel };
+
 // One schema entry: the contract for a key in a parameter file.
 struct ParamSpec {
   std::string section, key;
@@ -47,6 +52,7 @@ struct ParamSpec {
   std::vector<std::string> words;  // String: the allowed words (empty: any text)
   std::string unit;                // "kpc", "Msun", "Gyr", ... or "" for none
   std::string doc;                 // one line
+  OnRestart on_restart = OnRestart::fixed;
 
   std::string name() const { return section + ":" + key; }
   std::string allowed() const;  // "(0, 15]", "DB98 | none | galpot", "true | false", "any text"

@@ -1,19 +1,9 @@
 #include "io/restart_settings.h"
 
 #include <cmath>
-#include <set>
 
 namespace gcstream::io {
 namespace {
-
-// Numerical settings of the integration: a restart re-levels when one changes.
-const std::set<std::string> step_hierarchy{"Integration:dt_max", "Integration:levels", "Integration:fixed_step",
-                                           "Integration:eta", "Integration:host_orbit_criterion"};
-// Free to change: outputs, the end time, the force solver (forces are recomputed on restart).
-const std::set<std::string> free_keys{"Integration:t_end",      "Output:snapshot_interval",
-                                      "Output:diagnostics_interval", "Output:checkpoint_interval",
-                                      "Output:overwrite",       "Gravity:solver",
-                                      "Gravity:theta",          "Gravity:direct_max_particles"};
 
 std::string text_of(const std::vector<std::pair<std::string, std::string>>& flat, const std::string& name) {
   for (const auto& [k, v] : flat)
@@ -29,8 +19,11 @@ RestartPlan plan_restart(const RunConfig& saved, const RunConfig& now, std::int6
   for (const auto& [name, value] : after) {
     const std::string old = text_of(before, name);
     if (old == value) continue;
-    if (step_hierarchy.count(name)) plan.relevel = true;
-    else if (!free_keys.count(name))
+    const auto colon = name.find(':');
+    const ParamSpec* spec = find_parameter(name.substr(0, colon), name.substr(colon + 1));
+    const OnRestart rule = spec ? spec->on_restart : OnRestart::fixed;
+    if (rule == OnRestart::relevel) plan.relevel = true;
+    else if (rule != OnRestart::free)
       throw ConfigError(name + " cannot change on a restart (" + old + " in the checkpoint, " + value +
                         " asked): it describes the simulated system or the run directory; start a new run instead");
     plan.changes.push_back(name + " " + old + " -> " + value);

@@ -1,12 +1,11 @@
 #include "io/snapshot.h"
+#include "io/atomic_file.h"
 
-#include <fcntl.h>
 #include <hdf5.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -278,42 +277,6 @@ std::vector<unsigned char> build_image(const Ctx& c, const std::string& name, co
   if (H5Fget_file_image(file, image.data(), image.size()) != size) c.fail("cannot get the file image");
   c.ok(file.close(), "cannot close the in-memory file");
   return image;
-}
-
-// Writes `data` to a new file and syncs it, so the rename never exposes a file whose
-// data is not on disk yet.
-void write_new_file(const Ctx& c, const std::string& path, const std::vector<unsigned char>& data) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) c.fail("cannot create temporary file " + path + ": " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int e = n < 0 ? errno : EIO;
-      ::close(fd);
-      c.fail("cannot write temporary file " + path + ": " + std::strerror(e));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    const int e = errno;
-    ::close(fd);
-    c.fail("cannot sync temporary file " + path + ": " + std::strerror(e));
-  }
-  if (::close(fd) != 0) c.fail("cannot close temporary file " + path + ": " + std::strerror(errno));
-}
-
-std::string directory_of(const std::string& path) {
-  std::string d = std::filesystem::path(path).parent_path().string();
-  return d.empty() ? "." : d;
-}
-
-void sync_directory(const std::string& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;  // best effort: the data itself is synced
-  ::fsync(fd);
-  ::close(fd);
 }
 
 // ---------------------------------------------------------------- reading helpers
@@ -743,25 +706,13 @@ void write_file(const std::string& path, const Snapshot& s, const std::function<
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // our one-line messages instead of HDF5's stack
   const Ctx c{"cannot write snapshot '" + path + "'"};
   validate(c, s);
-  const std::string dir = directory_of(path);
-  struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) c.fail("directory '" + dir + "' does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) c.fail("directory '" + dir + "' is not writable");
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) c.fail("is a directory");
-
-  // Unique per process and call, in the same directory so that rename is atomic.
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  const std::vector<unsigned char> image = build_image(c, tmp, s, extra, mass_unit_msun);
+  // The in-memory file is named like a temporary one (HDF5 wants a name, never opens it).
+  const std::vector<unsigned char> image = build_image(c, temporary_beside(path), s, extra, mass_unit_msun);
   try {
-    write_new_file(c, tmp, image);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      c.fail(std::string("cannot rename the temporary file: ") + std::strerror(errno));
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
+    write_file_atomically(path, image.data(), image.size());
+  } catch (const std::runtime_error& e) {
+    c.fail(e.what());
   }
-  sync_directory(dir);
 }
 
 }  // namespace

@@ -42,7 +42,17 @@ Vec3 core_velocity(const Particles& b, const Vec3& centre) {
 
 }  // namespace
 
-Diagnostics::Diagnostics(std::shared_ptr<cl::Runtime> rt, double G) : rt_(std::move(rt)), G_(G) {}
+Diagnostics::Diagnostics(std::shared_ptr<cl::Runtime> rt, double G, ForceSolverSettings solvers)
+    : rt_(std::move(rt)), G_(G), unbinding_(std::move(solvers)) {
+  unbinding_.kind = SolverKind::automatic;
+}
+
+void Diagnostics::dump(io::Checkpoint& cp) const { cp.reals["Energy0"] = e0_; }
+
+void Diagnostics::restore(const io::Checkpoint& cp) {
+  e0_ = cp.real("Energy0");
+  have_e0_ = true;
+}
 
 double Diagnostics::bound_fraction(const Particles& p, const Vec3& centre, int iterations) {
   // Iterative unbinding: the bound set's own potential, velocities relative to its
@@ -50,7 +60,7 @@ double Diagnostics::bound_fraction(const Particles& p, const Vec3& centre, int i
   std::vector<std::uint32_t> bound;
   for (std::uint32_t i = 0; i < p.size(); ++i) bound.push_back(i);
   // The tree for the subhalo's ~1e5 particles, direct for a GC's 1e4.
-  auto solver = make_force_solver(rt_, SolverKind::automatic, p.size());
+  auto solver = make_force_solver(rt_, unbinding_, p.size());
   for (int it = 0; it < iterations && !bound.empty(); ++it) {
     Particles b;
     for (auto i : bound) b.push_back(p.pos[i], p.vel[i], p.mass[i], p.softening[i]);

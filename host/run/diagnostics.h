@@ -5,8 +5,10 @@
 #include <vector>
 
 #include "cl/runtime.h"
+#include "io/checkpoint.h"
 #include "io/snapshot.h"
 #include "sim/force_solver.h"
+#include "sim/force_solver_choice.h"
 
 namespace gcstream::run {
 
@@ -25,16 +27,19 @@ struct DiagnosticsRow {
 };
 
 // Computes the rows from synchronised particles and their potentials. The GC's bound
-// fraction comes from iterative unbinding with the direct kernel on the stars alone.
+// fraction comes from iterative unbinding on the stars alone. The unbinding's solver
+// follows the run's "auto" rule (ForceSolverSettings::choose) whatever the run's solver.
 class Diagnostics {
  public:
-  Diagnostics(std::shared_ptr<cl::Runtime> rt, double G);
+  Diagnostics(std::shared_ptr<cl::Runtime> rt, double G, ForceSolverSettings solvers = {});
 
-  // phi_self / phi_ext: per-particle self-gravity and host potentials.
-  // A restarted run continues the drift from its original initial energy.
-  void set_initial_energy(double e0) { e0_ = e0, have_e0_ = true; }
+  // Checkpoint state: Energy0, the run's initial energy, so that a restarted run
+  // continues the drift from it.
+  void dump(io::Checkpoint& cp) const;
+  void restore(const io::Checkpoint& cp);
   double initial_energy() const { return e0_; }
 
+  // phi_self / phi_ext: per-particle self-gravity and host potentials.
   DiagnosticsRow measure(const io::Snapshot& state, const std::vector<double>& phi_self,
                          const std::vector<double>& phi_ext, bool with_subhalo_unbinding);
 
@@ -42,6 +47,7 @@ class Diagnostics {
   double bound_fraction(const Particles& p, const Vec3& centre, int iterations);
   std::shared_ptr<cl::Runtime> rt_;
   double G_;
+  ForceSolverSettings unbinding_;
   double e0_ = 0;
   bool have_e0_ = false;
 };

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "analysis/centre.h"
@@ -31,6 +33,31 @@ std::size_t reference_anchor(const io::Snapshot& s) {
     if (d < best_d) best_d = d, best = members[k];
   }
   return best;
+}
+
+}  // namespace gcstream::run
+
+namespace gcstream::run {
+
+Vec3 ReferenceAnchor::position(cl::Runtime& rt, const DeviceParticles& particles) const {
+  cl_double4 x;
+  particles.pos.read(rt, &x, 1, index_);
+  return {x.s[0], x.s[1], x.s[2]};
+}
+
+void ReferenceAnchor::dump(io::Checkpoint& cp) const { cp.integers["ReferenceAnchor"] = static_cast<std::int64_t>(index_); }
+
+void ReferenceAnchor::restore(const io::Checkpoint& cp) {
+  if (!cp.has("ReferenceAnchor") || cp.integer("ReferenceAnchor") < 0) {
+    choose(cp.state);
+    return;
+  }
+  const std::int64_t i = cp.integer("ReferenceAnchor");
+  const std::size_t n = cp.state.particles.size();
+  if (i >= static_cast<std::int64_t>(n))
+    throw std::runtime_error("cannot read checkpoint '" + cp.source + "': Checkpoint/ReferenceAnchor " +
+                             std::to_string(i) + " is not one of the " + std::to_string(n) + " particles");
+  index_ = static_cast<std::size_t>(i);
 }
 
 }  // namespace gcstream::run

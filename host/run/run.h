@@ -14,21 +14,21 @@ struct RunRequest {
   std::FILE* log = stdout;  // the run log and progress line
 };
 
+// How a run ended: t_end reached; stopped early with a checkpoint (SIGTERM/SIGINT, the
+// stop file, Output:max_run_time); or a restart of a run that had already reached its
+// t_end (nothing was done or changed).
+enum class RunEnd { done, interrupted, already_done };
+
 struct RunSummary {
   std::string directory;
   std::size_t particles = 0;
-  double t_end_gyr = 0;
+  double t_end_gyr = 0;  // the time reached
   long steps = 0;
   double wall_seconds = 0;
   double energy_drift = 0;
   std::size_t snapshots = 0;
-  bool interrupted = false;  // stopped by SIGTERM/SIGINT after writing a checkpoint
+  RunEnd end = RunEnd::done;
+  std::string stop_reason;  // interrupted: "signal", "stop_file" or "max_run_time"
 };
-
-// The whole run: configuration, initial conditions (or the checkpoint), the block-step
-// integration with the host field, and the observers (snapshots, diagnostics CSV,
-// checkpoints, progress). An existing, non-empty output directory is refused unless
-// Output:overwrite is set or it is being restarted.
-RunSummary run_simulation(const RunRequest& request);
 
 }  // namespace gcstream::run

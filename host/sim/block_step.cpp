@@ -6,6 +6,7 @@
 
 #include "cl/error.h"
 #include "sim/direct_solver.h"
+#include "units.h"
 
 namespace gcstream {
 
@@ -23,14 +24,10 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
                                          DeviceParticles& particles, double G, BlockStepConfig config,
                                          ExternalField* external)
     : rt_(rt),
-      solver_(solver),
       p_(particles),
-      G_(G),
       config_(config),
-      external_(external),
       leapfrog_(rt),
-      acc_pot_(*rt, particles.n, "accelerations and potentials"),
-      ext_(*rt, particles.n, "external-field accelerations"),
+      forces_(*rt, solver, particles, G, external),
       level_buf_(*rt, particles.n, "block levels"),
       desired_buf_(*rt, particles.n, "desired block levels"),
       levels_(particles.n, 0),
@@ -44,14 +41,20 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
     kick_levels_ = ::cl::Kernel(program, "kick_levels");
     desired_levels_ = ::cl::Kernel(program, "desired_levels");
   });
-  // Zero the external accelerations so a run without a host field adds nothing.
-  ext_.write(*rt_, std::vector<cl_double4>(particles.n, cl_double4{{0, 0, 0, 0}}));
 }
 
-void BlockStepIntegrator::forces(const ActiveSet& active) {
-  solver_.compute(p_, active, reference_, G_, acc_pot_);
-  if (external_) external_->evaluate(p_, active, ext_);
-  evaluations_ += active.count;
+BlockStepConfig BlockStepConfig::from_config(const io::RunConfig& cfg) {
+  BlockStepConfig c;
+  c.dt_max = cfg.real("Integration", "dt_max") / units::time_unit_myr;
+  c.max_level = cfg.boolean("Integration", "fixed_step") ? 0 : static_cast<unsigned>(cfg.integer("Integration", "levels"));
+  c.eta = cfg.real("Integration", "eta");
+  c.host_orbit_criterion = cfg.boolean("Integration", "host_orbit_criterion");
+  return c;
+}
+
+void BlockStepIntegrator::forces(const ActiveSet& active, const Vec3& reference) {
+  forces_.compute(active, reference);
+  forces_reference_ = reference;
 }
 
 void BlockStepIntegrator::kick(const ActiveSet& active, double factor) {
@@ -61,9 +64,9 @@ void BlockStepIntegrator::kick(const ActiveSet& active, double factor) {
     kick_levels_.setArg(a++, active.index.buffer());
     kick_levels_.setArg(a++, static_cast<cl_int>(active.all ? 0 : 1));
     kick_levels_.setArg(a++, p_.vel.buffer());
-    kick_levels_.setArg(a++, acc_pot_.buffer());
-    kick_levels_.setArg(a++, ext_.buffer());
-    kick_levels_.setArg(a++, static_cast<cl_int>(external_ ? 1 : 0));
+    kick_levels_.setArg(a++, forces_.acc_pot().buffer());
+    kick_levels_.setArg(a++, forces_.external_acc().buffer());
+    kick_levels_.setArg(a++, static_cast<cl_int>(forces_.has_external() ? 1 : 0));
     kick_levels_.setArg(a++, level_buf_.buffer());
     kick_levels_.setArg(a++, config_.dt_max);
     kick_levels_.setArg(a++, factor);
@@ -79,12 +82,12 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
     desired_levels_.setArg(a++, static_cast<cl_uint>(active.count));
     desired_levels_.setArg(a++, active.index.buffer());
     desired_levels_.setArg(a++, static_cast<cl_int>(active.all ? 0 : 1));
-    desired_levels_.setArg(a++, acc_pot_.buffer());
+    desired_levels_.setArg(a++, forces_.acc_pot().buffer());
     desired_levels_.setArg(a++, p_.softening.buffer());
     desired_levels_.setArg(a++, p_.pos.buffer());
     desired_levels_.setArg(a++, p_.vel.buffer());
-    desired_levels_.setArg(a++, ext_.buffer());
-    desired_levels_.setArg(a++, static_cast<cl_int>(external_ && config_.host_orbit_criterion ? 1 : 0));
+    desired_levels_.setArg(a++, forces_.external_acc().buffer());
+    desired_levels_.setArg(a++, static_cast<cl_int>(forces_.has_external() && config_.host_orbit_criterion ? 1 : 0));
     desired_levels_.setArg(a++, config_.eta);
     desired_levels_.setArg(a++, config_.dt_max);
     desired_levels_.setArg(a++, static_cast<cl_uint>(config_.max_level));
@@ -106,38 +109,44 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
   level_buf_.write(*rt_, levels_);
 }
 
-void BlockStepIntegrator::start() {
-  forces(all_);
+void BlockStepIntegrator::start(const Vec3& reference) {
+  forces(all_, reference);
   choose_levels(all_, {}, true);
   opening_pending_ = true;
-  started_ = true;
 }
 
 void BlockStepIntegrator::prepare() {
-  if (!started_) start();
+  if (pending_ == Pending::start) start(reference_);
+  // A restored state: its forces at the reference point the checkpoint stored.
+  else if (pending_ == Pending::relevel) start(forces_reference_);
+  else if (pending_ == Pending::forces) forces(all_, forces_reference_), opening_pending_ = true;
+  pending_ = Pending::nothing;
 }
 
-void BlockStepIntegrator::restore(std::uint64_t tick, const std::vector<std::uint8_t>& levels) {
-  const std::string problem = block_levels_problem(levels, p_.n, config_.max_level);
-  if (!problem.empty()) throw std::invalid_argument(problem);
+void BlockStepIntegrator::dump(io::Checkpoint& cp) const {
+  cp.per_particle["Levels"] = levels_;
+  cp.reals["ReferenceX"] = forces_reference_.x;
+  cp.reals["ReferenceY"] = forces_reference_.y;
+  cp.reals["ReferenceZ"] = forces_reference_.z;
+}
+
+void BlockStepIntegrator::restore(const io::Checkpoint& cp, std::uint64_t tick, bool relevel) {
   if (tick % ticks_per_step_ != 0) throw std::invalid_argument("restore: checkpoints are taken at full steps");
+  if (!relevel) {
+    const std::vector<std::uint8_t>& levels = cp.bytes("Levels");
+    const std::string problem = block_levels_problem(levels, p_.n, config_.max_level);
+    if (!problem.empty()) throw std::invalid_argument(problem);
+    levels_ = levels;
+    level_buf_.write(*rt_, levels_);
+  }
   tick_ = tick;
-  levels_ = levels;
-  level_buf_.write(*rt_, levels_);
-  forces(all_);
-  opening_pending_ = true;
-  started_ = true;
-}
-
-void BlockStepIntegrator::resume(std::uint64_t tick) {
-  if (tick % ticks_per_step_ != 0) throw std::invalid_argument("resume: restarts happen at full steps");
-  tick_ = tick;
-  start();
+  forces_reference_ = {cp.real("ReferenceX"), cp.real("ReferenceY"), cp.real("ReferenceZ")};
+  pending_ = relevel ? Pending::relevel : Pending::forces;
 }
 
 void BlockStepIntegrator::advance(long steps) {
   if (steps <= 0) return;
-  if (!started_) start();
+  prepare();
   std::vector<std::uint32_t> indices;
   indices.reserve(p_.n);
   const std::uint64_t end = tick_ + static_cast<std::uint64_t>(steps) * ticks_per_step_;
@@ -159,7 +168,7 @@ void BlockStepIntegrator::advance(long steps) {
     const bool everyone = indices.size() == p_.n;
     if (!everyone) subset_.assign(*rt_, indices);
     const ActiveSet& active = everyone ? all_ : subset_;
-    forces(active);
+    forces(active, reference_);
     kick(active, 0.5);  // close the step with the old levels
     if (tick_ == end && everyone) break;  // synchronised: the opening kicks wait for the next call
     choose_levels(active, indices, false);

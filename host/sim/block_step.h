@@ -4,7 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "io/checkpoint.h"
+#include "io/config.h"
 #include "sim/external_field.h"
+#include "sim/force_evaluation.h"
 #include "sim/force_solver.h"
 #include "sim/leapfrog.h"
 
@@ -17,6 +20,9 @@ struct BlockStepConfig {
   // With an external field centred on the origin: also dt_i <= eta sqrt(r_i / |a_ext,i|)
   // and dt_i <= eta r_i / |v_i| (see leapfrog.cl).
   bool host_orbit_criterion = true;
+
+  // Integration:dt_max (Myr, converted), levels (0 with fixed_step), eta, host_orbit_criterion.
+  static BlockStepConfig from_config(const io::RunConfig& cfg);
 };
 
 // Why `levels` (say, from a checkpoint) cannot serve n particles on at most max_level
@@ -36,8 +42,10 @@ class BlockStepIntegrator {
   BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceSolver& solver, DeviceParticles& particles, double G,
                       BlockStepConfig config, ExternalField* external = nullptr);
 
-  // Forces and levels at the current (synchronised) state, so acc_pot/external_acc are
-  // valid before the first step; advance() does this itself when needed.
+  // Forces (and, at a start, levels) at the current synchronised state, so that
+  // acc_pot/external_acc are valid before the first step; advance() does this itself
+  // when needed. After restore() the forces are computed here, at the reference point
+  // the checkpoint's forces were computed with; nothing else computes forces early.
   void prepare();
 
   // Advances by `steps` steps of dt_max; on return positions and velocities are
@@ -48,48 +56,51 @@ class BlockStepIntegrator {
   std::uint64_t tick() const { return tick_; }
   const BlockStepConfig& config() const { return config_; }
   const std::vector<std::uint8_t>& levels() const { return levels_; }
+  // The float32 reference point for the force computations from now on.
   void set_reference(const Vec3& r) { reference_ = r; }
+  // The one the current forces were computed with (a checkpoint stores it).
+  const Vec3& forces_reference() const { return forces_reference_; }
 
   // Work done so far: force evaluations (active particles summed over substeps) and substeps.
-  std::uint64_t particle_force_evaluations() const { return evaluations_; }
+  std::uint64_t particle_force_evaluations() const { return forces_.evaluations(); }
   std::uint64_t substeps() const { return substeps_; }
 
-  const cl::DeviceArray<cl_double4>& acc_pot() const { return acc_pot_; }
-  const cl::DeviceArray<cl_double4>& external_acc() const { return ext_; }
+  const cl::DeviceArray<cl_double4>& acc_pot() const { return forces_.acc_pot(); }
+  const cl::DeviceArray<cl_double4>& external_acc() const { return forces_.external_acc(); }
 
-  // Restart support: the levels and the time, as a checkpoint stores them. Throws
-  // std::invalid_argument (one line) for levels that do not fit this configuration
-  // (wrong count, a level above max_level) or a tick between full steps.
-  void restore(std::uint64_t tick, const std::vector<std::uint8_t>& levels);
-  // Restart with a changed step hierarchy: the synchronised state at `tick` (a full
-  // step) continues with every level chosen afresh, as at a start.
-  void resume(std::uint64_t tick);
+  // Checkpoint state: Levels (per particle) and ReferenceX/Y/Z (forces_reference).
+  void dump(io::Checkpoint& cp) const;
+  // Takes the state of a checkpoint at `tick` (a full step); the forces follow in
+  // prepare(). With relevel (the step hierarchy changed) every level is chosen afresh
+  // there, as at a start. Throws std::invalid_argument (one line) for levels that do
+  // not fit this configuration (wrong count, a level above max_level) or a tick
+  // between full steps.
+  void restore(const io::Checkpoint& cp, std::uint64_t tick, bool relevel);
 
  private:
-  void forces(const ActiveSet& active);
+  void forces(const ActiveSet& active, const Vec3& reference);
   void kick(const ActiveSet& active, double factor);
   // free_choice: the first choice, any level; otherwise at most one level coarser than now.
   void choose_levels(const ActiveSet& active, const std::vector<std::uint32_t>& indices, bool free_choice);
-  void start();
+  void start(const Vec3& reference);
 
   std::shared_ptr<cl::Runtime> rt_;
-  ForceSolver& solver_;
   DeviceParticles& p_;
-  double G_;
   BlockStepConfig config_;
-  ExternalField* external_;
   Leapfrog leapfrog_;
+  ForceEvaluation forces_;
   ::cl::Kernel kick_levels_, desired_levels_;
-  cl::DeviceArray<cl_double4> acc_pot_, ext_;
   cl::DeviceArray<cl_uchar> level_buf_, desired_buf_;
   std::vector<std::uint8_t> levels_;
   ActiveSet all_, subset_;
-  Vec3 reference_;
+  Vec3 reference_, forces_reference_;
   std::uint64_t tick_ = 0, ticks_per_step_ = 1;
   double tick_dt_ = 0;
-  bool started_ = false;
+  // What prepare() still has to do: a start (forces and a free choice of levels), the
+  // same for a restored state (relevel), or a restored state's forces with its levels.
+  enum class Pending { start, relevel, forces, nothing } pending_ = Pending::start;
   bool opening_pending_ = false;  // at a sync point, the opening half kicks are still to do
-  std::uint64_t evaluations_ = 0, substeps_ = 0;
+  std::uint64_t substeps_ = 0;
 };
 
 }  // namespace gcstream

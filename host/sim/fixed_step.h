@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "sim/external_field.h"
+#include "sim/force_evaluation.h"
 #include "sim/force_solver.h"
 #include "sim/leapfrog.h"
 
@@ -22,21 +23,17 @@ class FixedStepIntegrator {
 
   // Forces at the current positions (acc_pot and external_acc hold them after the call).
   void compute_forces();
-  const cl::DeviceArray<cl_double4>& acc_pot() const { return acc_pot_; }
-  const cl::DeviceArray<cl_double4>& external_acc() const { return ext_; }
+  const cl::DeviceArray<cl_double4>& acc_pot() const { return forces_.acc_pot(); }
+  const cl::DeviceArray<cl_double4>& external_acc() const { return forces_.external_acc(); }
   void set_reference(const Vec3& r) { reference_ = r; }
 
  private:
   std::shared_ptr<cl::Runtime> rt_;
-  ForceSolver& solver_;
   DeviceParticles& p_;
-  double G_;
   Vec3 reference_;
   ActiveSet all_;
   Leapfrog leapfrog_;
-  cl::DeviceArray<cl_double4> acc_pot_;
-  ExternalField* external_;
-  cl::DeviceArray<cl_double4> ext_;
+  ForceEvaluation forces_;
   bool forces_current_ = false;
 };
 

@@ -14,10 +14,22 @@ SolverKind parse_solver_kind(const std::string& name) {
   throw std::invalid_argument("force solver must be auto, direct or tree, not '" + name + "'");
 }
 
-std::unique_ptr<ForceSolver> make_force_solver(std::shared_ptr<cl::Runtime> rt, SolverKind kind, std::size_t n,
-                                               const TreeConfig& tree) {
-  if (kind == SolverKind::automatic) kind = n > tree_threshold ? SolverKind::tree : SolverKind::direct;
-  if (kind == SolverKind::tree) return std::make_unique<TreeSolver>(std::move(rt), tree);
+ForceSolverSettings ForceSolverSettings::from_config(const io::RunConfig& cfg) {
+  ForceSolverSettings s;
+  s.kind = parse_solver_kind(cfg.string("Gravity", "solver"));
+  s.tree.theta = cfg.real("Gravity", "theta");
+  s.direct_max_particles = static_cast<std::size_t>(cfg.integer("Gravity", "direct_max_particles"));
+  return s;
+}
+
+SolverKind ForceSolverSettings::choose(std::size_t n) const {
+  if (kind != SolverKind::automatic) return kind;
+  return n > direct_max_particles ? SolverKind::tree : SolverKind::direct;
+}
+
+std::unique_ptr<ForceSolver> make_force_solver(std::shared_ptr<cl::Runtime> rt, const ForceSolverSettings& settings,
+                                               std::size_t n) {
+  if (settings.choose(n) == SolverKind::tree) return std::make_unique<TreeSolver>(std::move(rt), settings.tree);
   return std::make_unique<DirectSolver>(std::move(rt));
 }
 

@@ -4,20 +4,33 @@
 #include <string>
 
 #include "cl/runtime.h"
+#include "io/config.h"
 #include "sim/force_solver.h"
 #include "sim/tree_config.h"
 
 namespace gcstream {
 
-// Which self-gravity solver a run uses: "direct", "tree", or "auto" (the tree above
-// tree_threshold particles, where it overtakes the O(N^2) direct kernel on PoCL).
+// Which self-gravity solver a run uses: "direct", "tree", or "auto".
 enum class SolverKind { automatic, direct, tree };
-constexpr std::size_t tree_threshold = 8192;
 
 // Throws std::invalid_argument naming the allowed values.
 SolverKind parse_solver_kind(const std::string& name);
 
-std::unique_ptr<ForceSolver> make_force_solver(std::shared_ptr<cl::Runtime> rt, SolverKind kind, std::size_t n,
-                                               const TreeConfig& tree = {});
+// The force-solver module's settings (section Gravity) and the one "auto" rule: the
+// O(N^2) direct kernel up to direct_max_particles, the tree above (the run, its
+// diagnostics' unbinding and every other caller go through choose()).
+struct ForceSolverSettings {
+  SolverKind kind = SolverKind::automatic;
+  TreeConfig tree;
+  std::size_t direct_max_particles = 20000;  // the schema's default of Gravity:direct_max_particles
+
+  // Gravity:solver, theta, direct_max_particles.
+  static ForceSolverSettings from_config(const io::RunConfig& cfg);
+  // direct or tree for n particles.
+  SolverKind choose(std::size_t n) const;
+};
+
+std::unique_ptr<ForceSolver> make_force_solver(std::shared_ptr<cl::Runtime> rt, const ForceSolverSettings& settings,
+                                               std::size_t n);
 
 }  // namespace gcstream

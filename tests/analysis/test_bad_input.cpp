@@ -6,6 +6,7 @@
 
 #include "analysis/stream_analysis.h"
 #include "analysis/time_series.h"
+#include "io/run_directory.h"
 #include "synthetic_stream.h"
 
 using namespace gcstream;
@@ -44,7 +45,7 @@ TEST_CASE("bad input gives one clear line each", "[analysis]") {
                    "too few stars for a track");
 
   require_one_line(error_of([] { io::read_snapshot("/nonexistent/snapshot_000.hdf5"); }), "snapshot_000.hdf5");
-  require_one_line(error_of([] { run_snapshots("/nonexistent-run"); }), "not a run directory");
+  require_one_line(error_of([] { io::RunDirectory("/nonexistent-run").snapshots(); }), "not a run directory");
 
   // A snapshot from another code: gas (PartType0) only.
   const std::string gas = "/tmp/gcstream-test-analysis-gas.hdf5";

@@ -35,7 +35,10 @@ void check_restart(const std::string& name, const std::string& args, const std::
                            " 2>&1 & pid=$!; while [ ! -e " + (cut / "snapshot_000.hdf5").string() +
                            " ] && kill -0 $pid 2>/dev/null; do sleep 0.05; done; sleep " + sleep_s +
                            "; kill -TERM $pid; wait $pid)";
-  REQUIRE(std::system(stop.c_str()) == 0);
+  // Exit status 75: interrupted, with a checkpoint to continue from.
+  const int rc = std::system(stop.c_str());
+  REQUIRE(WIFEXITED(rc));
+  REQUIRE(WEXITSTATUS(rc) == 75);
   REQUIRE(fs::exists(cut / "checkpoint.h5"));
   {
     std::ifstream log(base / "cut.log");

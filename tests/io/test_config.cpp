@@ -94,7 +94,7 @@ TEST_CASE("the section and key names are the documented contract", "[io][config]
                                                            "softening", "r_p", "v_t"});
   CHECK(schema_keys("Integration") == std::vector<std::string>{"t_end", "dt_max", "levels", "eta", "host_orbit_criterion", "fixed_step"});
   CHECK(schema_keys("Output") == std::vector<std::string>{"directory", "snapshot_interval", "diagnostics_interval",
-                                                          "checkpoint_interval", "overwrite"});
+                                                          "checkpoint_interval", "max_run_time", "overwrite"});
 }
 
 TEST_CASE("every example loads, and quick-demo.yaml is the built-in demo", "[io][config]") {

@@ -535,41 +535,43 @@ TEST_CASE("checkpoint round trip keeps the run's order and falls back to the pre
   io::Snapshot s = make_snapshot(4, 2, 5);
   std::swap(s.components[0], s.components[9]);
   std::swap(s.ids[0], s.ids[9]);
+  // Module values of every kind, as the run's modules dump them.
   io::Checkpoint cp;
   cp.state = s;
-  cp.step = 123456789012LL;
-  for (std::size_t i = 0; i < s.ids.size(); ++i) cp.levels.push_back(static_cast<std::uint8_t>(i % 7));
-  cp.next_snapshot_time = 1.0 / 3.0;
-  cp.next_diagnostics_time = 2.0 / 7.0;
-  cp.snapshot_count = 17;
+  cp.integers["Step"] = 123456789012LL;
+  cp.integers["SnapshotCount"] = 17;
+  for (std::size_t i = 0; i < s.ids.size(); ++i) cp.per_particle["Levels"].push_back(static_cast<std::uint8_t>(i % 7));
+  cp.reals["Energy0"] = 1.0 / 3.0;
+  cp.reals["ReferenceX"] = -2.0 / 7.0;
   cp.config_yaml = "Orbit:\n  r_p: 0.5\n  v_t: -19.6\n";
 
   io::write_checkpoint(dir.path.string(), cp);
   io::Checkpoint r = io::read_latest_checkpoint(dir.path.string());
   require_identical(cp.state, r.state);
-  CHECK(r.step == cp.step);
-  CHECK(r.levels == cp.levels);
-  CHECK(std::memcmp(&r.next_snapshot_time, &cp.next_snapshot_time, sizeof(double)) == 0);
-  CHECK(std::memcmp(&r.next_diagnostics_time, &cp.next_diagnostics_time, sizeof(double)) == 0);
-  CHECK(r.snapshot_count == 17);
+  CHECK(r.integers == cp.integers);
+  CHECK(r.per_particle == cp.per_particle);
+  CHECK(std::memcmp(&r.reals.at("Energy0"), &cp.reals.at("Energy0"), sizeof(double)) == 0);
+  CHECK(r.reals == cp.reals);
+  CHECK(r.integer("Step") == 123456789012LL);
+  CHECK_THAT(error_of([&] { r.real("NoSuchValue"); }), Catch::Contains("NoSuchValue") && Catch::Contains("checkpoint.h5"));
   CHECK(r.config_yaml == cp.config_yaml);
   CHECK(r.note.empty());
   CHECK(!fs::exists(dir.path / "checkpoint.prev.h5"));
 
   // A second checkpoint keeps the first as checkpoint.prev.h5.
   io::Checkpoint later = cp;
-  later.step += 100;
+  later.integers["Step"] += 100;
   later.state.particles.pos[2].x += 1.0;
   io::write_checkpoint(dir.path.string(), later);
   CHECK(fs::exists(dir.path / "checkpoint.prev.h5"));
   CHECK(!fs::exists(dir.path / "checkpoint.h5.tmp"));
-  CHECK(io::read_latest_checkpoint(dir.path.string()).step == later.step);
+  CHECK(io::read_latest_checkpoint(dir.path.string()).integer("Step") == later.integer("Step"));
 
   // Newest truncated (killed mid-copy, disk trouble): the previous one is used, with a note.
   const fs::path newest = dir.path / "checkpoint.h5";
   fs::resize_file(newest, fs::file_size(newest) / 2);
   r = io::read_latest_checkpoint(dir.path.string());
-  CHECK(r.step == cp.step);
+  CHECK(r.integer("Step") == cp.integer("Step"));
   require_identical(cp.state, r.state);
   CHECK_THAT(r.note, Catch::Contains("checkpoint.prev.h5") && Catch::Contains("checkpoint.h5'"));
 

@@ -105,6 +105,6 @@ TEST_CASE("text snapshot into a missing directory is one error line", "[io][snap
     io::write_snapshot_csv(path, small_snapshot());
     FAIL("no error");
   } catch (const std::runtime_error& e) {
-    CHECK_THAT(std::string(e.what()), Catch::Contains(path) && Catch::Contains("No such file"));
+    CHECK_THAT(std::string(e.what()), Catch::Contains(path) && Catch::Contains("does not exist"));
   }
 }

@@ -1,16 +1,24 @@
-// The run configuration's solver choice: direct for small N, the tree above the threshold.
+// The run configuration's solver choice: direct up to Gravity:direct_max_particles, the tree above.
 #include <catch2/catch.hpp>
 
+#include "io/config.h"
 #include "sim/force_solver_choice.h"
 #include "support/test_runtime.h"
 
 using namespace gcstream;
 
-TEST_CASE("auto picks the direct solver for small N and the tree above the threshold", "[tree]") {
+TEST_CASE("auto picks the direct solver up to direct_max_particles and the tree above", "[tree]") {
   auto rt = test::runtime();
-  CHECK(make_force_solver(rt, SolverKind::automatic, 1000)->name() == "direct");
-  CHECK(make_force_solver(rt, SolverKind::automatic, tree_threshold + 1)->name() == "tree");
-  CHECK(make_force_solver(rt, parse_solver_kind("tree"), 10)->name() == "tree");
-  CHECK(make_force_solver(rt, parse_solver_kind("direct"), 1 << 20)->name() == "direct");
+  ForceSolverSettings s = ForceSolverSettings::from_config(io::RunConfig());
+  REQUIRE(s.kind == SolverKind::automatic);
+  CHECK(make_force_solver(rt, s, s.direct_max_particles)->name() == "direct");
+  CHECK(make_force_solver(rt, s, s.direct_max_particles + 1)->name() == "tree");
+  s = ForceSolverSettings::from_config(io::RunConfig::from_yaml("Gravity:\n  direct_max_particles: 100\n", "t"));
+  CHECK(s.choose(100) == SolverKind::direct);
+  CHECK(s.choose(101) == SolverKind::tree);
+  s.kind = parse_solver_kind("tree");
+  CHECK(make_force_solver(rt, s, 10)->name() == "tree");
+  s.kind = parse_solver_kind("direct");
+  CHECK(make_force_solver(rt, s, 1 << 20)->name() == "direct");
   CHECK_THROWS_WITH(parse_solver_kind("fmm"), Catch::Matchers::Contains("auto, direct or tree"));
 }

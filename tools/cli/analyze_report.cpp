@@ -9,6 +9,7 @@
 #include "analysis/stream_analysis.h"
 #include "analysis/time_series.h"
 #include "cl/runtime.h"
+#include "io/run_directory.h"
 
 namespace gcstream::cli {
 namespace {
@@ -246,7 +247,7 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
   if (!fs::exists(o.input, ec)) throw std::runtime_error(o.input + ": no such file or directory");
   result.is_run_dir = fs::is_directory(o.input, ec);
   const std::vector<std::string> files =
-      result.is_run_dir ? run_snapshots(o.input) : std::vector<std::string>{o.input};
+      result.is_run_dir ? io::RunDirectory(o.input).snapshots() : std::vector<std::string>{o.input};
 
   AnalysisOptions ao;
   ao.species = parse_species(o.species);

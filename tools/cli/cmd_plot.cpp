@@ -9,6 +9,7 @@
 #include "cli/json_output.h"
 #include "cli/plot_figures.h"
 #include "cli/python_scripts.h"
+#include "io/run_directory.h"
 
 namespace gcstream::cli {
 namespace {
@@ -30,7 +31,8 @@ int run_plot(const FigureRequest& request) {
 
 Figures write_figures(const FigureRequest& c, std::FILE* table) {
   if (!fs::is_directory(c.analysis.input)) throw std::runtime_error(c.analysis.input + ": not a run directory");
-  const fs::path out = c.out.empty() ? fs::path(c.analysis.input) / "figures" : fs::path(c.out);
+  const io::RunDirectory run(c.analysis.input);
+  const fs::path out = c.out.empty() ? fs::path(run.figures()) : fs::path(c.out);
   fs::create_directories(out);
   const std::string scripts = scripts_dir(c.scripts);
   const std::string python = python_interpreter(c.python);
@@ -39,7 +41,7 @@ Figures write_figures(const FigureRequest& c, std::FILE* table) {
   write_json(report, result.report);
   write_json(points, result.points);
   auto png = [&](const char* name) { return (out / name).string(); };
-  const fs::path csv = fs::path(c.analysis.input) / "diagnostics.csv";
+  const fs::path csv = run.diagnostics();
   std::vector<Job> jobs = {
       {"plot_stream.py", {points}, {png("stream_phi1_phi2.png")}},
       {"plot_profiles.py", {report}, {png("transverse_profiles.png"), png("counts_phi1.png")}},

@@ -11,7 +11,8 @@
 #include "cli/commands.h"
 #include "cli/json_output.h"
 #include "cli/plot_figures.h"
-#include "run/run.h"
+#include "io/run_directory.h"
+#include "run/driver.h"
 
 namespace gcstream::cli {
 namespace {
@@ -60,10 +61,8 @@ void print_next_steps(std::FILE* out, const CLI::App& app, const std::string& di
 
 // The statistics of the last snapshot (as `gcstream analyze SNAPSHOT` prints them).
 nlohmann::json final_statistics(const run::RunSummary& s, std::FILE* out) {
-  char name[40];
-  std::snprintf(name, sizeof name, "snapshot_%03zu.hdf5", s.snapshots - 1);
   AnalyzeOptions a;
-  a.input = (fs::path(s.directory) / name).string();
+  a.input = io::RunDirectory(s.directory).snapshot(s.snapshots - 1);
   std::fprintf(out, "stream statistics of %s (gcstream analyze; %s for the whole run):\n", a.input.c_str(),
                ("gcstream analyze " + s.directory).c_str());
   try {
@@ -80,8 +79,9 @@ nlohmann::json figures_of(const std::string& dir, std::FILE* out) {
   FigureRequest f;
   f.analysis.input = dir;
   try {
-    fs::create_directories(fs::path(dir) / "figures");
-    const std::string table_path = (fs::path(dir) / "figures" / "analysis.txt").string();
+    const io::RunDirectory run(dir);
+    fs::create_directories(run.figures());
+    const std::string table_path = (fs::path(run.figures()) / "analysis.txt").string();
     std::FILE* table = std::fopen(table_path.c_str(), "w");
     if (!table) throw std::runtime_error("cannot write " + table_path);
     Figures figs;
@@ -102,23 +102,34 @@ nlohmann::json figures_of(const std::string& dir, std::FILE* out) {
   }
 }
 
+// Exit statuses of `gcstream run` (a contract with suites and batch scripts): 0 done
+// (t_end reached, or a restart of a run already done), 1 failed (the one-line error;
+// main prints it), 75 (EX_TEMPFAIL) interrupted with a checkpoint to continue from.
+constexpr int exit_interrupted = 75;
+
 int run_command(const RunOptions& o) {
   std::FILE* out = table_stream(o.json);
   run::RunRequest request = o.request;
   request.log = out;
   const bool main_job = request.config_path.empty() && request.restart_dir.empty();
   const bool plot = o.plot || (main_job && !o.no_plot);
-  const auto s = run::run_simulation(request);
-  if (s.interrupted)
-    std::fprintf(out, "stopped at t = %.4f Gyr after a signal; checkpoint written. Continue with: gcstream run --restart %s\n",
-                 s.t_end_gyr, s.directory.c_str());
-  else
+  const auto s = run::RunDriver(request).run();
+  const bool interrupted = s.end == run::RunEnd::interrupted;
+  if (s.end == run::RunEnd::already_done) {
+    write_json(o.json, {{"directory", s.directory}, {"t_end_gyr", s.t_end_gyr}, {"steps", s.steps}, {"already_done", true}});
+    return 0;
+  }
+  if (interrupted) {
+    const char* why = s.stop_reason == "stop_file" ? "the stop file" : s.stop_reason == "max_run_time" ? "Output:max_run_time" : "a signal";
+    std::fprintf(out, "stopped at t = %.4f Gyr after %s; checkpoint written. Continue with: gcstream run --restart %s\n",
+                 s.t_end_gyr, why, s.directory.c_str());
+  } else
     std::fprintf(out, "done: %zu particles to t = %.4f Gyr in %ld steps, %.1f s; energy drift %.2e; %zu snapshots, "
                  "diagnostics.csv and used_parameters.yaml in %s\n",
                  s.particles, s.t_end_gyr, s.steps, s.wall_seconds, s.energy_drift, s.snapshots, s.directory.c_str());
   // The run ends with the stream statistics of its last snapshot (gcstream analyze).
   nlohmann::json stats, figures;
-  if (!s.interrupted && s.snapshots > 0) {
+  if (!interrupted && s.snapshots > 0) {
     stats = final_statistics(s, out);
     if (plot) figures = figures_of(s.directory, out);
     else std::fprintf(out, "figures: %s plot %s\n", program(*o.app).c_str(), s.directory.c_str());
@@ -133,8 +144,9 @@ int run_command(const RunOptions& o) {
                       {"wall_seconds", s.wall_seconds},
                       {"energy_drift", s.energy_drift},
                       {"snapshots", s.snapshots},
-                      {"interrupted", s.interrupted}});
-  return 0;
+                      {"interrupted", interrupted},
+                      {"stop_reason", s.stop_reason}});
+  return interrupted ? exit_interrupted : 0;
 }
 
 }  // namespace

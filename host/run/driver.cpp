@@ -1,0 +1,323 @@
+#include "run/driver.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "cl/runtime.h"
+#include "io/checkpoint.h"
+#include "io/config.h"
+#include "io/restart_settings.h"
+#include "io/run_directory.h"
+#include "potential/device_table.h"
+#include "run/checkpoint_policy.h"
+#include "run/diagnostics.h"
+#include "run/force_reference.h"
+#include "run/outputs.h"
+#include "run/progress.h"
+#include "run/run_clock.h"
+#include "run/run_status.h"
+#include "run/scenario.h"
+#include "sim/block_step.h"
+#include "sim/force_solver_choice.h"
+#include "sim/host_field.h"
+#include "units.h"
+
+namespace gcstream::run {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Refuses, before sampling anything, a configuration whose particles cannot fit on the
+// device (state, forces, field and solver buffers: about 256 bytes per particle).
+void check_fits(const io::RunConfig& cfg, const cl::DeviceInfo& device) {
+  if (!cfg.string("InitialConditions", "file").empty()) return;
+  double n = 0;
+  if (cfg.has_subhalo())
+    n += cfg.real("Subhalo", "mass_fraction") * cfg.real("Subhalo", "mass") / cfg.real("Subhalo", "particle_mass");
+  if (cfg.has_subhalo() && cfg.boolean("StellarHalo", "enabled"))
+    n += cfg.real("StellarHalo", "mass") / cfg.real("StellarHalo", "particle_mass");
+  if (cfg.boolean("Cluster", "enabled")) n += cfg.real("Cluster", "mass") / cfg.real("Cluster", "particle_mass");
+  const double bytes = 256.0 * n;
+  if (bytes > 0.9 * static_cast<double>(device.global_memory) || n > 2.6e8) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "the configuration asks for %.3g particles (about %.1f GiB of device memory), more "
+                  "than %s holds (%.1f GiB); use heavier particles",
+                  n, bytes / 1073741824.0, device.name.c_str(), device.global_memory / 1073741824.0);
+    throw std::runtime_error(buf);
+  }
+}
+
+bool finite_state(const Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!std::isfinite(p.pos[i].x + p.pos[i].y + p.pos[i].z + p.vel[i].x + p.vel[i].y + p.vel[i].z)) return false;
+  return true;
+}
+
+}  // namespace
+
+struct RunDriver::State {
+  RunRequest req;
+  Clock::time_point wall0 = Clock::now();
+  bool restart = false;
+  io::RunConfig cfg;
+  io::RunDirectory dir{""};
+  io::Checkpoint cp;  // restart only
+  io::RestartPlan plan;
+  RunClock clock;
+  std::string used_yaml;
+
+  std::shared_ptr<cl::Runtime> rt;
+  std::shared_ptr<const potential::GalPot> host;
+  io::Snapshot state;  // the latest synchronised state downloaded
+  std::unique_ptr<DeviceParticles> particles;
+  std::unique_ptr<ForceSolver> solver;
+  std::unique_ptr<DeviceHostField> field;
+  std::unique_ptr<BlockStepIntegrator> integrator;
+  ReferenceAnchor anchor;
+  std::unique_ptr<Diagnostics> diagnostics;
+  std::unique_ptr<RunOutputs> outputs;
+  std::unique_ptr<StopConditions> stops;
+
+  bool owns_directory = false;  // status.json may be written (the run took the directory over)
+  double earlier_wall_s = 0;    // spent by earlier invocations of this run
+  double last_drift = 0;
+
+  // ---- set up
+  // Reads the configuration (and, for a restart, the checkpoint); false when a
+  // restarted run has already reached its t_end.
+  bool read_configuration();
+  void build_modules(const Scenario& sc);
+  void set_up_new();
+  void set_up_restart();
+  void take_over_directory(bool append_diagnostics);
+  // ---- step, observe, checkpoint
+  void step();
+  void observe(bool diagnostics_row, bool snapshot);
+  void checkpoint();
+
+  double wall_seconds() const { return std::chrono::duration<double>(Clock::now() - wall0).count(); }
+  void write_status(const char* state_word, const std::string& reason = "", const std::string& error = "") const;
+  RunSummary loop();
+};
+
+bool RunDriver::State::read_configuration() {
+  restart = !req.restart_dir.empty();
+  if (!restart) {
+    cfg = req.config_path.empty() ? io::RunConfig::quick_demo() : io::RunConfig::load(req.config_path, req.overrides);
+    if (req.config_path.empty()) cfg.apply_overrides(req.overrides);
+    dir = io::RunDirectory(req.out_dir.empty() ? cfg.string("Output", "directory") : req.out_dir);
+    clock = RunClock::from_config(cfg);
+    return true;
+  }
+  dir = io::RunDirectory(req.restart_dir);
+  cp = io::read_latest_checkpoint(dir.path());
+  if (!cp.note.empty()) std::fprintf(req.log, "%s\n", cp.note.c_str());
+  cfg = io::RunConfig::from_yaml(cp.config_yaml, dir.used_parameters(), req.overrides);
+  plan = io::plan_restart(io::RunConfig::from_yaml(cp.config_yaml, dir.used_parameters()), cfg, cp.integer("Step"));
+  clock = RunClock::from_config(cfg);
+  clock.step = plan.step;
+  if (clock.done()) {
+    std::fprintf(req.log, "the run in %s is done: it reached Integration:t_end = %s Gyr; nothing to do (raise it, "
+                 "-P Integration:t_end=..., to continue)\n", dir.path().c_str(), cfg.text("Integration", "t_end").c_str());
+    return false;
+  }
+  for (const auto& change : plan.changes) std::fprintf(req.log, "restart: %s\n", change.c_str());
+  if (plan.relevel) std::fprintf(req.log, "restart: the step hierarchy changed; every block level is chosen afresh\n");
+  return true;
+}
+
+void RunDriver::State::build_modules(const Scenario& sc) {
+  host = sc.host;
+  state = sc.initial;
+  state.parameters = cfg.flat();
+  const std::size_t n = state.particles.size();
+  particles = std::make_unique<DeviceParticles>(*rt, state.particles);
+  const auto solvers = ForceSolverSettings::from_config(cfg);
+  solver = make_force_solver(rt, solvers, n);
+  if (host) field = std::make_unique<DeviceHostField>(rt, potential::FieldTable::from_galpot(*host));
+  integrator = std::make_unique<BlockStepIntegrator>(rt, *solver, *particles, units::G, BlockStepConfig::from_config(cfg),
+                                                     field.get());
+  diagnostics = std::make_unique<Diagnostics>(rt, units::G, solvers);
+  outputs = std::make_unique<RunOutputs>(dir, OutputSettings::from_config(cfg));
+}
+
+void RunDriver::State::set_up_new() {
+  // The device first: a bad --device or an oversized run must not leave a directory behind.
+  rt = cl::Runtime::open(req.device);
+  check_fits(cfg, rt->info());
+  dir.prepare_new(cfg.boolean("Output", "overwrite"));
+  owns_directory = true;
+  used_yaml = cfg.to_yaml(true);
+  dir.write_text(dir.used_parameters(), used_yaml);
+  write_status("running");
+  const Scenario sc = build_scenario(cfg);
+  for (const auto& line : sc.log) std::fprintf(req.log, "%s\n", line.c_str());
+  build_modules(sc);
+  // The float32 force arithmetic uses positions relative to a particle at the GC's (or
+  // the subhalo's) centre, refreshed every step and re-chosen at each observation.
+  anchor.choose(state);
+  integrator->set_reference(anchor.position(*rt, *particles));
+  take_over_directory(false);
+  integrator->prepare();
+  observe(true, true);
+}
+
+void RunDriver::State::set_up_restart() {
+  rt = cl::Runtime::open(req.device);
+  Scenario sc;
+  sc.host = make_host(cfg);
+  sc.initial = cp.state;
+  build_modules(sc);
+  // Every module takes its state back; nothing is computed yet and nothing in the
+  // directory has changed, so a refused checkpoint leaves the run as it was.
+  try {
+    anchor.restore(cp);
+    const std::uint64_t tick = static_cast<std::uint64_t>(clock.step) << integrator->config().max_level;
+    integrator->restore(cp, tick, plan.relevel);
+    diagnostics->restore(cp);
+    outputs->restore(cp);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot restart from the checkpoint in " + dir.path() + ": " + e.what());
+  }
+  integrator->set_reference(anchor.position(*rt, *particles));
+  earlier_wall_s = previous_wall_seconds(dir);
+  owns_directory = true;
+  used_yaml = cfg.to_yaml(true);
+  dir.write_text(dir.used_parameters(), used_yaml);
+  take_over_directory(true);
+  write_status("running");
+  // The forces at the checkpoint's time, at the reference point they were computed with.
+  integrator->prepare();
+}
+
+void RunDriver::State::take_over_directory(bool append_diagnostics) {
+  std::fprintf(req.log, "device: %s (%s); %zu particles, %s gravity; output in %s\n", rt->info().name.c_str(),
+               rt->info().platform.c_str(), state.particles.size(), solver->name().c_str(), dir.path().c_str());
+  std::fflush(req.log);
+  outputs->open_diagnostics(append_diagnostics);
+  stops = std::make_unique<StopConditions>(dir, CheckpointPolicy::from_config(cfg));
+}
+
+void RunDriver::State::step() {
+  integrator->advance(1);
+  ++clock.step;
+}
+
+void RunDriver::State::observe(bool diagnostics_row, bool snapshot) {
+  state.time = clock.time();
+  particles->download(*rt, state.particles);
+  if (!finite_state(state.particles))
+    throw std::runtime_error("the run produced NaN or infinite positions at t = " + std::to_string(clock.time_gyr()) +
+                             " Gyr; the last good checkpoint and snapshots are kept in " + dir.path());
+  if (diagnostics_row || snapshot) {
+    anchor.choose(state);
+    std::vector<double> phi_self, phi_ext;
+    for (const auto& a : integrator->acc_pot().read(*rt)) phi_self.push_back(a.s[3]);
+    if (field)
+      for (const auto& e : integrator->external_acc().read(*rt)) phi_ext.push_back(e.s[3]);
+    auto row = diagnostics->measure(state, phi_self, phi_ext, snapshot);
+    row.wall_seconds = wall_seconds();
+    outputs->write_diagnostics(row);
+    last_drift = row.energy_drift;
+  }
+  if (snapshot) outputs->write_snapshot(state);
+}
+
+void RunDriver::State::checkpoint() {
+  io::Checkpoint c;
+  c.state = state;
+  c.state.time = clock.time();
+  c.config_yaml = used_yaml;
+  clock.dump(c);
+  integrator->dump(c);
+  anchor.dump(c);
+  diagnostics->dump(c);
+  outputs->dump(c);
+  io::write_checkpoint(dir.path(), c);
+  stops->checkpoint_written();
+  write_status("running");
+}
+
+void RunDriver::State::write_status(const char* state_word, const std::string& reason, const std::string& error) const {
+  RunStatus st;
+  st.state = state_word;
+  st.t_gyr = clock.time_gyr();
+  st.t_end_gyr = clock.end_gyr();
+  st.wall_s = earlier_wall_s + wall_seconds();
+  st.step = clock.step;
+  st.reason = reason;
+  st.error = error;
+  st.restartable = dir.has_checkpoint();
+  run::write_status(dir, st);
+}
+
+RunSummary RunDriver::State::loop() {
+  Progress progress(clock.end_gyr(), req.log, clock.time_gyr());
+  const long first_step = clock.step;
+  StopReason stop = StopReason::none;
+  while (!clock.done()) {
+    step();
+    const bool snap = outputs->snapshot_due(clock.step, clock.total_steps);
+    const bool diag = outputs->diagnostics_due(clock.step);
+    // At t_end the run is done: nothing stops it there.
+    stop = clock.done() ? StopReason::none : stops->check();
+    if (diag || snap) observe(diag, snap);
+    // After observe's re-anchoring, so that a checkpoint's anchor made the reference.
+    integrator->set_reference(anchor.position(*rt, *particles));
+    progress.update(clock.time_gyr(),
+                    run_progress_detail(clock.time_gyr(), clock.end_gyr(),
+                                        (clock.step - first_step) / std::max(1e-9, progress.elapsed_seconds())));
+    if (stop != StopReason::none || (!clock.done() && stops->checkpoint_due())) {
+      if (!(diag || snap)) observe(false, false);
+      checkpoint();
+      if (stop != StopReason::none) break;
+    }
+  }
+  progress.finish();
+  if (stop == StopReason::none) checkpoint();
+  write_status(stop == StopReason::none ? "done" : "interrupted", reason_word(stop));
+  RunSummary sum;
+  sum.directory = dir.path();
+  sum.particles = state.particles.size();
+  sum.t_end_gyr = clock.time_gyr();
+  sum.steps = clock.step;
+  sum.wall_seconds = wall_seconds();
+  sum.energy_drift = last_drift;
+  sum.snapshots = outputs->snapshots();
+  sum.end = stop == StopReason::none ? RunEnd::done : RunEnd::interrupted;
+  sum.stop_reason = reason_word(stop);
+  return sum;
+}
+
+RunDriver::RunDriver(RunRequest request) : s_(std::make_unique<State>()) { s_->req = std::move(request); }
+
+RunDriver::~RunDriver() = default;
+
+RunSummary RunDriver::run() {
+  try {
+    if (!s_->read_configuration()) {
+      RunSummary sum;
+      sum.directory = s_->dir.path();
+      sum.t_end_gyr = s_->clock.time_gyr();
+      sum.steps = s_->clock.step;
+      sum.end = RunEnd::already_done;
+      return sum;
+    }
+    if (s_->restart) s_->set_up_restart();
+    else s_->set_up_new();
+    return s_->loop();
+  } catch (const std::exception& e) {
+    if (s_->owns_directory) {
+      try {
+        s_->write_status("failed", "", e.what());
+      } catch (const std::exception&) {
+        // The original error is the one to report.
+      }
+    }
+    throw;
+  }
+}
+
+}  // namespace gcstream::run

@@ -1,0 +1,26 @@
+#include "run/outputs.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "units.h"
+
+namespace gcstream::run {
+
+OutputSettings OutputSettings::from_config(const io::RunConfig& cfg) {
+  const double dt = cfg.real("Integration", "dt_max") / units::time_unit_myr;  // internal units
+  OutputSettings s;
+  s.snapshot_every = std::max(1L, std::lround(cfg.real("Output", "snapshot_interval") / units::time_unit_gyr / dt));
+  s.diagnostics_every = std::max(1L, std::lround(cfg.real("Output", "diagnostics_interval") / units::time_unit_myr / dt));
+  return s;
+}
+
+void RunOutputs::open_diagnostics(bool append) { csv_ = std::make_unique<DiagnosticsCsv>(dir_.diagnostics(), append); }
+
+void RunOutputs::write_snapshot(const io::Snapshot& state) { io::write_snapshot(dir_.snapshot(snapshots_++), state); }
+
+void RunOutputs::dump(io::Checkpoint& cp) const { cp.integers["SnapshotCount"] = static_cast<std::int64_t>(snapshots_); }
+
+void RunOutputs::restore(const io::Checkpoint& cp) { snapshots_ = static_cast<std::size_t>(cp.integer("SnapshotCount")); }
+
+}  // namespace gcstream::run
