@@ -243,7 +243,8 @@ TEST_CASE("a corrupted checkpoint is refused with one line and leaves the run di
     const fs::path dir = d.copy(std::to_string(&c - cases.data()));
     c.damage(dir / "checkpoint.h5");
     const std::string checkpoint = read_file(dir / "checkpoint.h5"), csv = read_file(dir / "diagnostics.csv");
-    const auto r = run_gcstream("run --restart " + dir.string(), d.base / "r.log");
+    // t_end raised: a restart of a finished run would not read on (it has nothing to do).
+    const auto r = run_gcstream("run --restart " + dir.string() + " -P Integration:t_end=0.03", d.base / "r.log");
     INFO(c.what << ": " << r.log);
     CHECK(r.status != 0);
     CHECK(std::count(r.log.begin(), r.log.end(), '\n') == 1);
