@@ -123,8 +123,6 @@ bool RunDriver::State::read_configuration() {
                  "-P Integration:t_end=..., to continue)\n", dir.path().c_str(), cfg.text("Integration", "t_end").c_str());
     return false;
   }
-  for (const auto& change : plan.changes) std::fprintf(req.log, "restart: %s\n", change.c_str());
-  if (plan.relevel) std::fprintf(req.log, "restart: the step hierarchy changed; every block level is chosen afresh\n");
   return true;
 }
 
@@ -182,6 +180,9 @@ void RunDriver::State::set_up_restart() {
     throw std::runtime_error("cannot restart from the checkpoint in " + dir.path() + ": " + e.what());
   }
   integrator->set_reference(anchor.position(*rt, *particles));
+  // Said once the checkpoint was found usable (a refusal is the one line of the error).
+  for (const auto& change : plan.changes) std::fprintf(req.log, "restart: %s\n", change.c_str());
+  if (plan.relevel) std::fprintf(req.log, "restart: the step hierarchy changed; every block level is chosen afresh\n");
   earlier_wall_s = previous_wall_seconds(dir);
   owns_directory = true;
   used_yaml = cfg.to_yaml(true);
