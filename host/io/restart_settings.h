@@ -1,10 +1,11 @@
 #pragma once
-// What `gcstream run --restart DIR -P ...` may change. The checkpoint holds a system
-// (particles, host galaxy, set-up): keys that describe it are refused. Outputs and
-// t_end may change freely. The step hierarchy (Integration:dt_max, levels, fixed_step,
-// eta, host_orbit_criterion) and the force solver may change because a
-// checkpoint is a synchronisation point: the integrator re-chooses every level there,
-// as at a fresh start (the continuation is then no longer bitwise the uninterrupted run).
+// What `gcstream run --restart DIR -P ...` may change; each schema entry says it
+// (ParamSpec::on_restart in io/config.h). The checkpoint holds a system (particles,
+// host galaxy, set-up): keys that describe it are refused. Outputs, t_end, the wall-clock
+// limit and the force solver may change freely. The step hierarchy (Integration:dt_max,
+// levels, fixed_step, eta, host_orbit_criterion) may change because a checkpoint is a
+// synchronisation point: the integrator re-chooses every level there, as at a fresh
+// start (the continuation is then no longer bitwise the uninterrupted run).
 #include <cstdint>
 #include <string>
 #include <vector>
