@@ -13,6 +13,5 @@ void install_stop_handlers() {
   std::signal(SIGINT, on_stop);
 }
 bool stop_requested() { return g_stop != 0; }
-void clear_stop_request() { g_stop = 0; }
 
 }  // namespace gcstream::run

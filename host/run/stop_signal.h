@@ -6,6 +6,5 @@ namespace gcstream::run {
 // loop checks it between steps, writes a checkpoint and stops cleanly.
 void install_stop_handlers();
 bool stop_requested();
-void clear_stop_request();
 
 }  // namespace gcstream::run
