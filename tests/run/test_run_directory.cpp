@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -42,15 +41,6 @@ std::size_t entries(const fs::path& dir) {
   return n;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace
 
 TEST_CASE("a run directory names its files and lists its snapshots in order", "[run][rundir]") {
@@ -66,7 +56,7 @@ TEST_CASE("a run directory names its files and lists its snapshots in order", "[
   CHECK(fs::path(d.stop_file()).filename() == "stop");
   CHECK(fs::path(d.figures()).filename() == "figures");
 
-  CHECK_THAT(error_of([&] { d.snapshots(); }), Catch::Contains("no snapshot_NNN.hdf5"));
+  CHECK_THROWS_WITH(d.snapshots(), Catch::Contains("no snapshot_NNN.hdf5"));
   for (std::size_t k : {2, 0, 10, 1}) d.write_text(d.snapshot(k), "x");
   d.write_text((t.path / "snapshot_notes.txt").string(), "not a snapshot");
   const auto snaps = d.snapshots();
@@ -74,7 +64,7 @@ TEST_CASE("a run directory names its files and lists its snapshots in order", "[
   CHECK(snaps.front() == d.snapshot(0));
   CHECK(snaps[2] == d.snapshot(2));
   CHECK(snaps.back() == d.snapshot(10));
-  CHECK_THAT(error_of([] { io::RunDirectory("/nonexistent-run").snapshots(); }), Catch::Contains("not a run directory"));
+  CHECK_THROWS_WITH(io::RunDirectory("/nonexistent-run").snapshots(), Catch::Contains("not a run directory"));
   CHECK(!d.has_checkpoint());
   d.write_text(d.previous_checkpoint(), "x");
   CHECK(d.has_checkpoint());
@@ -86,13 +76,11 @@ TEST_CASE("a new run refuses a directory that holds one, unless overwrite", "[ru
   fresh.prepare_new(false);
   CHECK(fs::is_directory(t.path / "a" / "b"));
   fresh.write_text(fresh.used_parameters(), "Seed:\n  value: 1\n");
-  const std::string e = error_of([&] { fresh.prepare_new(false); });
-  CHECK_THAT(e, Catch::Contains("already holds a run") && Catch::Contains("--restart"));
+  CHECK_THROWS_WITH(fresh.prepare_new(false), Catch::Contains("already holds a run") && Catch::Contains("--restart"));
   CHECK_NOTHROW(fresh.prepare_new(true));
   CHECK(read_text(fresh.used_parameters()) == "Seed:\n  value: 1\n");  // overwrite keeps the files
   std::ofstream(t.path / "file") << "x";
-  CHECK_THAT(error_of([&] { io::RunDirectory((t.path / "file").string()).prepare_new(true); }),
-             Catch::Contains("not a directory"));
+  CHECK_THROWS_WITH(io::RunDirectory((t.path / "file").string()).prepare_new(true), Catch::Contains("not a directory"));
 }
 
 TEST_CASE("the atomic writer replaces whole files and leaves no temporary behind", "[run][rundir]") {
@@ -103,12 +91,11 @@ TEST_CASE("the atomic writer replaces whole files and leaves no temporary behind
   CHECK(read_text(f) == "second");
   CHECK(entries(t.path) == 1);
   // Into a directory that is missing: one line naming the file, nothing created.
-  const std::string e = error_of([&] { io::write_text_file((t.path / "no" / "y.txt").string(), "z"); });
-  CHECK_THAT(e, Catch::Contains("y.txt") && Catch::Contains("does not exist"));
-  CHECK(e.find('\n') == std::string::npos);
+  CHECK_THROWS_WITH(io::write_text_file((t.path / "no" / "y.txt").string(), "z"),
+                    Catch::Contains("y.txt") && Catch::Contains("does not exist") && !Catch::Contains("\n"));
   // Over a directory: refused, the directory and the old file as they were.
   fs::create_directories(t.path / "d");
-  CHECK_THAT(error_of([&] { io::write_text_file((t.path / "d").string(), "z"); }), Catch::Contains("is a directory"));
+  CHECK_THROWS_WITH(io::write_text_file((t.path / "d").string(), "z"), Catch::Contains("is a directory"));
   CHECK(entries(t.path) == 2);
   CHECK(read_text(f) == "second");
 }
