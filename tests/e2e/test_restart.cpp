@@ -35,7 +35,10 @@ void check_restart(const std::string& name, const std::string& args, const std::
                            " 2>&1 & pid=$!; while [ ! -e " + (cut / "snapshot_000.hdf5").string() +
                            " ] && kill -0 $pid 2>/dev/null; do sleep 0.05; done; sleep " + sleep_s +
                            "; kill -TERM $pid; wait $pid)";
-  REQUIRE(std::system(stop.c_str()) == 0);
+  // Exit status 75: interrupted, with a checkpoint to continue from.
+  const int rc = std::system(stop.c_str());
+  REQUIRE(WIFEXITED(rc));
+  REQUIRE(WEXITSTATUS(rc) == 75);
   REQUIRE(fs::exists(cut / "checkpoint.h5"));
   {
     std::ifstream log(base / "cut.log");
@@ -240,7 +243,8 @@ TEST_CASE("a corrupted checkpoint is refused with one line and leaves the run di
     const fs::path dir = d.copy(std::to_string(&c - cases.data()));
     c.damage(dir / "checkpoint.h5");
     const std::string checkpoint = read_file(dir / "checkpoint.h5"), csv = read_file(dir / "diagnostics.csv");
-    const auto r = run_gcstream("run --restart " + dir.string(), d.base / "r.log");
+    // t_end raised: a restart of a finished run would not read on (it has nothing to do).
+    const auto r = run_gcstream("run --restart " + dir.string() + " -P Integration:t_end=0.03", d.base / "r.log");
     INFO(c.what << ": " << r.log);
     CHECK(r.status != 0);
     CHECK(std::count(r.log.begin(), r.log.end(), '\n') == 1);
