@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "ic/rng.h"
+#include "util/rng.h"
 
 namespace gcstream::ic {
 namespace {

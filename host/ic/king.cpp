@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "ic/rng.h"
+#include "util/rng.h"
 
 namespace gcstream::ic {
 namespace {

@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "ic/rng.h"
 #include "orbit/orbit_setup.h"
+#include "util/rng.h"
 
 namespace gcstream::ic {
 

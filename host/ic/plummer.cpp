@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ic/rng.h"
+#include "util/rng.h"
 
 namespace gcstream {
 namespace {

@@ -5,9 +5,9 @@
 #include <limits>
 #include <vector>
 
-#include "ic/rng.h"
 #include "orbit/orbit_integrator.h"
 #include "potential/potential.h"
+#include "util/rng.h"
 #include "util/vec3.h"
 
 namespace gcstream::orbit {

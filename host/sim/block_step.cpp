@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cl/error.h"
-#include "sim/direct_solver.h"
+#include "util/round_up.h"
 
 namespace gcstream {
 

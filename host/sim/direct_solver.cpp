@@ -5,6 +5,7 @@
 
 #include "cl/error.h"
 #include "cl/kernel_profile.h"
+#include "util/round_up.h"
 
 namespace gcstream {
 

@@ -56,7 +56,4 @@ class DirectSolver final : public ForceSolver {
   ::cl::Event last_force_;
 };
 
-// Rounds n up to a multiple of m.
-inline std::size_t round_up(std::size_t n, std::size_t m) { return (n + m - 1) / m * m; }
-
 }  // namespace gcstream

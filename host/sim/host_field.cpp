@@ -4,7 +4,7 @@
 
 #include "cl/error.h"
 #include "cl/kernel_profile.h"
-#include "sim/direct_solver.h"
+#include "util/round_up.h"
 
 namespace gcstream {
 

@@ -1,7 +1,7 @@
 #include "sim/leapfrog.h"
 
 #include "cl/error.h"
-#include "sim/direct_solver.h"
+#include "util/round_up.h"
 
 namespace gcstream {
 namespace {

@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <numeric>
 
-#include "ic/rng.h"
 #include "sim/direct_reference.h"
 #include "sim/direct_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "units.h"
+#include "util/rng.h"
 
 using namespace gcstream;
 namespace gcl = gcstream::cl;

@@ -1,9 +1,9 @@
 // Kick and drift kernels against the same updates done on the host in double.
 #include <catch2/catch.hpp>
 
-#include "ic/rng.h"
 #include "sim/leapfrog.h"
 #include "support/test_runtime.h"
+#include "util/rng.h"
 
 using namespace gcstream;
 namespace gcl = gcstream::cl;

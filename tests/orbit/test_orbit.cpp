@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "ic/rng.h"
 #include "orbit/orbit_integrator.h"
 #include "orbit/orbit_setup.h"
 #include "potential/potential.h"
 #include "units.h"
+#include "util/rng.h"
 
 using namespace gcstream;
 using namespace gcstream::orbit;

@@ -5,13 +5,13 @@
 #include <cstdio>
 
 #include "ic/king.h"
-#include "ic/rng.h"
 #include "potential/device_table.h"
 #include "sim/block_step.h"
 #include "sim/direct_solver.h"
 #include "sim/fixed_step.h"
 #include "sim/host_field.h"
 #include "support/test_runtime.h"
+#include "util/rng.h"
 
 using namespace gcstream;
 namespace gcl = gcstream::cl;

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "ic/rng.h"
 #include "sim/direct_reference.h"
 #include "support/test_runtime.h"
+#include "util/rng.h"
 
 namespace gcstream::test {
 

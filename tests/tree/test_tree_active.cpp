@@ -4,13 +4,13 @@
 #include <cstdio>
 #include <cstring>
 
-#include "ic/rng.h"
 #include "sim/direct_solver.h"
 #include "sim/tree_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "tree_bodies.h"
 #include "units.h"
+#include "util/rng.h"
 
 using namespace gcstream;
 

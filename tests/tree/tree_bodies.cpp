@@ -7,9 +7,9 @@
 #include "ic/dehnen_sphere.h"
 #include "ic/king.h"
 #include "ic/plummer.h"
-#include "ic/rng.h"
 #include "sim/direct_reference.h"
 #include "units.h"
+#include "util/rng.h"
 
 namespace gcstream::test {
 

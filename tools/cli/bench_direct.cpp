@@ -7,10 +7,11 @@
 #include "cl/runtime.h"
 #include "cli/bench_direct.h"
 #include "cli/json_output.h"
-#include "ic/rng.h"
 #include "run/progress.h"
 #include "sim/direct_solver.h"
 #include "units.h"
+#include "util/median.h"
+#include "util/rng.h"
 
 namespace gcstream::cli {
 namespace {

@@ -5,9 +5,10 @@
 #include "cl/runtime.h"
 #include "cli/bench_host_field.h"
 #include "cli/json_output.h"
-#include "ic/rng.h"
 #include "potential/device_table.h"
 #include "sim/host_field.h"
+#include "util/median.h"
+#include "util/rng.h"
 
 namespace gcstream::cli {
 

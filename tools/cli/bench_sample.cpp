@@ -5,6 +5,7 @@
 #include "cli/bench_sample.h"
 #include "cli/json_output.h"
 #include "ic/dehnen_sphere.h"
+#include "util/median.h"
 
 namespace gcstream::cli {
 

@@ -16,11 +16,12 @@
 #include "cli/json_output.h"
 #include "ic/dehnen_sphere.h"
 #include "ic/king.h"
-#include "ic/rng.h"
 #include "run/progress.h"
 #include "sim/direct_reference.h"
 #include "sim/tree_solver.h"
 #include "units.h"
+#include "util/median.h"
+#include "util/rng.h"
 
 namespace gcstream::cli {
 namespace {
