@@ -31,8 +31,8 @@ endif()
 include(cmake/EmbedKernels.cmake)
 configure_file(host/version.h.in ${CMAKE_BINARY_DIR}/generated/gcstream_version.h @ONLY)
 
-add_subdirectory(analysis)
 add_subdirectory(host)
+add_subdirectory(analysis)
 add_subdirectory(tools)
 
 if(GCSTREAM_BUILD_TESTS)

@@ -1,19 +1,34 @@
-# The engine: OpenCL runtime, particle state, force solvers, integrators, set-up.
+# The engine: one static library per folder, linked to the folders its #includes name,
+# so the library graph is the folder tree (host/run/ sits on top, with analysis/):
+#
+#   util        vectors, quadrature, random numbers, units.h (host/ root)
+#   cl          OpenCL runtime and the embedded kernels
+#   potential   -> util
+#   orbit       -> potential, util
+#   sim         -> cl, potential, util
+#   ic          -> orbit, potential, sim, util
+#   io          -> ic, sim, util
+#   run         -> analysis, cl, ic, io, potential, sim
+#
+# Every .cpp of a folder belongs to its library (GLOB with CONFIGURE_DEPENDS: a file
+# added to a folder joins at the next build); a new folder needs its own
+# CMakeLists.txt and a line below.
 
-# OpenCL C sources are embedded into the binary as strings at build time.
-file(GLOB GCSTREAM_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl)
-gcstream_embed_kernels(${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp ${GCSTREAM_KERNEL_SOURCES})
+# gcstream_folder_library(NAME [DEPENDS target...]): the library gcstream_NAME of the
+# calling folder's .cpp files. Includes are spelled from host/ ("sim/particles.h").
+function(gcstream_folder_library name)
+  cmake_parse_arguments(arg "" "" "DEPENDS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  add_library(gcstream_${name} STATIC ${sources})
+  target_include_directories(gcstream_${name} PUBLIC ${PROJECT_SOURCE_DIR}/host)
+  target_link_libraries(gcstream_${name} PUBLIC ${arg_DEPENDS})
+endfunction()
 
-# Every .cpp below host/ belongs to the engine library (one concern per file).
-file(GLOB_RECURSE GCSTREAM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER GCSTREAM_CORE_SOURCES EXCLUDE REGEX "/host/run/")
-add_library(gcstream_core STATIC ${GCSTREAM_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
-target_include_directories(gcstream_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_BINARY_DIR}/generated)
-target_compile_definitions(gcstream_core PUBLIC CL_TARGET_OPENCL_VERSION=300)
-target_include_directories(gcstream_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
-target_link_libraries(gcstream_core PUBLIC OpenCL::OpenCL Threads::Threads ${HDF5_C_LIBRARIES} yaml-cpp)
+foreach(folder util cl potential orbit sim ic io run)
+  add_subdirectory(${folder})
+endforeach()
 
-# The run driver (host/run/): the engine plus the analysis library (diagnostics).
-file(GLOB GCSTREAM_RUN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp)
-add_library(gcstream_run STATIC ${GCSTREAM_RUN_SOURCES})
-target_link_libraries(gcstream_run PUBLIC gcstream_core gcstream_analysis)
+# The engine without the run driver, for tools and tests that build their own set-ups.
+add_library(gcstream_core INTERFACE)
+target_link_libraries(gcstream_core INTERFACE gcstream_util gcstream_cl gcstream_potential gcstream_orbit gcstream_sim
+                                              gcstream_ic gcstream_io)
