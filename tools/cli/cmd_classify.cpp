@@ -195,25 +195,27 @@ int run_classify(const ClassifyCommand& c) {
 }  // namespace
 
 Action add_classify_command(CLI::App& app) {
-  auto c = std::make_shared<ClassifyCommand>();
-  auto* sub = app.add_subcommand("classify",
-                                 "Posterior probability that an observed stream comes from each population (in situ, cored or "
-                                 "cuspy subhalo) given its w, sigma_Lz, sigma_vlos");
-  sub->add_option("--w", c->w, "Physical width [pc] as W or W+-E");
-  sub->add_option("--sigma-lz", c->sigma_lz, "sigma_Lz [kpc km/s] as S or S+-E");
-  sub->add_option("--sigma-vlos", c->sigma_vlos, "sigma_vlos [km/s] as V or V+-E");
-  sub->add_option("--name", c->name, "Name of the stream given by --w/--sigma-lz/--sigma-vlos (default stream)");
-  sub->add_option("--streams", c->streams,
+  const auto cmd = add_subcommand<ClassifyCommand>(
+      app, "classify",
+      "Posterior probability that an observed stream comes from each population (in situ, cored or "
+      "cuspy subhalo) given its w, sigma_Lz, sigma_vlos");
+  auto* sub = cmd.app;
+  auto& c = *cmd.options;
+  sub->add_option("--w", c.w, "Physical width [pc] as W or W+-E");
+  sub->add_option("--sigma-lz", c.sigma_lz, "sigma_Lz [kpc km/s] as S or S+-E");
+  sub->add_option("--sigma-vlos", c.sigma_vlos, "sigma_vlos [km/s] as V or V+-E");
+  sub->add_option("--name", c.name, "Name of the stream given by --w/--sigma-lz/--sigma-vlos (default stream)");
+  sub->add_option("--streams", c.streams,
                   "CSV of several streams: name and any of w_pc, w_pc_err, sigma_lz, sigma_lz_err, sigma_vlos, sigma_vlos_err");
-  sub->add_option("--populations", c->populations,
+  sub->add_option("--populations", c.populations,
                   "Populations: JSON of gcstream population (default: the paper's, analysis/data/paper_populations.json)");
-  sub->add_option("--prior", c->prior,
+  sub->add_option("--prior", c.prior,
                   "Prior weights of the kinds, e.g. in-situ=1,cored=1,cuspy=1 (default equal; split evenly among a kind's populations)");
-  sub->add_option("--far-p", c->far_p, "Flag a stream whose predictive tail probability is below this for every population (default 1e-3)");
-  sub->add_option("--json", c->json_path,
-                  "Write one record per stream to FILE ('-' for stdout): name, p_in_situ, p_cored, p_cuspy, p_SCu, p_SCo, "
-                  "p_LCu, p_LCo, log_likelihood, tail_probability, far_from_all");
-  return [c] { return run_classify(*c); };
+  sub->add_option("--far-p", c.far_p, "Flag a stream whose predictive tail probability is below this for every population (default 1e-3)");
+  add_json_option(sub, c.json_path,
+                  "one record per stream (name, p_in_situ, p_cored, p_cuspy, p_SCu, p_SCo, p_LCu, p_LCo, "
+                  "log_likelihood, tail_probability, far_from_all)");
+  return cmd.action(run_classify);
 }
 
 }  // namespace gcstream::cli

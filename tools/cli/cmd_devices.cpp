@@ -77,13 +77,12 @@ int run_devices(const DevicesOptions& o) {
 }  // namespace
 
 Action add_devices_command(CLI::App& app) {
-  auto opts = std::make_shared<DevicesOptions>();
-  auto* sub = app.add_subcommand("devices", "List OpenCL platforms and devices (the default is marked)");
-  sub->add_option("--json", opts->json, "Also write the list as JSON to FILE ('-' for stdout)");
-  sub->add_flag("--kernels", opts->kernels,
-                "Also show which variant and launch sizes each kernel uses on each device "
-                "(GCSTREAM_KERNEL_PROFILE=gpu forces the GPU shapes)");
-  return [opts] { return run_devices(*opts); };
+  const auto cmd = add_subcommand<DevicesOptions>(app, "devices", "List OpenCL platforms and devices (the default is marked)");
+  add_json_option(cmd.app, cmd.options->json, "the list");
+  cmd.app->add_flag("--kernels", cmd.options->kernels,
+                    "Also show which variant and launch sizes each kernel uses on each device "
+                    "(GCSTREAM_KERNEL_PROFILE=gpu forces the GPU shapes)");
+  return cmd.action(run_devices);
 }
 
 }  // namespace gcstream::cli

@@ -77,10 +77,10 @@ int run_table1(const Table1Options& o) {
 }  // namespace
 
 Action add_table1_command(CLI::App& app) {
-  auto o = std::make_shared<Table1Options>();
-  auto* sub = app.add_subcommand("table1", "The paper's Table 1: v_circ, Jeans sigma_r and L0/Lcirc of the subhalo models");
-  sub->add_option("--json", o->json, "Also write the rows as JSON to FILE ('-' for stdout)");
-  return [o] { return run_table1(*o); };
+  const auto cmd =
+      add_subcommand<Table1Options>(app, "table1", "The paper's Table 1: v_circ, Jeans sigma_r and L0/Lcirc of the subhalo models");
+  add_json_option(cmd.app, cmd.options->json, "the rows");
+  return cmd.action(run_table1);
 }
 
 }  // namespace gcstream::cli
