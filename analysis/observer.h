@@ -1,5 +1,5 @@
 #pragma once
-// The observer of physics.md section 8: where the Sun sits and moves in the host's
+// The observer of docs/physics.md#observer: where the Sun sits and moves in the host's
 // galactocentric frame, and what it sees of each particle (direction, distance, v_los).
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Population statistics (physics.md section 8, the paper's eq. 1): n streams with
+// Population statistics (docs/physics.md#population, the paper's eq. 1): n streams with
 // measurements x_i +- delta_i are modelled as draws from a Gaussian of mean <x> and
 // intrinsic dispersion sigma_x, each blurred by its own measurement error:
 //   ln L = sum_i [ -ln(sqrt(2 pi) s_i) - (x_i - <x>)^2 / (2 s_i^2) ],  s_i^2 = sigma_x^2 + delta_i^2.

@@ -18,7 +18,7 @@
 
 namespace gcstream::analysis {
 
-// The three statistics of physics.md section 8, by their results-table names.
+// The three statistics of docs/physics.md#dispersions, by their results-table names.
 const std::vector<std::string>& population_statistics();  // w_pc, sigma_lz, sigma_vlos
 
 struct PopulationStatistic {

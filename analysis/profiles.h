@@ -1,5 +1,5 @@
 #pragma once
-// Density profiles of a stream (physics.md section 8, the paper's Figs. 6 and 7):
+// Density profiles of a stream (docs/physics.md#profiles, the paper's Figs. 6 and 7):
 // the transverse profile, a histogram of Delta phi2 about the narrow-component track
 // (stars for the narrow peak and cocoon, DM as the proxy of a dwarf-galaxy stream),
 // and the star counts along phi1 within a band about the track, with Poisson errors.

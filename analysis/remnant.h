@@ -1,13 +1,13 @@
 #pragma once
-// The bound structures that must not enter the stream statistics (physics.md section
-// 8): the GC remnant (density peak of the cluster stars and the stars bound to it)
-// and a micro-galaxy (cluster stars still bound to a surviving subhalo). Boundness
-// uses the spherical potential of the bound set about its centre, iterated until the
-// set is stable (O(N log N), fine for 1e6 DM particles), and only particles within
-// the Jacobi radius r_J = (G m r^2 / (2 v_c^2))^(1/3) (flat rotation curve) count:
-// beyond it the host's tides unbind what the clump's own potential would hold, e.g.
-// stream stars that happen to co-move past a subhalo. Around the GC remnant a fixed
-// mask radius (0.2 kpc by default, the reference runs' choice) is applied as well.
+// The bound structures that must not enter the stream statistics
+// (docs/physics.md#remnants): the GC remnant (density peak of the cluster stars and the
+// stars bound to it) and a micro-galaxy (cluster stars still bound to a surviving
+// subhalo). Boundness uses the spherical potential of the bound set about its centre,
+// iterated until the set is stable (O(N log N), fine for 1e6 DM particles), and only
+// particles within the Jacobi radius r_J = (G m r^2 / (2 v_c^2))^(1/3) (flat rotation
+// curve) count: beyond it the host's tides unbind what the clump's own potential would
+// hold, e.g. stream stars that happen to co-move past a subhalo. Around the GC remnant a
+// fixed mask radius (0.2 kpc by default, the reference runs' choice) is applied as well.
 #include <cstddef>
 #include <functional>
 #include <optional>

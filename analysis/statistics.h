@@ -1,5 +1,5 @@
 #pragma once
-// Per-segment stream statistics (physics.md section 8, the paper's Sec. 2): in segments
+// Per-segment stream statistics (docs/physics.md#dispersions, the paper's Sec. 2): in segments
 // along the stream,
 //   w          = dispersion of Delta phi2 (about the track, radians) x the segment's
 //                mean heliocentric distance,
@@ -24,7 +24,7 @@
 // component and a cocoon (decomposition.h), always on the unclipped residuals.
 //
 // Segments: 5 degrees of phi1 by default (the length of the reference runs of
-// physics.md section 9), edges at multiples of the length from phi1 = 0; or lengths in
+// docs/physics.md#reference-results), edges at multiples of the length from phi1 = 0; or lengths in
 // kpc along the stream (AlongStream in track.h), also from the remnant; or a fixed
 // number of stars. The length matters on broad accreted streams (SCu: w = 206, 326,
 // 470 pc for 5, 10, 20 deg) and hardly on narrow in-situ ones.

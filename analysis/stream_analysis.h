@@ -1,7 +1,7 @@
 #pragma once
 // From one snapshot to the paper's observables: the remnants and their masks, the
 // observer's view, the stream frame, the track, the per-segment statistics and the
-// profiles (physics.md section 8). Each step lives in its own file; this one only
+// profiles (docs/physics.md#observables). Each step lives in its own file; this one only
 // chains them and decides what is an error (bad input) and what is a result ("too few
 // stream stars": the cluster has not made a stream, so no width is invented).
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The great-circle stream frame of physics.md section 8: the pole is the unit
+// The great-circle stream frame of docs/physics.md#stream-frame: the pole is the unit
 // eigenvector with the smallest eigenvalue of sum_i n_i n_i^T over heliocentric unit
 // vectors; phi1 runs along the great circle (zero at a chosen direction, increasing in
 // the direction of motion) and phi2 is the latitude above it.

@@ -1,6 +1,6 @@
 #pragma once
 // The stream track phi2(phi1): a polynomial fitted to the primary narrow component by
-// iterative sigma clipping (physics.md section 8). The clipping scale is the robust
+// iterative sigma clipping (docs/physics.md#track). The clipping scale is the robust
 // (MAD) scatter of all stars about the current fit, so a broad cocoon or a secondary
 // component does not pull the track, and the narrow component defines it.
 #include <cstddef>

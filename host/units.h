@@ -1,5 +1,5 @@
 #pragma once
-// The engine's unit system (physics.md section 1): kpc, km/s, Msun.
+// The engine's unit system (docs/physics.md#units): kpc, km/s, Msun.
 
 namespace gcstream::units {
 

@@ -8,7 +8,7 @@
 
 namespace gcstream::ic {
 
-// King (1966) globular cluster (physics.md section 4); defaults are the paper's GC.
+// King (1966) globular cluster (docs/physics.md#globular-cluster); defaults are the paper's GC.
 struct KingParams {
   double W0 = 2.5;             // central dimensionless potential depth, (0, 15]
   double r_t = 0.1;            // tidal radius, kpc

@@ -5,7 +5,7 @@
 
 namespace gcstream::ic {
 
-// The optional extended stellar component of a dwarf galaxy (physics.md section 3): a
+// The optional extended stellar component of a dwarf galaxy (docs/physics.md#stellar-halo): a
 // Dehnen sphere (default gamma = 0, 1e5 Msun, r0 = 0.5 kpc) in equilibrium inside the
 // combined potential of itself and the dark subhalo, by Eddington inversion of its
 // density in that total potential.

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's four subhalo models (physics.md section 3) and its Table 1 (section 5):
+// The paper's four subhalo models (docs/physics.md#subhalo-presets) and its Table 1 (#table1):
 // the GC launch radii r_p, the printed v_circ(r_p) and sigma_r(r_p), and the grid of
 // tangential launch speeds v_t with the printed L0/Lcirc.
 #include <memory>
@@ -28,7 +28,7 @@ const std::vector<SubhaloPreset>& subhalo_presets();
 const SubhaloPreset& subhalo_preset(const std::string& name);
 
 // Which senses of a printed |v_t| were run: "+-17.6" (both), "15.6" (prograde only) or
-// "-40.1" (retrograde only); v_t > 0 is prograde (physics.md section 5).
+// "-40.1" (retrograde only); v_t > 0 is prograde (docs/physics.md#orbits).
 enum class Sense { Both, Prograde, Retrograde };
 
 struct Table1Launch {

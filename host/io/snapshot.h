@@ -1,5 +1,5 @@
 #pragma once
-// Snapshots in the GADGET-4 HDF5 layout (architecture.md, "Conventions users expect"),
+// Snapshots in the GADGET-4 HDF5 layout (README.md, "Snapshots"),
 // so that h5py, pynbody and yt open them without arguments.
 #include <cstdint>
 #include <functional>

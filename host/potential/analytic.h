@@ -1,5 +1,5 @@
 #pragma once
-// Closed-form potential-density pairs (physics.md): point mass, Plummer, Hernquist,
+// Closed-form potential-density pairs (docs/physics.md#host-galaxy): point mass, Plummer, Hernquist,
 // Dehnen (any inner slope 0 <= gamma < 3), NFW and the Miyamoto-Nagai disc.
 //
 // All are immutable. Each constructor takes the model parameters and G (units::G by

@@ -4,7 +4,7 @@
 
 namespace gcstream::potential {
 
-// One exponential disk of a GalPot model (db98-model1.md):
+// One exponential disk of a GalPot model (docs/physics.md#host-galaxy):
 // Sigma(R) = sigma0 exp(-r_hole/R - R/r_d + eps cos(R/r_d)); vertical profile
 // exp(-|z|/z_d)/(2 z_d) for z_d > 0, sech^2(z/(2|z_d|))/(4|z_d|) for z_d < 0, a thin
 // sheet for z_d = 0.

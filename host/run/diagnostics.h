@@ -10,7 +10,7 @@
 
 namespace gcstream::run {
 
-// One row of the run's diagnostics (physics.md section 7). NaN where a component is absent.
+// One row of the run's diagnostics (docs/physics.md#diagnostics). NaN where a component is absent.
 // The self-bound subhalo mass comes from iterative unbinding in the spherically averaged
 // potential of the bound set (every row, ~0.1 s for 1e5 particles), and at snapshot
 // times also from the full N-body potential (the tree, ~1 s), as a check on the first.

@@ -17,7 +17,7 @@ struct Truth {
   const char* model;
   double w, w_sd, lz, lz_sd, v, v_sd;
 };
-// The paper's in-situ, SCo and SCu populations (physics.md section 9).
+// The paper's in-situ, SCo and SCu populations (docs/physics.md#reference-results).
 const Truth kTruth[] = {{"in_situ", 45, 15, 9, 1, 0.7, 0.2}, {"SCo", 260, 25, 35, 3, 2.0, 0.3}, {"SCu", 745, 30, 110, 5, 5.5, 0.5}};
 
 fs::path scratch(const std::string& name) {

@@ -520,14 +520,14 @@ TEST_CASE("Total mass and far field", "[potential][analytic]") {
 }
 
 TEST_CASE("Dehnen half-mass radius", "[potential][analytic]") {
-  // physics.md: 2.414 r0 for gamma = 1 (1 + sqrt 2), 3.847 r0 for gamma = 0 (1/(2^(1/3) - 1)).
+  // docs/physics.md#subhalos: 2.414 r0 for gamma = 1 (1 + sqrt 2), 3.847 r0 for gamma = 0 (1/(2^(1/3) - 1)).
   const struct {
     double gamma, quoted, exact;
   } cases[] = {{1.0, 2.414, 1 + std::sqrt(2.0)}, {0.0, 3.847, 1 / (std::cbrt(2.0) - 1)}};
   for (const auto& c : cases) {
     const Dehnen d(1e8, 0.75, c.gamma);
     const double rh = d.half_mass_radius() / 0.75;
-    std::printf("half mass     %-40s r_half = %.6f r0 (physics.md %.3f)\n", d.name().c_str(), rh, c.quoted);
+    std::printf("half mass     %-40s r_half = %.6f r0 (docs/physics.md %.3f)\n", d.name().c_str(), rh, c.quoted);
     CHECK(std::fabs(rh - c.quoted) < 5e-4);
     CHECK(rel(rh, c.exact) <= 1e-14);
   }

@@ -106,7 +106,7 @@ TEST_CASE("multipole of a q = 0.6 spheroid converges with l_max to the shell-int
 TEST_CASE("DB98 model 1: rotation curve, v_c(8 kpc) = 222 +- 0.5 km/s, and the local surface density", "[potential][galpot]") {
   const GalPot mw(db98_model1());
   const double radii[] = {1, 2, 4, 8, 8.5, 12, 20, 50};
-  const double galpot_vc[] = {151, 186, 216, 222.1, 221.5, 217, 211, 195};  // GalPot's own values (db98-model1.md)
+  const double galpot_vc[] = {151, 186, 216, 222.1, 221.5, 217, 211, 195};  // GalPot's (docs/physics.md#host-galaxy)
   for (int i = 0; i < 8; ++i) {
     const double vc = mw.circular_speed(radii[i]);
     std::printf("DB98 v_c(%5.1f kpc) = %7.2f km/s (GalPot %.1f)\n", radii[i], vc, galpot_vc[i]);
@@ -150,7 +150,7 @@ TEST_CASE("DB98 model 1 satisfies Poisson's equation to < 1e-2 relative (R 0.5-5
   CHECK(worst < 1e-2);
 }
 
-TEST_CASE("the GalPot text of db98-model1.md reads back as the built-in model", "[potential][galpot]") {
+TEST_CASE("the GalPot text of DB98 model 1 reads back as the built-in model", "[potential][galpot]") {
   const std::string text =
       "3\n1.6549675e+09 2 0.18 0 0\n1.3188356e+08 4 0.04 4 0\n1.1828611e+08 2 1 0 0\n2\n"
       "7.1095504e+08 0.8 -2 2.9591549 3.830477 1000\n4.271185e+08 0.6 1.8 1.8 1 1.9\n";

@@ -1,4 +1,4 @@
-// gcstream analyze: the stream statistics of physics.md section 8 for one snapshot, or
+// gcstream analyze: the stream statistics of docs/physics.md#observables for one snapshot, or
 // for every snapshot of a run directory with their time series.
 #include "cli/analyze_report.h"
 #include "cli/commands.h"
