@@ -150,7 +150,7 @@ json record(const Observation& obs, const std::vector<Population>& pops, const C
   return r;
 }
 
-int run_classify(const ClassifyCommand& c) {
+json run_classify(const ClassifyCommand& c) {
   const bool single = !c.w.empty() || !c.sigma_lz.empty() || !c.sigma_vlos.empty();
   if (single == !c.streams.empty())
     throw std::runtime_error("give either --w/--sigma-lz/--sigma-vlos for one stream or --streams FILE");
@@ -188,34 +188,30 @@ int run_classify(const ClassifyCommand& c) {
                  cl.kind_probability.at("cored"), cl.kind_probability.at("cuspy"), best, note);
     out.push_back(record(obs, pops, cl));
   }
-  if (!c.json_path.empty()) write_json(c.json_path, out);
-  return 0;
+  return out;
 }
 
 }  // namespace
 
 Action add_classify_command(CLI::App& app) {
-  const auto cmd = add_subcommand<ClassifyCommand>(
-      app, "classify",
+  const auto [sub, c] = add_subcommand<ClassifyCommand>(app, "classify",
       "Posterior probability that an observed stream comes from each population (in situ, cored or "
       "cuspy subhalo) given its w, sigma_Lz, sigma_vlos");
-  auto* sub = cmd.app;
-  auto& c = *cmd.options;
-  sub->add_option("--w", c.w, "Physical width [pc] as W or W+-E");
-  sub->add_option("--sigma-lz", c.sigma_lz, "sigma_Lz [kpc km/s] as S or S+-E");
-  sub->add_option("--sigma-vlos", c.sigma_vlos, "sigma_vlos [km/s] as V or V+-E");
-  sub->add_option("--name", c.name, "Name of the stream given by --w/--sigma-lz/--sigma-vlos (default stream)");
-  sub->add_option("--streams", c.streams,
+  sub->add_option("--w", c->w, "Physical width [pc] as W or W+-E");
+  sub->add_option("--sigma-lz", c->sigma_lz, "sigma_Lz [kpc km/s] as S or S+-E");
+  sub->add_option("--sigma-vlos", c->sigma_vlos, "sigma_vlos [km/s] as V or V+-E");
+  sub->add_option("--name", c->name, "Name of the stream given by --w/--sigma-lz/--sigma-vlos (default stream)");
+  sub->add_option("--streams", c->streams,
                   "CSV of several streams: name and any of w_pc, w_pc_err, sigma_lz, sigma_lz_err, sigma_vlos, sigma_vlos_err");
-  sub->add_option("--populations", c.populations,
+  sub->add_option("--populations", c->populations,
                   "Populations: JSON of gcstream population (default: the paper's, analysis/data/paper_populations.json)");
-  sub->add_option("--prior", c.prior,
+  sub->add_option("--prior", c->prior,
                   "Prior weights of the kinds, e.g. in-situ=1,cored=1,cuspy=1 (default equal; split evenly among a kind's populations)");
-  sub->add_option("--far-p", c.far_p, "Flag a stream whose predictive tail probability is below this for every population (default 1e-3)");
-  add_json_option(sub, c.json_path,
+  sub->add_option("--far-p", c->far_p, "Flag a stream whose predictive tail probability is below this for every population (default 1e-3)");
+  add_json_option(sub, c->json_path,
                   "one record per stream (name, p_in_situ, p_cored, p_cuspy, p_SCu, p_SCo, p_LCu, p_LCo, "
                   "log_likelihood, tail_probability, far_from_all)");
-  return cmd.action(run_classify);
+  return reporting(c, &ClassifyCommand::json_path, run_classify);
 }
 
 }  // namespace gcstream::cli

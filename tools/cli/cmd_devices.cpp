@@ -43,7 +43,7 @@ nlohmann::json kernel_choices(const cl::DeviceInfo& d, std::FILE* out) {
   return k;
 }
 
-int run_devices(const DevicesOptions& o) {
+nlohmann::json run_devices(const DevicesOptions& o) {
   const auto devices = cl::list_devices();
   const auto chosen = cl::select_device("");
   std::FILE* out = table_stream(o.json);
@@ -70,19 +70,18 @@ int run_devices(const DevicesOptions& o) {
                        {"default", d.index == chosen.index}});
     if (o.kernels) records.back()["kernels"] = kernel_choices(d, out);
   }
-  write_json(o.json, records);
-  return 0;
+  return records;
 }
 
 }  // namespace
 
 Action add_devices_command(CLI::App& app) {
-  const auto cmd = add_subcommand<DevicesOptions>(app, "devices", "List OpenCL platforms and devices (the default is marked)");
-  add_json_option(cmd.app, cmd.options->json, "the list");
-  cmd.app->add_flag("--kernels", cmd.options->kernels,
-                    "Also show which variant and launch sizes each kernel uses on each device "
-                    "(GCSTREAM_KERNEL_PROFILE=gpu forces the GPU shapes)");
-  return cmd.action(run_devices);
+  const auto [sub, o] = add_subcommand<DevicesOptions>(app, "devices", "List OpenCL platforms and devices (the default is marked)");
+  add_json_option(sub, o->json, "the list");
+  sub->add_flag("--kernels", o->kernels,
+                "Also show which variant and launch sizes each kernel uses on each device "
+                "(GCSTREAM_KERNEL_PROFILE=gpu forces the GPU shapes)");
+  return reporting(o, &DevicesOptions::json, run_devices);
 }
 
 }  // namespace gcstream::cli

@@ -106,7 +106,7 @@ void draw_figure(const PopulationCommand& c, const nlohmann::json& records, cons
   std::fprintf(table_stream(c.json), "figure %s\n", png.c_str());
 }
 
-int run_population(const PopulationCommand& c) {
+nlohmann::json run_population(const PopulationCommand& c) {
   if (!(c.segment_deg > 0)) throw std::runtime_error("--segment-deg must be positive");
   const auto table_file = read_csv(results_path(c.input));
   std::FILE* table = table_stream(c.json);
@@ -123,42 +123,38 @@ int run_population(const PopulationCommand& c) {
       points.push_back({{"group", g.name}, {"statistic", statistic}, {"name", g.stream_names}, {"value", g.m.x}, {"err", g.m.err}});
     }
   }
-  if (!c.json.empty()) write_json(c.json, records);
   if (!c.plot.empty()) draw_figure(c, records, points);
-  return 0;
+  return records;
 }
 
 }  // namespace
 
 Action add_population_command(CLI::App& app) {
-  const auto cmd = add_subcommand<PopulationCommand>(
-      app, "population",
+  const auto [sub, c] = add_subcommand<PopulationCommand>(app, "population",
       "Eq. 1 population fit (mean and intrinsic dispersion of w, sigma_Lz, sigma_vlos) per group "
       "of a results table, by an ensemble sampler and on a grid");
-  auto* sub = cmd.app;
-  auto& c = *cmd.options;
-  sub->add_option("results", c.input,
+  sub->add_option("results", c->input,
                   "RESULTS.csv (columns name, the group column, w_pc, w_pc_err, sigma_lz, sigma_lz_err, sigma_vlos, "
                   "sigma_vlos_err; _10deg-style suffixes for other segment lengths) or SUITE_DIR (its results.csv)")
       ->required();
-  sub->add_option("--group-by", c.group_by, "Column that names the group of each run (default model)");
-  sub->add_option("--segment-deg", c.segment_deg, "Segment length of the statistics: columns w_pc_<L>deg, ... (default 5: w_pc, ...)");
-  sub->add_option("--statistics", c.statistics, "Statistics to fit (default w_pc,sigma_lz,sigma_vlos)")->delimiter(',');
-  sub->add_option("--prior", c.prior, "Prior of sigma_x > 0: flat (default) or jeffreys (sigma_x sqrt(2 sum 1/s_i^4))")
+  sub->add_option("--group-by", c->group_by, "Column that names the group of each run (default model)");
+  sub->add_option("--segment-deg", c->segment_deg, "Segment length of the statistics: columns w_pc_<L>deg, ... (default 5: w_pc, ...)");
+  sub->add_option("--statistics", c->statistics, "Statistics to fit (default w_pc,sigma_lz,sigma_vlos)")->delimiter(',');
+  sub->add_option("--prior", c->prior, "Prior of sigma_x > 0: flat (default) or jeffreys (sigma_x sqrt(2 sum 1/s_i^4))")
       ->check(CLI::IsMember({"flat", "jeffreys"}));
-  sub->add_option("--walkers", c.sampler.walkers, "Ensemble sampler walkers (default 32)")->check(CLI::Range(4, 100000));
-  sub->add_option("--steps", c.sampler.steps, "Steps per walker, the first quarter burn-in (default 3000)")->check(CLI::Range(100, 100000000));
-  sub->add_option("--seed", c.sampler.seed, "Sampler seed (default 1)");
-  sub->add_option("--samples", c.sampler.max_samples, "Thinned posterior samples kept per fit in the JSON (default 2000)")
+  sub->add_option("--walkers", c->sampler.walkers, "Ensemble sampler walkers (default 32)")->check(CLI::Range(4, 100000));
+  sub->add_option("--steps", c->sampler.steps, "Steps per walker, the first quarter burn-in (default 3000)")->check(CLI::Range(100, 100000000));
+  sub->add_option("--seed", c->sampler.seed, "Sampler seed (default 1)");
+  sub->add_option("--samples", c->sampler.max_samples, "Thinned posterior samples kept per fit in the JSON (default 2000)")
       ->check(CLI::Range(1, 1000000));
-  sub->add_option("--grid-cells", c.grid_cells, "Cells per axis of the reference grid (default 200)")->check(CLI::Range(20, 4000));
-  add_json_option(sub, c.json,
+  sub->add_option("--grid-cells", c->grid_cells, "Cells per axis of the reference grid (default 200)")->check(CLI::Range(20, 4000));
+  add_json_option(sub, c->json,
                   "one record per group and statistic (group, statistic, n, mean_median, mean_p16, mean_p84, "
                   "dispersion_median, dispersion_p16, dispersion_p84, grid, sampler, samples)");
-  sub->add_option("--plot", c.plot, "Write the comparison figure population_comparison.png (and its data) to DIR");
-  sub->add_option("--python", c.python, "Python 3 with matplotlib and numpy (default /usr/bin/python3)");
-  sub->add_option("--scripts", c.scripts, "Folder of plot_population.py (default: this source tree's tools/)");
-  return cmd.action(run_population);
+  sub->add_option("--plot", c->plot, "Write the comparison figure population_comparison.png (and its data) to DIR");
+  sub->add_option("--python", c->python, "Python 3 with matplotlib and numpy (default /usr/bin/python3)");
+  sub->add_option("--scripts", c->scripts, "Folder of plot_population.py (default: this source tree's tools/)");
+  return reporting(c, &PopulationCommand::json, run_population);
 }
 
 }  // namespace gcstream::cli

@@ -21,7 +21,7 @@ struct Table1Options {
 
 const char* sign_of(ic::Sense s) { return s == ic::Sense::Both ? "+-" : s == ic::Sense::Prograde ? "+" : "-"; }
 
-int run_table1(const Table1Options& o) {
+nlohmann::json run_table1(const Table1Options& o) {
   std::FILE* out = table_stream(o.json);
   std::fprintf(out, "Table 1: isolated, untruncated Dehnen subhaloes; G = %.7g kpc (km/s)^2/Msun\n", units::G);
   std::fprintf(out, "%-5s %9s %6s %5s %5s | %9s %7s %7s | %9s %7s %7s\n", "model", "M0[Msun]", "r0", "gamma",
@@ -70,17 +70,16 @@ int run_table1(const Table1Options& o) {
   // truncation or softening effect, which would differ between rows): show it.
   std::fprintf(out, "paper/computed over the 16 printed v_circ and sigma_r: mean %.4f, range %.4f-%.4f; "
                "1 kpc/Gyr = %.6f km/s\n", q_sum / 16, q_min, q_max, units::time_unit_gyr);
-  write_json(o.json, records);
-  return 0;
+  return records;
 }
 
 }  // namespace
 
 Action add_table1_command(CLI::App& app) {
-  const auto cmd =
-      add_subcommand<Table1Options>(app, "table1", "The paper's Table 1: v_circ, Jeans sigma_r and L0/Lcirc of the subhalo models");
-  add_json_option(cmd.app, cmd.options->json, "the rows");
-  return cmd.action(run_table1);
+  const auto [sub, o] = add_subcommand<Table1Options>(
+      app, "table1", "The paper's Table 1: v_circ, Jeans sigma_r and L0/Lcirc of the subhalo models");
+  add_json_option(sub, o->json, "the rows");
+  return reporting(o, &Table1Options::json, run_table1);
 }
 
 }  // namespace gcstream::cli

@@ -5,27 +5,37 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/json_output.h"
+
 namespace gcstream::cli {
 
 // Each subcommand registers its options on the app and returns the action to run
 // once parsing succeeded.
 using Action = std::function<int()>;
 
-// A subcommand and the options struct its flags parse into, shared with its action.
+// A subcommand and the options struct its flags parse into, shared with its action:
+//   const auto [sub, o] = add_subcommand<Options>(app, "name", "description");
+//   sub->add_option("--x", o->x, ...);
+//   return reporting(o, &Options::json, run_name);
 template <class Options>
 struct Subcommand {
   CLI::App* app;
   std::shared_ptr<Options> options;
-  // The action that calls run(options) once parsing succeeded.
-  template <class Run>
-  Action action(Run run) const {
-    return [o = options, run] { return run(*o); };
-  }
 };
 
 template <class Options>
 Subcommand<Options> add_subcommand(CLI::App& app, const std::string& name, const std::string& description) {
   return {app.add_subcommand(name, description), std::make_shared<Options>()};
+}
+
+// The action of a reporting subcommand: run(*options) prints its table and returns its
+// records, which go to the --json file held in options->*json (nowhere without one).
+template <class Options, class Run>
+Action reporting(std::shared_ptr<Options> options, std::string Options::*json, Run run) {
+  return [options, json, run] {
+    write_json((*options).*json, run(*options));
+    return 0;
+  };
 }
 
 // --json FILE: "Also write <what> as JSON to FILE ('-' for stdout)", the option every

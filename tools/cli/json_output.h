@@ -5,7 +5,7 @@
 
 namespace gcstream::cli {
 
-// Writes `doc` to `path`, or to stdout when path is "-". A file is written to a
+// Writes `doc` to `path`, to stdout when path is "-", nowhere when it is empty. A file is written to a
 // temporary name and renamed, so an existing output is never left half-written.
 void write_json(const std::string& path, const nlohmann::json& doc);
 
