@@ -46,5 +46,10 @@ add_dependencies(test_e2e gcstream)
 add_test(NAME docs.physics_anchors COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
          -P ${CMAKE_SOURCE_DIR}/cmake/CheckDocAnchors.cmake)
 
+# Each folder of host/ and analysis/ includes only from the folders its CMakeLists.txt
+# links: the library graph is the folder tree.
+add_test(NAME layout.folder_dependencies COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+         -P ${CMAKE_SOURCE_DIR}/cmake/CheckFolderDeps.cmake)
+
 # pynbody, yt, astropy and gala on gcstream's outputs (tests/python/CMakeLists.txt).
 add_subdirectory(python)
