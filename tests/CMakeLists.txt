@@ -41,7 +41,7 @@ target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_e2e gcstream)
 
-# Every docs/physics.md#anchor cited in the sources exists, and nothing cites the physics
+# Every anchor of docs/physics.md that the sources cite exists, and nothing cites the physics
 # from outside the repository.
 add_test(NAME docs.physics_anchors COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
          -P ${CMAKE_SOURCE_DIR}/cmake/CheckDocAnchors.cmake)
