@@ -42,5 +42,15 @@ target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_e2e gcstream)
 
+# Every anchor of docs/physics.md that the sources cite exists, and nothing cites the physics
+# from outside the repository.
+add_test(NAME docs.physics_anchors COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+         -P ${CMAKE_SOURCE_DIR}/cmake/CheckDocAnchors.cmake)
+
+# Each folder of host/ and analysis/ includes only from the folders its CMakeLists.txt
+# links: the library graph is the folder tree.
+add_test(NAME layout.folder_dependencies COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+         -P ${CMAKE_SOURCE_DIR}/cmake/CheckFolderDeps.cmake)
+
 # pynbody, yt, astropy and gala on gcstream's outputs (tests/python/CMakeLists.txt).
 add_subdirectory(python)

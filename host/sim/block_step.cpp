@@ -5,8 +5,8 @@
 #include <string>
 
 #include "cl/error.h"
-#include "sim/direct_solver.h"
 #include "units.h"
+#include "util/round_up.h"
 
 namespace gcstream {
 

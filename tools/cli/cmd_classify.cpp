@@ -150,7 +150,7 @@ json record(const Observation& obs, const std::vector<Population>& pops, const C
   return r;
 }
 
-int run_classify(const ClassifyCommand& c) {
+json run_classify(const ClassifyCommand& c) {
   const bool single = !c.w.empty() || !c.sigma_lz.empty() || !c.sigma_vlos.empty();
   if (single == !c.streams.empty())
     throw std::runtime_error("give either --w/--sigma-lz/--sigma-vlos for one stream or --streams FILE");
@@ -188,17 +188,15 @@ int run_classify(const ClassifyCommand& c) {
                  cl.kind_probability.at("cored"), cl.kind_probability.at("cuspy"), best, note);
     out.push_back(record(obs, pops, cl));
   }
-  if (!c.json_path.empty()) write_json(c.json_path, out);
-  return 0;
+  return out;
 }
 
 }  // namespace
 
 Action add_classify_command(CLI::App& app) {
-  auto c = std::make_shared<ClassifyCommand>();
-  auto* sub = app.add_subcommand("classify",
-                                 "Posterior probability that an observed stream comes from each population (in situ, cored or "
-                                 "cuspy subhalo) given its w, sigma_Lz, sigma_vlos");
+  const auto [sub, c] = add_subcommand<ClassifyCommand>(app, "classify",
+      "Posterior probability that an observed stream comes from each population (in situ, cored or "
+      "cuspy subhalo) given its w, sigma_Lz, sigma_vlos");
   sub->add_option("--w", c->w, "Physical width [pc] as W or W+-E");
   sub->add_option("--sigma-lz", c->sigma_lz, "sigma_Lz [kpc km/s] as S or S+-E");
   sub->add_option("--sigma-vlos", c->sigma_vlos, "sigma_vlos [km/s] as V or V+-E");
@@ -210,10 +208,10 @@ Action add_classify_command(CLI::App& app) {
   sub->add_option("--prior", c->prior,
                   "Prior weights of the kinds, e.g. in-situ=1,cored=1,cuspy=1 (default equal; split evenly among a kind's populations)");
   sub->add_option("--far-p", c->far_p, "Flag a stream whose predictive tail probability is below this for every population (default 1e-3)");
-  sub->add_option("--json", c->json_path,
-                  "Write one record per stream to FILE ('-' for stdout): name, p_in_situ, p_cored, p_cuspy, p_SCu, p_SCo, "
-                  "p_LCu, p_LCo, log_likelihood, tail_probability, far_from_all");
-  return [c] { return run_classify(*c); };
+  add_json_option(sub, c->json_path,
+                  "one record per stream (name, p_in_situ, p_cored, p_cuspy, p_SCu, p_SCo, p_LCu, p_LCo, "
+                  "log_likelihood, tail_probability, far_from_all)");
+  return reporting(c, &ClassifyCommand::json_path, run_classify);
 }
 
 }  // namespace gcstream::cli

@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.18)
+# Run with cmake -DSOURCE_DIR=... -P: every "docs/physics.md#anchor" cited in the sources
+# and the README must be an <a id="anchor"> of docs/physics.md, and no file may cite the
+# physics by a file outside the repository (the shared spec, "physics.md section N").
+file(READ ${SOURCE_DIR}/docs/physics.md doc)
+string(REGEX MATCHALL "<a id=\"[a-z0-9-]+\"></a>" anchors "${doc}")
+file(GLOB_RECURSE files ${SOURCE_DIR}/host/* ${SOURCE_DIR}/analysis/* ${SOURCE_DIR}/kernels/*
+     ${SOURCE_DIR}/tools/* ${SOURCE_DIR}/tests/* ${SOURCE_DIR}/examples/*)
+list(APPEND files ${SOURCE_DIR}/README.md ${SOURCE_DIR}/CMakeLists.txt)
+list(FILTER files EXCLUDE REGEX "/tests/io/data/|CheckDocAnchors")
+foreach(f ${files})
+  file(STRINGS ${f} lines REGEX "physics\\.md|shared/spec|db98-model1\\.md|architecture\\.md")
+  foreach(line ${lines})
+    string(REGEX MATCHALL "docs/physics\\.md#[a-z0-9-]+" cited "${line}")
+    foreach(c ${cited})
+      string(REPLACE "docs/physics.md#" "" id "${c}")
+      if(NOT "<a id=\"${id}\"></a>" IN_LIST anchors)
+        message(SEND_ERROR "${f}: cites docs/physics.md#${id}, which is not an anchor of docs/physics.md")
+      endif()
+    endforeach()
+    if(line MATCHES "physics\\.md section|shared/spec|db98-model1\\.md|architecture\\.md")
+      message(SEND_ERROR "${f}: cites a file outside the repository: ${line}")
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH anchors n)
+message(STATUS "docs/physics.md: ${n} anchors")

@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.18)
+# Run with cmake -DSOURCE_DIR=... -P: every folder of host/ (and analysis/) includes
+# headers only from the folders its CMakeLists.txt names as dependencies, so the
+# library graph stays the folder tree. host/units.h counts as util's.
+file(GLOB folder_lists ${SOURCE_DIR}/host/*/CMakeLists.txt)
+list(APPEND folder_lists ${SOURCE_DIR}/analysis/CMakeLists.txt)
+foreach(list_file ${folder_lists})
+  get_filename_component(dir ${list_file} DIRECTORY)
+  get_filename_component(folder ${dir} NAME)
+  file(READ ${list_file} text)
+  string(REGEX REPLACE "#[^\n]*" "" text "${text}")  # comments name no dependency
+  string(REGEX MATCHALL "gcstream_[a-z]+" declared "${text}")
+  file(GLOB sources ${dir}/*.h ${dir}/*.cpp)
+  foreach(src ${sources})
+    file(STRINGS ${src} includes REGEX "^#include \"[a-z_]+/")
+    foreach(inc ${includes})
+      string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" used "${inc}")
+      if(NOT used STREQUAL folder AND NOT "gcstream_${used}" IN_LIST declared)
+        message(SEND_ERROR "${src}: ${inc}, but ${list_file} does not name gcstream_${used}")
+      endif()
+    endforeach()
+    file(STRINGS ${src} units REGEX "^#include \"units.h\"")
+    if(units AND NOT folder STREQUAL "util" AND NOT "gcstream_util" IN_LIST declared)
+      message(SEND_ERROR "${src}: includes units.h, but ${list_file} does not name gcstream_util")
+    endif()
+  endforeach()
+endforeach()
