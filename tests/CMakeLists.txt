@@ -2,7 +2,8 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
 
-add_library(gcstream_test_main STATIC support/test_main.cpp support/test_runtime.cpp support/force_check.cpp)
+add_library(gcstream_test_main STATIC support/test_main.cpp support/test_runtime.cpp support/force_check.cpp
+            support/ftz_driver.cpp)
 target_include_directories(gcstream_test_main PUBLIC ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(gcstream_test_main PUBLIC Catch2::Catch2 gcstream_core gcstream_analysis)
 

@@ -79,7 +79,10 @@ bool try_cached(const ::cl::Context& context, const DeviceInfo& device, const Bi
 
 ::cl::Program build_program_from_sources(const ::cl::Context& context, const DeviceInfo& device,
                                          const std::vector<std::pair<std::string, std::string>>& sources,
-                                         const std::string& options) {
+                                         const std::string& requested_options) {
+  // Argument names and types are kept (clGetKernelArgInfo), for tests and diagnostics
+  // that check kernels by their declared signatures (tests/support/ftz_driver.h).
+  const std::string options = requested_options + " -cl-kernel-arg-info";
   const std::string text = joined_source(sources);
   const BinaryCache cache;
   const std::string key = BinaryCache::digest(device.platform + "\n" + device.name + "\n" + device.driver_version +
