@@ -22,10 +22,13 @@ std::uint32_t bits(float f) {
 }  // namespace
 
 TEST_CASE("flush_float_bits zeroes denormals and canonicalises NaNs, leaving other floats", "[cl][ftz]") {
-  std::vector<std::uint32_t> w{5u,           0x80000007u,  0x007fffffu, bits(1.5f),  bits(-2e-38f), 0u,
-                               0x80000000u,  0x7f800000u,  0xff800000u, 0x7fc00000u, 0x7f800001u,  0xffc12345u};
-  const std::vector<std::uint32_t> expected{0u,          0x80000000u, 0u,          bits(1.5f),  bits(-2e-38f), 0u,
-                                            0x80000000u, 0x7f800000u, 0xff800000u, 0x7fc00000u, 0x7fc00000u, 0x7fc00000u};
+  // Denormals of both signs and small integers; normal floats, zeros and infinities;
+  // the canonical NaN, a signalling NaN and a negative NaN with a payload.
+  std::vector<std::uint32_t> w{5u,          0x80000007u, 0x007fffffu, bits(1.5f),  bits(-2e-38f), 0u,
+                               0x80000000u, 0x7f800000u, 0xff800000u, 0x7fc00000u, 0x7f800001u,  0xffc12345u};
+  const std::vector<std::uint32_t> expected{0u,          0x80000000u, 0u,          bits(1.5f),
+                                            bits(-2e-38f), 0u,        0x80000000u, 0x7f800000u,
+                                            0xff800000u, 0x7fc00000u, 0x7fc00000u, 0x7fc00000u};
   CHECK(test::flush_float_bits(w.data(), w.size()) == 5);
   CHECK(w == expected);
 }

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sim/direct_solver.h"
@@ -22,13 +23,18 @@ using namespace gcstream;
 
 namespace {
 
-// The largest |a - b| / |b| over particles (acceleration) and |Phi - Phi_b| / |Phi_b|.
+// The largest relative change of a particle's acceleration (|a - b| / |b|) or potential;
+// a NaN counts as infinite.
 double max_relative_change(const std::vector<cl_double4>& a, const std::vector<cl_double4>& b) {
+  auto relative = [](double d, double scale) {
+    const double r = d / std::max(scale, 1e-300);
+    return std::isfinite(r) ? r : INFINITY;
+  };
   double worst = 0;
   for (std::size_t i = 0; i < b.size(); ++i) {
     const Vec3 u{a[i].s[0], a[i].s[1], a[i].s[2]}, v{b[i].s[0], b[i].s[1], b[i].s[2]};
-    const double da = norm(u - v) / std::max(norm(v), 1e-300), dp = std::fabs(a[i].s[3] - b[i].s[3]) / std::max(std::fabs(b[i].s[3]), 1e-300);
-    worst = std::max({worst, std::isfinite(da) ? da : INFINITY, std::isfinite(dp) ? dp : INFINITY});
+    const double d_pot = std::fabs(a[i].s[3] - b[i].s[3]);
+    worst = std::max({worst, relative(norm(u - v), norm(v)), relative(d_pot, std::fabs(b[i].s[3]))});
   }
   return worst;
 }
@@ -42,34 +48,40 @@ struct Solver {
 
 TEST_CASE("force solvers give the same forces on a driver that flushes denormal floats and canonicalises NaNs",
           "[tree][direct][ftz]") {
+  // The GPU variants too (the CI pass under GCSTREAM_KERNEL_PROFILE=gpu runs this test
+  // with every kernel in its GPU shape).
   auto rt = test::runtime();
-  TreeConfig gpu_shapes;  // the GPU walk shapes (vector width 8, groups of 64) on any device
-  gpu_shapes.vector_width = 8;
-  gpu_shapes.walk_group = 64;
+  DirectKernelConfig tiled;
+  tiled.variant = DirectKernelConfig::Variant::tiled;
+  TreeConfig gpu_walk;
+  gpu_walk.vector_width = 8;
+  gpu_walk.walk_group = 64;
   const std::vector<Solver> solvers{
       {"direct", [&] { return std::make_unique<DirectSolver>(rt); }},
+      {"direct (tiled)", [&] { return std::make_unique<DirectSolver>(rt, tiled); }},
       {"tree", [&] { return std::make_unique<TreeSolver>(rt); }},
-      {"tree (GPU shapes)", [&] { return std::make_unique<TreeSolver>(rt, gpu_shapes); }},
+      {"tree (GPU walk)", [&] { return std::make_unique<TreeSolver>(rt, gpu_walk); }},
   };
   const Particles p = test::king_in_subhalo(1000, 5000, 21);
-  const auto subset = test::sample_indices(p.size(), 700, 5);
+  const std::vector<std::vector<std::uint32_t>> target_sets{{}, test::sample_indices(p.size(), 700, 5)};
   for (const auto& s : solvers) {
-    for (const auto* targets : {static_cast<const std::vector<std::uint32_t>*>(nullptr), &subset}) {
-      auto solver = s.make();
-      const auto plain = test::device_forces(*solver, p, units::G, targets ? *targets : std::vector<std::uint32_t>{});
+    for (const auto& targets : target_sets) {
+      const char* which = targets.empty() ? "all" : "subset";
+      auto plain_solver = s.make();
+      const auto plain = test::device_forces(*plain_solver, p, units::G, targets);
+      auto solver = s.make();  // a fresh one: nothing carried over from the plain run
       test::FtzDriverReport report;
       std::vector<cl_double4> flushed;
       {
-        auto fresh = s.make();  // built and walked wholly under the emulation
         test::FtzDriverEmulation ftz;
-        flushed = test::device_forces(*fresh, p, units::G, targets ? *targets : std::vector<std::uint32_t>{});
+        flushed = test::device_forces(*solver, p, units::G, targets);
         report = ftz.report();
       }
       const double change = max_relative_change(flushed, plain);
-      std::printf("%-18s %-8s largest force change under FTZ %.2e (%s)\n", s.name, targets ? "subset" : "all",
-                  change, report.summary().c_str());
-      INFO(s.name << (targets ? " subset" : " all") << ": " << report.summary());
-      REQUIRE(report.launches > 0);       // the emulation saw the solver's kernels
+      std::printf("%-16s %-6s largest force change under FTZ %.2e (%s)\n", s.name, which, change,
+                  report.summary().c_str());
+      INFO(s.name << " " << which << ": " << report.summary());
+      REQUIRE(report.launches > 0);  // the emulation saw the solver's kernels and their float arguments
       REQUIRE(report.float_arguments > 0);
       REQUIRE(report.kernels_without_info == 0);
       CHECK(change <= 1e-6);
