@@ -1,0 +1,127 @@
+// Cartesian Taylor expansions of the Plummer-softened potential for the cell-cell
+// solver (fmm_walk.cl), in double precision.
+//
+// f(X) = (X^2 + e^2)^-1/2 and its Taylor coefficients a_n = D^n f / n! (multi-index n)
+// obey the recurrence of the unsoftened 1/r, because only R^2 grad f = -X f enters it:
+//   |n| R^2 a_n = -(2|n| - 1) sum_i X_i a_{n-e_i} - (|n| - 1) sum_i a_{n-2e_i}.
+// A source cell (centre of mass c, G M, second moments G S) seen from a target centre z
+// gives the local expansion Phi(z + y) = sum_k L_k y^k (|k| <= FMM_ORDER) with
+//   L_k = -sum_n Q_n C(n+k, k) a_{n+k}(z - c),   Q_0 = G M, Q_{e_i+e_j} = G S_ij,
+// C(n+k, k) = prod_i binom(n_i + k_i, k_i) (the dipole vanishes about the centre of mass).
+// Coefficients are stored by total order, then by (ny + nz), then nz (fmm_index).
+
+#ifndef FMM_ORDER
+#define FMM_ORDER 3
+#endif
+#define FMM_COEFFS(p) (((p) + 1) * ((p) + 2) * ((p) + 3) / 6)
+#define FMM_NL FMM_COEFFS(FMM_ORDER)       // local coefficients
+#define FMM_NA FMM_COEFFS(FMM_ORDER + 2)   // derivatives of f needed with a quadrupole source
+
+inline int fmm_index(int nx, int ny, int nz) {
+  const int o = nx + ny + nz, t = ny + nz;
+  return o * (o + 1) * (o + 2) / 6 + t * (t + 1) / 2 + nz;
+}
+
+inline double fmm_binom(int a, int b) {  // small binomial coefficients, a <= 8
+  double r = 1.0;
+  for (int i = 1; i <= b; ++i) r = r * (double)(a - b + i) / (double)i;
+  return r;
+}
+
+// a[idx(n)] for |n| <= order at X (with e^2 in R^2 = X^2 + e^2).
+inline void fmm_derivatives(const double3 X, const double e2, const int order, double* a) {
+  const double R2 = dot(X, X) + e2;
+  const double inv_R2 = 1.0 / R2;
+  a[0] = sqrt(inv_R2);
+  for (int o = 1; o <= order; ++o) {
+    for (int t = 0; t <= o; ++t) {
+      for (int nz = 0; nz <= t; ++nz) {
+        const int ny = t - nz, nx = o - t;
+        double s1 = 0.0, s2 = 0.0;
+        if (nx > 0) s1 += X.x * a[fmm_index(nx - 1, ny, nz)];
+        if (ny > 0) s1 += X.y * a[fmm_index(nx, ny - 1, nz)];
+        if (nz > 0) s1 += X.z * a[fmm_index(nx, ny, nz - 1)];
+        if (nx > 1) s2 += a[fmm_index(nx - 2, ny, nz)];
+        if (ny > 1) s2 += a[fmm_index(nx, ny - 2, nz)];
+        if (nz > 1) s2 += a[fmm_index(nx, ny, nz - 2)];
+        a[fmm_index(nx, ny, nz)] = -((2 * o - 1) * s1 + (o - 1) * s2) * inv_R2 / (double)o;
+      }
+    }
+  }
+}
+
+// The seven source terms: monopole and the six second moments (n = 2e_i or e_i + e_j).
+__constant int fmm_src_n[7][3] = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 2}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1}};
+
+// Adds to L (orders <= `order`) the expansion about the target centre of a source with
+// Q = (G M, G Sxx, G Syy, G Szz, G Sxy, G Sxz, G Syz) at X = z - c, softening e2.
+inline void fmm_m2l(const double3 X, const double e2, const double* Q, const int order, double* L) {
+  double a[FMM_NA];
+  fmm_derivatives(X, e2, order + 2, a);
+  for (int o = 0; o <= order; ++o) {
+    for (int t = 0; t <= o; ++t) {
+      for (int kz = 0; kz <= t; ++kz) {
+        const int ky = t - kz, kx = o - t;
+        double s = 0.0;
+        for (int q = 0; q < 7; ++q) {
+          const int nx = fmm_src_n[q][0], ny = fmm_src_n[q][1], nz = fmm_src_n[q][2];
+          const double c = fmm_binom(nx + kx, kx) * fmm_binom(ny + ky, ky) * fmm_binom(nz + kz, kz);
+          s += Q[q] * c * a[fmm_index(nx + kx, ny + ky, nz + kz)];
+        }
+        L[fmm_index(kx, ky, kz)] -= s;
+      }
+    }
+  }
+}
+
+// y^k for |k| <= FMM_ORDER.
+inline void fmm_powers(const double3 y, double* yk) {
+  yk[0] = 1.0;
+  for (int o = 1; o <= FMM_ORDER; ++o)
+    for (int t = 0; t <= o; ++t)
+      for (int nz = 0; nz <= t; ++nz) {
+        const int ny = t - nz, nx = o - t;
+        yk[fmm_index(nx, ny, nz)] = nx > 0   ? y.x * yk[fmm_index(nx - 1, ny, nz)]
+                                    : ny > 0 ? y.y * yk[fmm_index(nx, ny - 1, nz)]
+                                             : y.z * yk[fmm_index(nx, ny, nz - 1)];
+      }
+}
+
+// The expansion L about z moved to z + d: L'_j = sum_{k >= j} C(k, j) d^(k-j) L_k.
+inline void fmm_l2l(const double* L, const double3 d, double* out) {
+  double dk[FMM_NL];
+  fmm_powers(d, dk);
+  for (int o = 0; o <= FMM_ORDER; ++o)
+    for (int t = 0; t <= o; ++t)
+      for (int jz = 0; jz <= t; ++jz) {
+        const int jy = t - jz, jx = o - t;
+        double s = 0.0;
+        for (int o2 = o; o2 <= FMM_ORDER; ++o2)
+          for (int t2 = 0; t2 <= o2; ++t2)
+            for (int kz = 0; kz <= t2; ++kz) {
+              const int ky = t2 - kz, kx = o2 - t2;
+              if (kx < jx || ky < jy || kz < jz) continue;
+              s += fmm_binom(kx, jx) * fmm_binom(ky, jy) * fmm_binom(kz, jz) *
+                   dk[fmm_index(kx - jx, ky - jy, kz - jz)] * L[fmm_index(kx, ky, kz)];
+            }
+        out[fmm_index(jx, jy, jz)] = s;
+      }
+}
+
+// (a, Phi) at z + y from the expansion: a = -grad Phi.
+inline double4 fmm_l2p(const double* L, const double3 y) {
+  double yk[FMM_NL];
+  fmm_powers(y, yk);
+  double phi = 0.0, gx = 0.0, gy = 0.0, gz = 0.0;
+  for (int o = 0; o <= FMM_ORDER; ++o)
+    for (int t = 0; t <= o; ++t)
+      for (int kz = 0; kz <= t; ++kz) {
+        const int ky = t - kz, kx = o - t;
+        const double l = L[fmm_index(kx, ky, kz)];
+        phi += l * yk[fmm_index(kx, ky, kz)];
+        if (kx > 0) gx += kx * l * yk[fmm_index(kx - 1, ky, kz)];
+        if (ky > 0) gy += ky * l * yk[fmm_index(kx, ky - 1, kz)];
+        if (kz > 0) gz += kz * l * yk[fmm_index(kx, ky, kz - 1)];
+      }
+  return (double4)(-gx, -gy, -gz, phi);
+}
