@@ -117,7 +117,7 @@ inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, co
 
 __kernel void fmm_level(const uint level, const uint first, const uint count, __global const uint4* node,
                         __global const uint* parent, __global const double4* cell, __global const double8* quad,
-                        __global const double4* size, __global const uint* node_active, __global double* local,
+                        __global const double4* size, __global const uint* node_active, __global double* expansion,
                         __global uint2* node_list, __global const uint* items_in, __global uint* items_out,
                         const uint items_cap, __global uint* items_used, const double inv_theta,
                         const double soft_open, const double G, __global const double4* src_double,
@@ -140,7 +140,7 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
   } else {
     const uint up = parent[t];
     double Lp[FMM_NL];
-    for (int k = 0; k < FMM_NL; ++k) Lp[k] = local[(size_t)up * FMM_NL + k];
+    for (int k = 0; k < FMM_NL; ++k) Lp[k] = expansion[(size_t)up * FMM_NL + k];
     fmm_l2l(Lp, ct.xyz - cell[up].xyz, L);
     const uint2 pl = node_list[up];
     pending = items_in + pl.x;
@@ -159,7 +159,7 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     fmm_internal_pass(fits ? 1 : 2, t, ct, st, pending, n_pending, node, cell, quad, size, inv_theta, soft_open, L,
                       items_out + (fits ? offset : 0), &m2l);
     node_list[t] = (uint2)(offset, n_def);
-    for (int k = 0; k < FMM_NL; ++k) local[(size_t)t * FMM_NL + k] = L[k];
+    for (int k = 0; k < FMM_NL; ++k) expansion[(size_t)t * FMM_NL + k] = L[k];
     stats[t] = (uint4)(0, m2l, 0, 0);
     return;
   }

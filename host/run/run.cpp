@@ -40,12 +40,14 @@ std::string snapshot_name(const std::string& dir, std::size_t k) {
 std::unique_ptr<ForceSolver> make_solver(const io::RunConfig& cfg, std::shared_ptr<cl::Runtime> rt, std::size_t n) {
   TreeConfig tree;
   tree.theta = cfg.real("Gravity", "theta");
+  FmmConfig fmm;
+  fmm.theta = cfg.real("Gravity", "fmm_theta");
   SolverKind kind = parse_solver_kind(cfg.string("Gravity", "solver"));
   // Gravity:direct_max_particles decides "auto".
   if (kind == SolverKind::automatic)
     kind = n > static_cast<std::size_t>(cfg.integer("Gravity", "direct_max_particles")) ? SolverKind::tree
                                                                                       : SolverKind::direct;
-  return make_force_solver(rt, kind, n, tree);
+  return make_force_solver(rt, kind, n, tree, fmm);
 }
 
 // Positions, velocities and both potentials of the synchronised state, downloaded.

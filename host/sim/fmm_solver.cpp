@@ -12,7 +12,8 @@
 namespace gcstream {
 namespace {
 
-constexpr std::size_t n_local = 20;  // FMM_NL: Taylor coefficients up to order 3
+// FMM_NL: the Taylor coefficients up to the expansion order.
+std::size_t local_coefficients(unsigned order) { return (order + 1) * (order + 2) * (order + 3) / 6; }
 
 std::size_t round_to(std::size_t n, std::size_t m) { return (n + m - 1) / m * m; }
 
@@ -26,13 +27,15 @@ FmmConfig FmmConfig::resolved(const cl::DeviceInfo& device) const {
     throw std::invalid_argument("fmm leaf size must lie in [1, 256], not " + std::to_string(c.leaf_size));
   if (!(c.soft_open >= 0.0 && std::isfinite(c.soft_open)))
     throw std::invalid_argument("fmm soft_open must be finite and >= 0");
+  if (c.order < 2 || c.order > 6)
+    throw std::invalid_argument("fmm order must lie in [2, 6], not " + std::to_string(c.order));
   if (c.sort_chunks == 0) c.sort_chunks = cl::kernel_profile(device).sort_chunks;
   return c;
 }
 
 std::string FmmConfig::describe() const {
   char buf[120];
-  std::snprintf(buf, sizeof buf, "fmm(theta=%.3g, leaf=%u, soft_open=%.3g, order 3)", theta, leaf_size, soft_open);
+  std::snprintf(buf, sizeof buf, "fmm(theta=%.3g, order=%u, leaf=%u, soft_open=%.3g)", theta, order, leaf_size, soft_open);
   return buf;
 }
 
@@ -43,7 +46,8 @@ FmmSolver::FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config)
       single_item_groups_(cl::kernel_profile(rt_->info()).single_item_groups) {
   if (!rt_->info().fp64)
     throw std::runtime_error("device " + rt_->info().name + " lacks cl_khr_fp64, which gcstream needs for particle state");
-  const std::string options = "-DFMM_CHUNK=" + std::to_string(config_.leaf_size);
+  const std::string options =
+      "-DFMM_CHUNK=" + std::to_string(config_.leaf_size) + " -DFMM_ORDER=" + std::to_string(config_.order);
   const auto& program = rt_->program({"common.cl", "tree_targets.cl", "fmm_expansion.cl", "fmm_walk.cl"}, options);
   cl::checked("creating the fmm kernels", [&] {
     cells_ = ::cl::Kernel(program, "fmm_cells");
@@ -75,7 +79,7 @@ void FmmSolver::compute(const DeviceParticles& p, const ActiveSet& active, const
     quad_ = cl::DeviceArray<cl_double8>(*rt_, cap, "fmm cell quadrupoles");
     parent_ = cl::DeviceArray<cl_uint>(*rt_, cap, "fmm parents");
     node_active_ = cl::DeviceArray<cl_uint>(*rt_, cap, "fmm active nodes");
-    local_ = cl::DeviceArray<cl_double>(*rt_, cap * n_local, "fmm local expansions");
+    local_ = cl::DeviceArray<cl_double>(*rt_, cap * local_coefficients(config_.order), "fmm local expansions");
     node_list_ = cl::DeviceArray<cl_uint2>(*rt_, cap, "fmm pending lists");
     stats_ = cl::DeviceArray<cl_uint4>(*rt_, cap, "fmm statistics");
   }

@@ -15,11 +15,15 @@ struct FmmConfig {
   // Cell-cell acceptance: |com_T - com_S| > (b_T + b_S) / theta, b the largest particle
   // distance from a cell's centre of mass (falcON's criterion; its values compare with
   // falcON's theta, not with the tree's cell-side theta). Must lie in (0, 1].
-  double theta = 0.5;
+  double theta = 0.5;  // with order 5: median ~2e-4, p99 ~7e-3 on the GC-in-subhalo body
   // Cells nearer than soft_open * (h_T + h_S) to a target are not expanded (as the tree).
   double soft_open = 2.0;
   // Evaluations for an active subset refit the last tree built for the same particles.
   bool refit_subsets = true;
+  // Order of the local Taylor expansions; sources are monopole + quadrupole. The force
+  // error from the targets' side falls as theta^order: falcON's order 3 gives a 99th
+  // percentile of 5e-2 at theta 0.5 on the GC-in-subhalo test body, order 5 6.5e-3.
+  unsigned order = 5;
   unsigned leaf_size = 16;
   unsigned sort_chunks = 0;  // radix sort work items (0: the device's kernel table)
 
@@ -28,7 +32,7 @@ struct FmmConfig {
   std::string describe() const;
 };
 
-// A dual tree walk with order-3 local Taylor expansions passed down the tree and
+// A dual tree walk with local Taylor expansions (order 5 by default) passed down the tree and
 // monopole + quadrupole sources (kernels/fmm_expansion.cl, fmm_walk.cl), in double,
 // on the tree of TreeBuilder. One launch per tree level; a target's force depends only
 // on the nodes above it, so an active subset runs only the nodes holding active

@@ -12,5 +12,6 @@ TEST_CASE("auto picks the direct solver for small N and the tree above the thres
   CHECK(make_force_solver(rt, SolverKind::automatic, tree_threshold + 1)->name() == "tree");
   CHECK(make_force_solver(rt, parse_solver_kind("tree"), 10)->name() == "tree");
   CHECK(make_force_solver(rt, parse_solver_kind("direct"), 1 << 20)->name() == "direct");
-  CHECK_THROWS_WITH(parse_solver_kind("fmm"), Catch::Matchers::Contains("auto, direct or tree"));
+  CHECK(make_force_solver(rt, parse_solver_kind("fmm"), 10)->name() == "fmm");
+  CHECK_THROWS_WITH(parse_solver_kind("falcon"), Catch::Matchers::Contains("auto, direct, tree or fmm"));
 }

@@ -1,4 +1,5 @@
-// gcstream bench tree: seconds per tree force evaluation (build + moments + walk),
+// gcstream bench tree: seconds per force evaluation (build + moments + walk) of every
+// tree solver side by side (the particle-cell walk "tree", the cell-cell "fmm"),
 // interactions per particle and relative acceleration errors against a double
 // direct sum on a random sample, per opening angle, on the standard test bodies;
 // plus the cost of forces on the GC's 1e4 particles alone.
@@ -7,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <sys/resource.h>
@@ -19,6 +22,7 @@
 #include "ic/rng.h"
 #include "run/progress.h"
 #include "sim/direct_reference.h"
+#include "sim/fmm_solver.h"
 #include "sim/tree_solver.h"
 #include "units.h"
 
@@ -104,25 +108,80 @@ Percentiles acc_errors(const std::vector<cl_double4>& got, const std::vector<std
   return {e[e.size() / 2], e[std::min(e.size() - 1, static_cast<std::size_t>(0.99 * e.size()))], e.back()};
 }
 
+// One solver at one accuracy setting, as the table and JSON report it.
+struct Row {
+  std::string solver, config;
+  double theta = 0, full = 0, full_cpu = 0, build = 0, active = 0, active_rebuilt = 0;
+  TreeStats stats;
+  Percentiles err, gc_err;
+};
+
+struct BodyCase {
+  const DeviceParticles& dp;
+  const ActiveSet &all, &gc_set, &one_set;
+  const std::vector<std::uint32_t>& sample;
+  const std::vector<std::uint32_t>& gc_sample;
+  const ReferenceForces &ref, &gc_ref;
+  cl::DeviceArray<cl_double4>& acc;
+};
+
+// Times a solver (full evaluation, the GC subset on the refitted tree) and a copy that
+// rebuilds for every subset (the build alone: a one-particle subset).
+template <class Solver>
+Row measure(cl::Runtime& rt, const BenchCommon& common, Solver& solver, Solver& rebuilding, const BodyCase& b,
+            double theta) {
+  Row r;
+  r.solver = solver.name();
+  r.config = solver.config().describe();
+  r.theta = theta;
+  const Vec3 origin{};
+  r.full = median_seconds(rt, common, [&] { solver.compute(b.dp, b.all, origin, units::G, b.acc); }, &r.full_cpu);
+  r.stats = solver.last_stats();
+  const auto full_acc = b.acc.read(rt);
+  r.err = acc_errors(full_acc, b.sample, b.ref);
+  r.gc_err = acc_errors(full_acc, b.gc_sample, b.gc_ref);
+  r.active = median_seconds(rt, common, [&] { solver.compute(b.dp, b.gc_set, origin, units::G, b.acc); });
+  r.build = median_seconds(rt, common, [&] { rebuilding.compute(b.dp, b.one_set, origin, units::G, b.acc); });
+  r.active_rebuilt = median_seconds(rt, common, [&] { rebuilding.compute(b.dp, b.gc_set, origin, units::G, b.acc); });
+  return r;
+}
+
 }  // namespace
 
 int run_bench_tree(const BenchTreeOptions& o) {
+  for (const auto& s : o.solvers)
+    if (s != "tree" && s != "fmm") throw std::invalid_argument("bench tree: --solvers takes tree and fmm, not '" + s + "'");
   auto rt = cl::Runtime::open(o.common.device);
   std::FILE* out = table_stream(o.common.json);
   std::fprintf(out, "device: %s (%s)\n", rt->info().name.c_str(), rt->info().platform.c_str());
-  {
+  auto tree_config = [&](double theta) {
     TreeConfig c;
+    c.theta = theta;
     if (o.leaf_size > 0) c.leaf_size = o.leaf_size;
     if (o.soft_open >= 0) c.soft_open = o.soft_open;
     if (o.group_vectors > 0) c.group_vectors = o.group_vectors;
     c.vector_width = o.vector_width;
     c.bmax_opening = o.bmax_opening;
-    std::fprintf(out, "solver: %s, theta per row\n", TreeSolver(rt, c).config().describe().c_str());
-  }
+    return c;
+  };
+  auto fmm_config = [&](double theta) {
+    FmmConfig c;
+    c.theta = theta;
+    if (o.leaf_size > 0) c.leaf_size = o.leaf_size;
+    if (o.soft_open >= 0) c.soft_open = o.soft_open;
+    if (o.fmm_order > 0) c.order = o.fmm_order;
+    return c;
+  };
+  auto runs = [&](const std::string& s) { return std::count(o.solvers.begin(), o.solvers.end(), s) > 0; };
+  if (runs("tree"))
+    std::fprintf(out, "solver: %s, theta per row\n", TreeSolver(rt, tree_config(0.9)).config().describe().c_str());
+  if (runs("fmm"))
+    std::fprintf(out, "solver: %s, theta per row\n", FmmSolver(rt, fmm_config(0.5)).config().describe().c_str());
   nlohmann::json records = nlohmann::json::array();
   // Progress in cases (subhalo mass x theta) weighted by particle number.
+  const double per_body = static_cast<double>((runs("tree") ? o.thetas.size() : 0) + (runs("fmm") ? o.fmm_thetas.size() : 0));
   double work = 0, done = 0;
-  for (double m0 : o.sizes) work += m0 * static_cast<double>(o.thetas.size());
+  for (double m0 : o.sizes) work += m0 * per_body;
   run::Progress progress(work);
   char what[64];
   for (double m0 : o.sizes) {
@@ -142,78 +201,70 @@ int run_bench_tree(const BenchTreeOptions& o) {
     std::fprintf(out, "\nbody: King GC 1e4 x 5 Msun at 0.5 kpc in a Dehnen gamma=1 subhalo M0=%.3g, r0=%.3g kpc: N=%zu "
                       "(reference on %zu particles: %.1f s)\n",
                  m0, scale_radius(m0), n, sample.size(), ref_s);
-    std::fprintf(out, "%6s %10s %10s %10s %12s %8s %8s %10s %10s %10s %11s %8s %11s %10s\n", "theta", "s/eval", "cpu s/eval",
-                 "build [s]", "interact/p",
-                 "(pp", "pc)",
-                 "median", "p99", "max", "GC 1e4 [s]", "GC/full", "GC rebuilt", "GC median");
+    std::fprintf(out, "%6s %6s %10s %10s %10s %12s %8s %8s %10s %10s %10s %11s %8s %11s %10s\n", "solver", "theta",
+                 "s/eval", "cpu s/eval", "build [s]", "interact/p", "(pp", "pc)", "median", "p99", "max", "GC 1e4 [s]",
+                 "GC/full", "GC rebuilt", "GC median");
     DeviceParticles dp(*rt, p);
     const ActiveSet all = ActiveSet::everyone(*rt, n);
     std::vector<std::uint32_t> gc(gc_stars), one{0};
     std::iota(gc.begin(), gc.end(), 0u);
     const ActiveSet gc_set = ActiveSet::subset(*rt, gc), one_set = ActiveSet::subset(*rt, one);
     cl::DeviceArray<cl_double4> acc(*rt, n, "tree accelerations");
-    for (double theta : o.thetas) {
-      std::snprintf(what, sizeof what, "M0 = %.3g, theta = %.2f", m0, theta);
-      progress.update(done, what);
-      TreeConfig config;
-      config.theta = theta;
-      if (o.leaf_size > 0) config.leaf_size = o.leaf_size;
-      if (o.soft_open >= 0) config.soft_open = o.soft_open;
-      if (o.group_vectors > 0) config.group_vectors = o.group_vectors;
-      config.vector_width = o.vector_width;
-      config.bmax_opening = o.bmax_opening;
-      TreeSolver solver(rt, config);
-      const Vec3 origin{};
-      double full_cpu = 0;
-      const double full =
-          median_seconds(*rt, o.common, [&] { solver.compute(dp, all, origin, units::G, acc); }, &full_cpu);
-      const TreeStats stats = solver.last_stats();
-      const auto full_acc = acc.read(*rt);
-      const Percentiles err = acc_errors(full_acc, sample, ref), gc_err = acc_errors(full_acc, gc_sample, gc_ref);
-      // The GC alone as block steps ask for it (a refit of the full evaluation's tree),
-      // then with a fresh build each time; the build alone: a walk for one target costs
-      // next to nothing.
-      const double active = median_seconds(*rt, o.common, [&] { solver.compute(dp, gc_set, origin, units::G, acc); });
-      TreeConfig rebuild_config = config;
-      rebuild_config.refit_subsets = false;
-      TreeSolver rebuilding(rt, rebuild_config);
-      const double build =
-          median_seconds(*rt, o.common, [&] { rebuilding.compute(dp, one_set, origin, units::G, acc); });
-      const double active_rebuilt =
-          median_seconds(*rt, o.common, [&] { rebuilding.compute(dp, gc_set, origin, units::G, acc); });
+    const BodyCase body{dp, all, gc_set, one_set, sample, gc_sample, ref, gc_ref, acc};
+    auto report = [&](const Row& r) {
       progress.clear();
       done += m0;
-      std::fprintf(out, "%6.2f %10.4f %10.4f %10.4f %12.0f %8.0f %8.0f %10.2e %10.2e %10.2e %11.4f %8.2f %11.4f %10.2e\n", theta,
-                   full, full_cpu, build, stats.interactions(), stats.particle_interactions, stats.cell_interactions,
-                   err.median, err.p99, err.max, active, active / full, active_rebuilt, gc_err.median);
+      std::fprintf(out, "%6s %6.2f %10.4f %10.4f %10.4f %12.0f %8.0f %8.0f %10.2e %10.2e %10.2e %11.4f %8.2f %11.4f %10.2e\n",
+                   r.solver.c_str(), r.theta, r.full, r.full_cpu, r.build, r.stats.interactions(),
+                   r.stats.particle_interactions, r.stats.cell_interactions, r.err.median, r.err.p99, r.err.max,
+                   r.active, r.active / r.full, r.active_rebuilt, r.gc_err.median);
       std::fflush(out);
+      // Today's keys, one record per solver and theta; `solver` tells them apart.
       records.push_back({{"benchmark", "tree"},
+                         {"solver", r.solver},
                          {"subhalo_mass", m0},
                          {"n", n},
-                         {"theta", theta},
-                         {"seconds_per_evaluation", full},
-                         {"cpu_seconds_per_evaluation", full_cpu},
-                         {"build_seconds", build},
-                         {"interactions_per_particle", stats.interactions()},
-                         {"particle_interactions_per_particle", stats.particle_interactions},
-                         {"cell_interactions_per_particle", stats.cell_interactions},
-                         {"nodes", stats.nodes},
-                         {"levels", stats.levels},
-                         {"median_error", err.median},
-                         {"p99_error", err.p99},
-                         {"max_error", err.max},
+                         {"theta", r.theta},
+                         {"seconds_per_evaluation", r.full},
+                         {"cpu_seconds_per_evaluation", r.full_cpu},
+                         {"build_seconds", r.build},
+                         {"interactions_per_particle", r.stats.interactions()},
+                         {"particle_interactions_per_particle", r.stats.particle_interactions},
+                         {"cell_interactions_per_particle", r.stats.cell_interactions},
+                         {"nodes", r.stats.nodes},
+                         {"levels", r.stats.levels},
+                         {"median_error", r.err.median},
+                         {"p99_error", r.err.p99},
+                         {"max_error", r.err.max},
                          {"error_sample", sample.size()},
-                         {"gc_median_error", gc_err.median},
-                         {"gc_p99_error", gc_err.p99},
+                         {"gc_median_error", r.gc_err.median},
+                         {"gc_p99_error", r.gc_err.p99},
                          {"active_particles", gc_stars},
-                         {"active_seconds", active},
-                         {"active_fraction", active / full},
-                         {"active_seconds_rebuilt", active_rebuilt},
-                         {"config", solver.config().describe()},
+                         {"active_seconds", r.active},
+                         {"active_fraction", r.active / r.full},
+                         {"active_seconds_rebuilt", r.active_rebuilt},
+                         {"config", r.config},
                          {"device", rt->info().name},
                          {"platform", rt->info().platform},
                          {"repeats", o.common.repeats},
                          {"warmup", o.common.warmup}});
+    };
+    for (const auto& name : o.solvers) {
+      for (double theta : name == "tree" ? o.thetas : o.fmm_thetas) {
+        std::snprintf(what, sizeof what, "M0 = %.3g, %s theta = %.2f", m0, name.c_str(), theta);
+        progress.update(done, what);
+        if (name == "tree") {
+          TreeConfig c = tree_config(theta), rebuild = c;
+          rebuild.refit_subsets = false;
+          TreeSolver solver(rt, c), rebuilding(rt, rebuild);
+          report(measure(*rt, o.common, solver, rebuilding, body, theta));
+        } else {
+          FmmConfig c = fmm_config(theta), rebuild = c;
+          rebuild.refit_subsets = false;
+          FmmSolver solver(rt, c), rebuilding(rt, rebuild);
+          report(measure(*rt, o.common, solver, rebuilding, body, theta));
+        }
+      }
     }
   }
   progress.finish();

@@ -49,11 +49,15 @@ Action add_bench_command(CLI::App& app) {
   s->add_option("--particle-mass", sample->particle_mass, "particle mass [Msun]");
 
   auto tree = std::make_shared<BenchTreeOptions>();
-  auto* t = bench->add_subcommand("tree", "Tree-code forces on the standard GC-in-subhalo bodies: time and error per theta");
+  auto* t = bench->add_subcommand("tree", "Tree and FMM forces on the standard GC-in-subhalo bodies, side by side: time and error per theta");
   add_common(t, tree->common);
   t->add_option("--sizes", tree->sizes, "Subhalo masses M0 [Msun] of the bodies (1e8: 1.43e5 particles, 1e9: 1.34e6)")
       ->delimiter(',')->check(CLI::PositiveNumber);
-  t->add_option("--thetas", tree->thetas, "Opening angles (comma-separated)")->delimiter(',')->check(CLI::Range(0.0, 1.0));
+  t->add_option("--solvers", tree->solvers, "Solvers to compare (comma-separated: tree, fmm)")->delimiter(',');
+  t->add_option("--thetas", tree->thetas, "Tree opening angles (comma-separated)")->delimiter(',')->check(CLI::Range(0.0, 1.0));
+  t->add_option("--fmm-thetas", tree->fmm_thetas, "FMM opening angles (comma-separated, > 0)")
+      ->delimiter(',')->check(CLI::Range(1e-3, 1.0));
+  t->add_option("--fmm-order", tree->fmm_order, "FMM expansion order, 2..6 (default: the solver's)");
   t->add_option("--sample", tree->sample, "Particles checked against the double-precision direct sum")
       ->check(CLI::PositiveNumber);
   t->add_option("--leaf-size", tree->leaf_size, "Particles per leaf (default: the solver's)");
