@@ -22,11 +22,21 @@ inline int fmm_index(int nx, int ny, int nz) {
   return o * (o + 1) * (o + 2) / 6 + t * (t + 1) / 2 + nz;
 }
 
-inline double fmm_binom(int a, int b) {  // small binomial coefficients, a <= 8
-  double r = 1.0;
-  for (int i = 1; i <= b; ++i) r = r * (double)(a - b + i) / (double)i;
-  return r;
-}
+// binom(a, b) for a, b <= 8 (orders up to 6 with a quadrupole source).
+__constant double fmm_binom_table[9][9] = {
+    {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 2.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 3.0, 3.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 4.0, 6.0, 4.0, 1.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 5.0, 10.0, 10.0, 5.0, 1.0, 0.0, 0.0, 0.0},
+    {1.0, 6.0, 15.0, 20.0, 15.0, 6.0, 1.0, 0.0, 0.0},
+    {1.0, 7.0, 21.0, 35.0, 35.0, 21.0, 7.0, 1.0, 0.0},
+    {1.0, 8.0, 28.0, 56.0, 70.0, 56.0, 28.0, 8.0, 1.0}};
+inline double fmm_binom(int a, int b) { return fmm_binom_table[a][b]; }
+
+// 1/o for the recurrence (o <= 8).
+__constant double fmm_inverse[9] = {0.0, 1.0, 0.5, 1.0 / 3.0, 0.25, 0.2, 1.0 / 6.0, 1.0 / 7.0, 0.125};
 
 // a[idx(n)] for |n| <= order at X (with e^2 in R^2 = X^2 + e^2).
 inline void fmm_derivatives(const double3 X, const double e2, const int order, double* a) {
@@ -44,7 +54,7 @@ inline void fmm_derivatives(const double3 X, const double e2, const int order, d
         if (nx > 1) s2 += a[fmm_index(nx - 2, ny, nz)];
         if (ny > 1) s2 += a[fmm_index(nx, ny - 2, nz)];
         if (nz > 1) s2 += a[fmm_index(nx, ny, nz - 2)];
-        a[fmm_index(nx, ny, nz)] = -((2 * o - 1) * s1 + (o - 1) * s2) * inv_R2 / (double)o;
+        a[fmm_index(nx, ny, nz)] = -((2 * o - 1) * s1 + (o - 1) * s2) * inv_R2 * fmm_inverse[o];
       }
     }
   }

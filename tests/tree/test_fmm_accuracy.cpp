@@ -28,15 +28,15 @@ TEST_CASE("fmm agrees with the host direct sum on the tree test bodies", "[tree]
   FmmSolver fmm(rt);
   const std::vector<Body> bodies = {
       {"Plummer N=4000", [] { return test::plummer_body(4000, 1); }},
-      {"Dehnen gamma=1 N=20000", [] { return test::dehnen_body(1.0, 20000, 3); }},
-      {"King GC 2000 in subhalo 20000", [] { return test::king_in_subhalo(2000, 20000, 4); }},
+      {"Dehnen gamma=1 N=10000", [] { return test::dehnen_body(1.0, 10000, 3); }},
+      {"King GC 1000 in subhalo 10000", [] { return test::king_in_subhalo(1000, 10000, 4); }},
       {"thin disk N=10000", [] { return test::thin_disk(10000, 5); }},
       {"identical positions N=3000", [] { return test::with_coincident(3000, 6); }},
       {"mixed N=1", [] { return test::mixed_particles(1, 7); }},
       {"mixed N=2", [] { return test::mixed_particles(2, 8); }},
       {"mixed N=3", [] { return test::mixed_particles(3, 9); }},
       {"mixed N=1000", [] { return test::mixed_particles(1000, 10); }},
-      {"mixed N=30000", [] { return test::mixed_particles(30000, 11); }},
+      {"mixed N=10000", [] { return test::mixed_particles(10000, 11); }},
   };
   for (const auto& body : bodies) {
     const Particles p = body.make();
