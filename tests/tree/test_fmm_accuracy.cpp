@@ -1,9 +1,8 @@
-// The cell-cell solver (FmmSolver) against the double-precision host sum on the tree
-// tests' bodies, and its error as a function of its opening angle.
+// The cell-cell solver's error as a function of its opening angle and expansion order
+// (its agreement with the host direct sum on every body: test_tree_accuracy.cpp).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <vector>
 
 #include "sim/fmm_solver.h"
@@ -13,48 +12,6 @@
 #include "units.h"
 
 using namespace gcstream;
-
-namespace {
-
-struct Body {
-  const char* name;
-  std::function<Particles()> make;
-};
-
-}  // namespace
-
-TEST_CASE("fmm agrees with the host direct sum on the tree test bodies", "[tree][fmm]") {
-  auto rt = test::runtime();
-  FmmSolver fmm(rt);
-  const std::vector<Body> bodies = {
-      {"Plummer N=4000", [] { return test::plummer_body(4000, 1); }},
-      {"Dehnen gamma=1 N=10000", [] { return test::dehnen_body(1.0, 10000, 3); }},
-      {"King GC 1000 in subhalo 10000", [] { return test::king_in_subhalo(1000, 10000, 4); }},
-      {"thin disk N=10000", [] { return test::thin_disk(10000, 5); }},
-      {"identical positions N=3000", [] { return test::with_coincident(3000, 6); }},
-      {"mixed N=1", [] { return test::mixed_particles(1, 7); }},
-      {"mixed N=2", [] { return test::mixed_particles(2, 8); }},
-      {"mixed N=3", [] { return test::mixed_particles(3, 9); }},
-      {"mixed N=1000", [] { return test::mixed_particles(1000, 10); }},
-      {"mixed N=10000", [] { return test::mixed_particles(10000, 11); }},
-  };
-  for (const auto& body : bodies) {
-    const Particles p = body.make();
-    const auto sample = test::sample_indices(p.size(), 1000, 42);
-    const auto e = test::errors_on_sample(test::device_forces(fmm, p, units::G), p, units::G, sample);
-    std::printf("fmm    %-32s %s\n", body.name, e.summary().c_str());
-    INFO(body.name << ": " << e.summary());
-    if (p.size() <= 3) {
-      // No cell is accepted: the double pair sum alone, with float32 softening lengths.
-      CHECK(e.max_acc < 1e-8);
-      CHECK(e.max_pot < 1e-8);
-    } else {
-      CHECK(e.median_acc <= 2e-3);
-      CHECK(e.p99_acc <= 1e-2);
-      CHECK(e.max_pot < 3e-3);  // (1.4e-3 on the Dehnen body: the tree's bound is 1e-3)
-    }
-  }
-}
 
 TEST_CASE("fmm error decreases monotonically with its opening angle", "[tree][fmm]") {
   auto rt = test::runtime();

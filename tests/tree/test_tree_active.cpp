@@ -1,11 +1,12 @@
 // Forces on an active subset equal the same particles' forces from a full evaluation
-// (for both solvers), and entries of inactive particles are left alone.
+// (for every solver), and entries of inactive particles are left alone.
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <cstring>
 
 #include "ic/rng.h"
 #include "sim/direct_solver.h"
+#include "sim/fmm_solver.h"
 #include "sim/tree_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
@@ -30,10 +31,11 @@ std::vector<cl_double4> forces_over_sentinel(ForceSolver& solver, const Particle
 
 }  // namespace
 
-TEST_CASE("active-subset forces equal those of a full evaluation", "[tree][direct]") {
+TEST_CASE("active-subset forces equal those of a full evaluation", "[tree][direct][fmm]") {
   auto rt = test::runtime();
   DirectSolver direct(rt);
   TreeSolver tree(rt);
+  FmmSolver fmm(rt);
   const Particles p = test::king_in_subhalo(1000, 10000, 31);
   std::vector<std::uint32_t> gc(1000);
   for (std::uint32_t i = 0; i < 1000; ++i) gc[i] = i;
@@ -41,7 +43,8 @@ TEST_CASE("active-subset forces equal those of a full evaluation", "[tree][direc
   std::vector<std::uint32_t> scattered = test::sample_indices(p.size(), 300, 5);
   std::reverse(scattered.begin(), scattered.end());
   scattered.push_back(scattered[7]);
-  for (ForceSolver* solver : {static_cast<ForceSolver*>(&direct), static_cast<ForceSolver*>(&tree)}) {
+  for (ForceSolver* solver :
+       {static_cast<ForceSolver*>(&direct), static_cast<ForceSolver*>(&tree), static_cast<ForceSolver*>(&fmm)}) {
     const auto full = forces_over_sentinel(*solver, p, {});
     for (const auto* list : {&gc, &scattered}) {
       const auto part = forces_over_sentinel(*solver, p, *list);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/fmm_solver.h"
 #include "sim/tree_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
@@ -11,54 +12,68 @@
 using namespace gcstream;
 using Catch::Matchers::Contains;
 
-TEST_CASE("tree refuses degenerate input with a clear error", "[tree]") {
+TEST_CASE("tree and fmm refuse degenerate input with a clear error", "[tree][fmm]") {
   auto rt = test::runtime();
-  TreeSolver solver(rt);
+  TreeSolver tree(rt);
+  FmmSolver fmm(rt);
   const Particles good = test::mixed_particles(500, 41);
+  for (ForceSolver* s : {static_cast<ForceSolver*>(&tree), static_cast<ForceSolver*>(&fmm)}) {
+    ForceSolver& solver = *s;
+    INFO(solver.name());
 
-  Particles one_point = good;
-  for (auto& x : one_point.pos) x = Vec3{1, 2, 3};
-  CHECK_THROWS_WITH(test::device_forces(solver, one_point, units::G), Contains("at one point"));
+    Particles one_point = good;
+    for (auto& x : one_point.pos) x = Vec3{1, 2, 3};
+    CHECK_THROWS_WITH(test::device_forces(solver, one_point, units::G), Contains("at one point"));
 
-  Particles nan = good;
-  nan.pos[17].y = std::nan("");
-  CHECK_THROWS_WITH(test::device_forces(solver, nan, units::G), Contains("NaN or infinite"));
+    Particles nan = good;
+    nan.pos[17].y = std::nan("");
+    CHECK_THROWS_WITH(test::device_forces(solver, nan, units::G), Contains("NaN or infinite"));
 
-  Particles inf = good;
-  inf.pos[3].z = INFINITY;
-  inf.mass[9] = -INFINITY;
-  CHECK_THROWS_WITH(test::device_forces(solver, inf, units::G), Contains("2 of 500 particles"));
+    Particles inf = good;
+    inf.pos[3].z = INFINITY;
+    inf.mass[9] = -INFINITY;
+    CHECK_THROWS_WITH(test::device_forces(solver, inf, units::G), Contains("2 of 500 particles"));
 
-  Particles massless = good;
-  for (auto& m : massless.mass) m = 0;
-  CHECK_THROWS_WITH(test::device_forces(solver, massless, units::G), Contains("total mass"));
+    Particles massless = good;
+    for (auto& m : massless.mass) m = 0;
+    CHECK_THROWS_WITH(test::device_forces(solver, massless, units::G), Contains("total mass"));
 
+    // The solver is still usable afterwards.
+    const auto e = test::compare_with_reference(solver, good, units::G);
+    INFO(e.summary());
+    CHECK(e.median_acc <= 1e-3);
+  }
   CHECK_THROWS_AS(TreeConfig{-0.1}.resolved(rt->info()), std::invalid_argument);
-
-  // The solver is still usable afterwards.
-  const auto e = test::compare_with_reference(solver, good, units::G);
-  INFO(e.summary());
-  CHECK(e.median_acc <= 1e-3);
+  CHECK_THROWS_WITH(FmmConfig{0.0}.resolved(rt->info()), Contains("theta"));
+  FmmConfig bad_order;
+  bad_order.order = 9;
+  CHECK_THROWS_WITH(bad_order.resolved(rt->info()), Contains("order"));
 }
 
-TEST_CASE("tree handles a lone particle and massless particles among massive ones", "[tree]") {
+TEST_CASE("tree and fmm handle a lone particle and massless particles among massive ones", "[tree][fmm]") {
   auto rt = test::runtime();
-  TreeSolver solver(rt);
-  Particles lone;
-  lone.push_back({0.1, 0.2, 0.3}, {}, 10.0, 0.0);
-  const auto f = test::device_forces(solver, lone, units::G);
-  CHECK(f[0].s[0] == 0.0);
-  CHECK(f[0].s[3] == 0.0);
+  TreeSolver tree(rt);
+  FmmSolver fmm(rt);
+  for (ForceSolver* s : {static_cast<ForceSolver*>(&tree), static_cast<ForceSolver*>(&fmm)}) {
+    ForceSolver& solver = *s;
+    INFO(solver.name());
+    Particles lone;
+    lone.push_back({0.1, 0.2, 0.3}, {}, 10.0, 0.0);
+    const auto f = test::device_forces(solver, lone, units::G);
+    CHECK(f[0].s[0] == 0.0);
+    CHECK(f[0].s[3] == 0.0);
 
-  Particles p = test::mixed_particles(2000, 43);
-  for (std::size_t i = 0; i < p.size(); i += 3) p.mass[i] = 0;  // tracers
-  const auto e = test::compare_with_reference(solver, p, units::G);
-  std::printf("tree   with massless tracers          %s\n", e.summary().c_str());
-  CHECK(e.median_acc <= 1e-3);
-  CHECK(e.p99_acc <= 1e-2);
+    Particles p = test::mixed_particles(2000, 43);
+    for (std::size_t i = 0; i < p.size(); i += 3) p.mass[i] = 0;  // tracers
+    const auto e = test::compare_with_reference(solver, p, units::G);
+    std::printf("%-6s with massless tracers          %s\n", solver.name().c_str(), e.summary().c_str());
+    CHECK(e.median_acc <= 1e-3);
+    CHECK(e.p99_acc <= 1e-2);
+  }
 }
 
-TEST_CASE("tree: coincident point masses (zero softening, r = 0) contribute nothing, as on the host", "[tree]") {
+TEST_CASE("tree and fmm: coincident point masses (zero softening, r = 0) contribute nothing, as on the host",
+          "[tree][fmm]") {
   auto rt = test::runtime();
   Particles p = test::mixed_particles(2000, 47);
   for (std::size_t i = 0; i < 200; ++i) p.softening[i] = 0.0;
@@ -75,4 +90,9 @@ TEST_CASE("tree: coincident point masses (zero softening, r = 0) contribute noth
     CHECK(e.max_acc < (theta == 0.0 ? 1e-4 : 1e-2));
     CHECK(e.max_pot < (theta == 0.0 ? 1e-5 : 1e-3));
   }
+  FmmSolver fmm(rt);
+  const auto e = test::errors_on_sample(test::device_forces(fmm, p, units::G), p, units::G, sample);
+  std::printf("fmm    coincident point masses        %s\n", e.summary().c_str());
+  CHECK(e.max_acc < 1e-2);
+  CHECK(e.max_pot < 1e-3);
 }
