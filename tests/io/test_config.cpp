@@ -191,8 +191,8 @@ TEST_CASE("overrides (-P): same checks, errors name the override", "[io][config]
   CHECK_THAT(error_of([&] { c.apply_override("Clusters:W0=3"); }), Contains("unknown section 'Clusters'"));
   // Removed (its block steps lost energy linearly): refused like any unknown key.
   CHECK_THAT(error_of([&] { c.apply_override("Integration:eta_jerk=0.03"); }), Contains("unknown key Integration:eta_jerk"));
-  CHECK_THAT(error_of([&] { c.apply_override("Gravity:solver=fmm"); }),
-             Contains("Gravity:solver") && Contains("auto | direct | tree"));
+  CHECK_THAT(error_of([&] { c.apply_override("Gravity:solver=falcon"); }),
+             Contains("Gravity:solver") && Contains("auto | direct | tree | fmm"));
   CHECK_THAT(error_of([&] { c.apply_override("Integration:levels=2.5"); }), Contains("not an integer"));
   CHECK_THAT(error_of([&] { c.apply_override("Integration:levels=[1, 2]"); }), Contains("expected a single integer"));
   CHECK_THAT(error_of([&] { c.apply_override("Integration:levels=21"); }), Contains("[0, 20]"));
