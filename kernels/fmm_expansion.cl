@@ -9,6 +9,8 @@
 //   L_k = -sum_n Q_n C(n+k, k) a_{n+k}(z - c),   Q_0 = G M, Q_{e_i+e_j} = G S_ij,
 // C(n+k, k) = prod_i binom(n_i + k_i, k_i) (the dipole vanishes about the centre of mass).
 // Coefficients are stored by total order, then by (ny + nz), then nz (fmm_index).
+// Every loop has constant bounds once inlined: fully unrolled, the indices and
+// binomials fold into constants (the looped code was ~10x slower on PoCL).
 
 #ifndef FMM_ORDER
 #define FMM_ORDER 3
@@ -43,8 +45,11 @@ inline void fmm_derivatives(const double3 X, const double e2, const int order, d
   const double R2 = dot(X, X) + e2;
   const double inv_R2 = 1.0 / R2;
   a[0] = sqrt(inv_R2);
+  #pragma unroll
   for (int o = 1; o <= order; ++o) {
+    #pragma unroll
     for (int t = 0; t <= o; ++t) {
+      #pragma unroll
       for (int nz = 0; nz <= t; ++nz) {
         const int ny = t - nz, nx = o - t;
         double s1 = 0.0, s2 = 0.0;
@@ -68,11 +73,15 @@ __constant int fmm_src_n[7][3] = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 2}, {1
 inline void fmm_m2l(const double3 X, const double e2, const double* Q, const int order, double* L) {
   double a[FMM_NA];
   fmm_derivatives(X, e2, order + 2, a);
+  #pragma unroll
   for (int o = 0; o <= order; ++o) {
+    #pragma unroll
     for (int t = 0; t <= o; ++t) {
+      #pragma unroll
       for (int kz = 0; kz <= t; ++kz) {
         const int ky = t - kz, kx = o - t;
         double s = 0.0;
+        #pragma unroll
         for (int q = 0; q < 7; ++q) {
           const int nx = fmm_src_n[q][0], ny = fmm_src_n[q][1], nz = fmm_src_n[q][2];
           const double c = fmm_binom(nx + kx, kx) * fmm_binom(ny + ky, ky) * fmm_binom(nz + kz, kz);
@@ -87,8 +96,11 @@ inline void fmm_m2l(const double3 X, const double e2, const double* Q, const int
 // y^k for |k| <= FMM_ORDER.
 inline void fmm_powers(const double3 y, double* yk) {
   yk[0] = 1.0;
+  #pragma unroll
   for (int o = 1; o <= FMM_ORDER; ++o)
+    #pragma unroll
     for (int t = 0; t <= o; ++t)
+      #pragma unroll
       for (int nz = 0; nz <= t; ++nz) {
         const int ny = t - nz, nx = o - t;
         yk[fmm_index(nx, ny, nz)] = nx > 0   ? y.x * yk[fmm_index(nx - 1, ny, nz)]
@@ -101,13 +113,19 @@ inline void fmm_powers(const double3 y, double* yk) {
 inline void fmm_l2l(const double* L, const double3 d, double* out) {
   double dk[FMM_NL];
   fmm_powers(d, dk);
+  #pragma unroll
   for (int o = 0; o <= FMM_ORDER; ++o)
+    #pragma unroll
     for (int t = 0; t <= o; ++t)
+      #pragma unroll
       for (int jz = 0; jz <= t; ++jz) {
         const int jy = t - jz, jx = o - t;
         double s = 0.0;
+        #pragma unroll
         for (int o2 = o; o2 <= FMM_ORDER; ++o2)
+          #pragma unroll
           for (int t2 = 0; t2 <= o2; ++t2)
+            #pragma unroll
             for (int kz = 0; kz <= t2; ++kz) {
               const int ky = t2 - kz, kx = o2 - t2;
               if (kx < jx || ky < jy || kz < jz) continue;
@@ -123,8 +141,11 @@ inline double4 fmm_l2p(const double* L, const double3 y) {
   double yk[FMM_NL];
   fmm_powers(y, yk);
   double phi = 0.0, gx = 0.0, gy = 0.0, gz = 0.0;
+  #pragma unroll
   for (int o = 0; o <= FMM_ORDER; ++o)
+    #pragma unroll
     for (int t = 0; t <= o; ++t)
+      #pragma unroll
       for (int kz = 0; kz <= t; ++kz) {
         const int ky = t - kz, kx = o - t;
         const double l = L[fmm_index(kx, ky, kz)];
