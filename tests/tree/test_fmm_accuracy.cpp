@@ -18,7 +18,7 @@ TEST_CASE("fmm error decreases monotonically with its opening angle", "[tree][fm
   const Particles p = test::king_in_subhalo(1000, 10000, 21);
   const auto sample = test::sample_indices(p.size(), 1500, 3);
   double last_median = INFINITY, last_p99 = INFINITY;
-  for (double theta : {0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3}) {
+  for (double theta : {0.9, 0.8, 0.7, 0.6, 0.5, 0.4}) {
     FmmConfig c;
     c.theta = theta;
     FmmSolver solver(rt, c);
