@@ -37,6 +37,11 @@ struct FmmConfig {
 // on the tree of TreeBuilder. One launch per tree level; a target's force depends only
 // on the nodes above it, so an active subset runs only the nodes holding active
 // particles and gets bitwise the forces of a full evaluation.
+// Not yet fast: on the 1.43e5 bench body (gcstream bench tree, 2 loaded cores) it took
+// 51 CPU s per evaluation at median 1.0e-4 / p99 1.1e-3, the tree 0.61 CPU s at
+// 5.8e-4 / 3.6e-3. Scalar double M2L at order 5 and double P2P dominate; the next
+// steps are SIMD over interaction lists (float P2P as tree_walk.cl) and a lower order
+// with a larger theta where the errors allow.
 class FmmSolver final : public ForceSolver {
  public:
   explicit FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config = {});
