@@ -5,13 +5,15 @@
 
 #include "cl/runtime.h"
 #include "io/config.h"
+#include "sim/fmm_solver.h"
 #include "sim/force_solver.h"
 #include "sim/tree_config.h"
 
 namespace gcstream {
 
-// Which self-gravity solver a run uses: "direct", "tree", or "auto".
-enum class SolverKind { automatic, direct, tree };
+// Which self-gravity solver a run uses: "direct", "tree", "fmm" (cell-cell
+// interactions), or "auto".
+enum class SolverKind { automatic, direct, tree, fmm };
 
 // Throws std::invalid_argument naming the allowed values.
 SolverKind parse_solver_kind(const std::string& name);
@@ -22,11 +24,12 @@ SolverKind parse_solver_kind(const std::string& name);
 struct ForceSolverSettings {
   SolverKind kind = SolverKind::automatic;
   TreeConfig tree;
+  FmmConfig fmm;
   std::size_t direct_max_particles = 20000;  // the schema's default of Gravity:direct_max_particles
 
-  // Gravity:solver, theta, direct_max_particles.
+  // Gravity:solver, theta, fmm_theta, direct_max_particles.
   static ForceSolverSettings from_config(const io::RunConfig& cfg);
-  // direct or tree for n particles.
+  // The solver for n particles (auto resolved).
   SolverKind choose(std::size_t n) const;
 };
 

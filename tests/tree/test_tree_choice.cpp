@@ -20,5 +20,7 @@ TEST_CASE("auto picks the direct solver up to direct_max_particles and the tree 
   CHECK(make_force_solver(rt, s, 10)->name() == "tree");
   s.kind = parse_solver_kind("direct");
   CHECK(make_force_solver(rt, s, 1 << 20)->name() == "direct");
-  CHECK_THROWS_WITH(parse_solver_kind("fmm"), Catch::Matchers::Contains("auto, direct or tree"));
+  s.kind = parse_solver_kind("fmm");
+  CHECK(make_force_solver(rt, s, 10)->name() == "fmm");
+  CHECK_THROWS_WITH(parse_solver_kind("falcon"), Catch::Matchers::Contains("auto, direct, tree or fmm"));
 }

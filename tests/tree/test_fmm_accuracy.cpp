@@ -1,0 +1,54 @@
+// The cell-cell solver's error as a function of its opening angle and expansion order
+// (its agreement with the host direct sum on every body: test_tree_accuracy.cpp).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "sim/fmm_solver.h"
+#include "support/force_check.h"
+#include "support/test_runtime.h"
+#include "tree_bodies.h"
+#include "units.h"
+
+using namespace gcstream;
+
+TEST_CASE("fmm error decreases monotonically with its opening angle", "[tree][fmm]") {
+  auto rt = test::runtime();
+  const Particles p = test::king_in_subhalo(1000, 10000, 21);
+  const auto sample = test::sample_indices(p.size(), 1500, 3);
+  double last_median = INFINITY, last_p99 = INFINITY;
+  for (double theta : {0.9, 0.8, 0.7, 0.6, 0.5, 0.4}) {
+    FmmConfig c;
+    c.theta = theta;
+    FmmSolver solver(rt, c);
+    const auto e = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
+    const auto s = solver.last_stats();
+    std::printf("fmm theta=%.1f %s; %.0f pairs + %.1f cells per particle\n", theta, e.summary().c_str(),
+                s.particle_interactions, s.cell_interactions);
+    INFO("theta " << theta << ": " << e.summary());
+    CHECK(e.median_acc < last_median);
+    CHECK(e.p99_acc < last_p99);
+    last_median = e.median_acc;
+    last_p99 = e.p99_acc;
+  }
+}
+
+TEST_CASE("fmm error falls with the expansion order", "[tree][fmm]") {
+  auto rt = test::runtime();
+  const Particles p = test::king_in_subhalo(1000, 10000, 23);
+  const auto sample = test::sample_indices(p.size(), 1000, 4);
+  double last_median = INFINITY, last_p99 = INFINITY;
+  for (unsigned order : {2u, 3u, 4u, 5u, 6u}) {
+    FmmConfig c;
+    c.order = order;
+    FmmSolver solver(rt, c);
+    const auto e = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
+    std::printf("fmm order=%u theta=%.2f %s\n", order, c.theta, e.summary().c_str());
+    INFO("order " << order << ": " << e.summary());
+    CHECK(e.median_acc < last_median);
+    CHECK(e.p99_acc < last_p99);
+    last_median = e.median_acc;
+    last_p99 = e.p99_acc;
+  }
+}
