@@ -111,13 +111,18 @@ std::vector<Group> group_measurements(const CsvTable& t, const std::string& grou
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string& key = t.rows[r][g];
     if (key.empty()) throw std::runtime_error(t.source + " line " + std::to_string(t.line[r]) + ": empty " + group_column);
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& gr) { return gr.name == key; });
+    if (it == groups.end()) it = groups.insert(groups.end(), Group{key, {}, {}, {}});
+    const std::string row_name = name >= 0 && !t.rows[r][name].empty() ? t.rows[r][name] : "row " + std::to_string(t.line[r]);
+    if (trim(t.rows[r][v]).empty() && trim(t.rows[r][e]).empty()) {
+      it->without_value.push_back(row_name);
+      continue;
+    }
     const double x = cell_number(t, r, v), err = cell_number(t, r, e);
     if (err <= 0)
       throw std::runtime_error(t.source + " line " + std::to_string(t.line[r]) + ": " + t.header[e] + " = " + t.rows[r][e] +
                                ": uncertainties must be positive");
-    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& gr) { return gr.name == key; });
-    if (it == groups.end()) it = groups.insert(groups.end(), Group{key, {}, {}});
-    it->stream_names.push_back(name >= 0 && !t.rows[r][name].empty() ? t.rows[r][name] : "row " + std::to_string(t.line[r]));
+    it->stream_names.push_back(row_name);
     it->m.x.push_back(x);
     it->m.err.push_back(err);
   }

@@ -36,12 +36,15 @@ struct Group {
   std::string name;
   std::vector<std::string> stream_names;  // the `name` column, or "row N"
   Measurements m;
+  // Rows whose value and uncertainty cells are both empty: runs without a stream, as
+  // `gcstream suite collect` lists them; left out of the fit, and named.
+  std::vector<std::string> without_value;
 };
 
 // The rows grouped by `group_column` (in order of first appearance), each with the values
 // of `value_column` and their uncertainties `value_column`_err (> 0; for a suffixed column
 // such as w_pc_10deg also w_pc_err_10deg). Throws on a missing
-// column, a value that is not a finite number, an uncertainty <= 0, or a group of fewer
+// column, a value that is not a finite number (an empty cell pair is a run without a stream, left out), an uncertainty <= 0, or a group of fewer
 // than 3 streams.
 std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column);
 

@@ -26,7 +26,7 @@ function(gcstream_test name)
 endfunction()
 
 # One test program per folder: tests/<area>/*.cpp -> test_<area>.
-foreach(area cl kernels sim potential orbit ic tree io analysis run)
+foreach(area cl kernels sim potential orbit ic tree io analysis run suite)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     gcstream_test(test_${area} ${sources})
@@ -35,11 +35,18 @@ endforeach()
 
 target_link_libraries(test_sim PRIVATE gcstream_run)  # the run's force-reference choice
 target_link_libraries(test_run PRIVATE gcstream_run)  # the run driver's parts (progress)
+target_link_libraries(test_suite PRIVATE gcstream_suite)
 
 gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp e2e/test_population_cli.cpp)
 target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_e2e gcstream)
+
+# Suites end to end: plans, the local executor and a real single-node Slurm.
+gcstream_test(test_suite_e2e e2e/test_suite_cli.cpp e2e/test_suite_run.cpp)
+target_link_libraries(test_suite_e2e PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_suite_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_suite_e2e gcstream)
 
 # pynbody, yt, astropy and gala on gcstream's outputs (tests/python/CMakeLists.txt).
 add_subdirectory(python)

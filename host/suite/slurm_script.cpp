@@ -60,11 +60,11 @@ std::string sbatch_script(const ScriptInput& in) {
   if (!o.partition.empty()) s += "#SBATCH --partition=" + o.partition + "\n";
   if (o.gpus_per_task > 0) s += "#SBATCH --gpus-per-task=" + std::to_string(o.gpus_per_task) + "\n";
   for (const auto& a : o.sbatch_args) s += "#SBATCH " + a + "\n";
-  s += R"(
+  s += R"SH(
 set -u
-gcstream=)" + q(in.gcstream) + R"(
-suite=)" + q(in.suite_dir) + R"(
-name=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" )" + q(in.task_file) + R"()
+gcstream=)SH" + q(in.gcstream) + R"SH(
+suite=)SH" + q(in.suite_dir) + R"SH(
+name=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" )SH" + q(in.task_file) + R"SH()
 run="$suite/runs/$name"
 log="$suite/slurm/logs/${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}.err"
 echo "gcstream suite task $SLURM_ARRAY_TASK_ID: $name (job $SLURM_JOB_ID, restart ${SLURM_RESTART_COUNT:-0}) on $(hostname)"
@@ -78,7 +78,7 @@ else
 fi
 
 # Slurm signals this shell (B:TERM) before the time limit or on preemption: pass it on,
-# gcstream writes a checkpoint and exits )" + std::to_string(kExitInterrupted) + R"(.
+# gcstream writes a checkpoint and exits )SH" + std::to_string(kExitInterrupted) + R"SH(.
 child=0
 term=0
 forward() { term=1; [ "$child" -ne 0 ] && kill -TERM "$child" 2>/dev/null; }
@@ -89,13 +89,14 @@ wait "$child"
 rc=$?
 if [ "$term" -eq 1 ]; then wait "$child"; rc=$?; fi
 echo "$(date -u +%Y-%m-%dT%H:%M:%SZ) executor=slurm job=${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID} exit=$rc log=$log" >> "$run/attempts.log"
-if [ "$rc" -eq )" + std::to_string(kExitInterrupted) + R"( ]; then
-  echo "gcstream stopped with a checkpoint: requeueing $SLURM_JOB_ID"
-  scontrol requeue "$SLURM_JOB_ID"
+if [ "$rc" -eq )SH" + std::to_string(kExitInterrupted) + R"SH( ]; then
+  # This task only: for task 1 of array 1, SLURM_JOB_ID is 1, which names the whole array.
+  echo "gcstream stopped with a checkpoint: requeueing ${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"
+  scontrol requeue "${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"
   exit 0
 fi
 exit "$rc"
-)";
+)SH";
   return s;
 }
 

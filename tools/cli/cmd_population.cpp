@@ -119,6 +119,12 @@ int run_population(const PopulationCommand& c) {
       throw std::runtime_error("unknown statistic '" + statistic + "' (w_pc, sigma_lz or sigma_vlos)");
     const std::string column = statistic_column(table_file, statistic, c.segment_deg);
     for (const auto& g : group_measurements(table_file, c.group_by, column)) {
+      if (!g.without_value.empty()) {
+        std::string names;
+        for (const auto& n : g.without_value) names += (names.empty() ? "" : ", ") + n;
+        std::fprintf(table, "%s: %zu without %s (no stream) left out: %s\n", g.name.c_str(), g.without_value.size(),
+                     column.c_str(), names.c_str());
+      }
       records.push_back(fit_group(g, statistic, column, c, table));
       points.push_back({{"group", g.name}, {"statistic", statistic}, {"name", g.stream_names}, {"value", g.m.x}, {"err", g.m.err}});
     }

@@ -18,5 +18,6 @@ Action add_plot_command(CLI::App& app);
 Action add_convert_command(CLI::App& app);
 Action add_population_command(CLI::App& app);
 Action add_classify_command(CLI::App& app);
+Action add_suite_command(CLI::App& app);
 
 }  // namespace gcstream::cli

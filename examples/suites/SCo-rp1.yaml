@@ -1,0 +1,12 @@
+# A real subset of Table 1 at full resolution: the small cored subhalo at r_p = 1.0 kpc
+# with v_t = +-2.9 and +-4.9 km/s (4 runs of examples/SCo.yaml, ~20 min each on 2 cores).
+#   gcstream suite plan examples/suites/SCo-rp1.yaml --out suite-SCo-rp1
+#   gcstream suite run suite-SCo-rp1 --jobs 1 && gcstream suite collect suite-SCo-rp1
+Suite:
+  name: SCo-rp1
+  seed: 2021
+Base: ../SCo.yaml
+Grid:
+  Subhalo:model: [SCo]
+  Cluster:r_p: [1.0]
+  Cluster:v_t: [-4.9, -2.9, 2.9, 4.9]

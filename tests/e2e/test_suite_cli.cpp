@@ -1,0 +1,130 @@
+// gcstream suite plan/status/submit without running anything: the paper's 104 runs,
+// a plan that is a no-op when repeated, bad input that leaves DIR as it was, the sbatch
+// script of a dry run, sbatch missing.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "e2e/suite_support.h"
+#include "ic/subhalo_presets.h"
+#include "io/config.h"
+
+namespace {
+
+const std::string kSmoke = std::string(GCSTREAM_SOURCE_DIR) + "/examples/suites/smoke.yaml";
+
+fs::path write_suite(const std::string& name, const std::string& text) {
+  const fs::path p = fresh_dir(name + "-file");
+  fs::create_directories(p);
+  std::ofstream(p / "suite.yaml") << text;
+  return p / "suite.yaml";
+}
+
+const std::string kHead = "Suite: {name: bad}\nBase: " + std::string(GCSTREAM_SOURCE_DIR) + "/examples/SCo.yaml\n";
+
+// One line on stderr, exit 1.
+void expect_refused(const Result& r, const std::string& text) {
+  CHECK(r.status == 1);
+  CHECK_THAT(r.err, Catch::Contains(text));
+  CHECK(lines(r.err) == 1);
+}
+
+}  // namespace
+
+TEST_CASE("suite plan of paper-table1.yaml: Table 1's 104 runs, every config valid, listed by suite status") {
+  const fs::path dir = fresh_dir("table1");
+  const auto r = gcstream("suite plan " + std::string(GCSTREAM_SOURCE_DIR) + "/examples/suites/paper-table1.yaml --out " + dir.string());
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Catch::Contains("planned 104 runs"));
+  const auto runs = by_name(status_json(dir));
+  REQUIRE(runs.size() == 104);
+  std::size_t matched = 0;
+  for (const auto& row : gcstream::ic::table1_rows())
+    for (const auto& l : row.launches)
+      for (int sign : {-1, 1}) {
+        if ((sign < 0 && l.sense == gcstream::ic::Sense::Prograde) || (sign > 0 && l.sense == gcstream::ic::Sense::Retrograde))
+          continue;
+        char name[64];
+        std::snprintf(name, sizeof name, "%s_rp%.1f_vt%.1f", row.model.c_str(), row.r_p, sign * l.v_t);
+        INFO(name);
+        REQUIRE(runs.count(name));
+        const auto& j = runs.at(name);
+        CHECK(j["state"] == "pending");
+        CHECK(j["model"] == row.model);
+        CHECK(j["r_p"].get<double>() == row.r_p);
+        CHECK(j["v_t"].get<double>() == Approx(sign * l.v_t));
+        CHECK(j["Cluster:v_t"].get<double>() == Approx(sign * l.v_t));
+        // The printed L0/Lcirc (0.1 precision, over v_circ printed 2% low: gcstream table1).
+        CHECK(std::abs(std::abs(j["L0_over_Lcirc"].get<double>()) - l.L0_over_Lcirc) < 0.1);
+        // Every config is a valid run config with the derived seed.
+        const auto cfg = gcstream::io::RunConfig::load((dir / "runs" / name / "config.yaml").string());
+        CHECK(cfg.string("Subhalo", "model") == row.model);
+        CHECK(cfg.integer("Seed", "value") == j["seed"].get<std::int64_t>());
+        ++matched;
+      }
+  CHECK(matched == 104);
+  // Planning it again, or its resolved suite.yaml, is a no-op.
+  const std::string manifest = read_text(dir / "manifest.json");
+  for (const std::string& src : {std::string(GCSTREAM_SOURCE_DIR) + "/examples/suites/paper-table1.yaml", (dir / "suite.yaml").string()}) {
+    const auto again = gcstream("suite plan " + src + " --out " + dir.string());
+    CHECK(again.status == 0);
+    CHECK_THAT(again.out, Catch::Contains("already holds this plan (104 runs)"));
+  }
+  CHECK(read_text(dir / "manifest.json") == manifest);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("suite plan refuses bad suites with one line and writes nothing") {
+  const fs::path dir = fresh_dir("bad");
+  expect_refused(gcstream("suite plan " + write_suite("nokey", kHead + "Grid:\n  Cluster:mass_ratio: [1, 2]\n").string() +
+                          " --out " + dir.string()),
+                 "grid key 'Cluster:mass_ratio' does not exist");
+  expect_refused(gcstream("suite plan " + write_suite("empty", kHead + "Grid: {}\n").string() + " --out " + dir.string()),
+                 "the grid is empty");
+  expect_refused(gcstream("suite plan " + write_suite("range", kHead + "Grid:\n  Cluster:W0: [2.5, 3, 20]\n").string() +
+                          " --out " + dir.string()),
+                 "run w020.0: -P Cluster:W0=20: Cluster:W0 = '20'");
+  CHECK_FALSE(fs::exists(dir));
+}
+
+TEST_CASE("An existing suite directory planned from another suite is refused and kept") {
+  const fs::path dir = fresh_dir("other");
+  REQUIRE(gcstream("suite plan " + kSmoke + " --out " + dir.string()).status == 0);
+  std::ofstream(dir / "runs" / "SCu_rp0.5_vt19.6" / "marker.txt") << "an output";
+  const std::string manifest = read_text(dir / "manifest.json"), config = read_text(dir / "runs" / "SCu_rp0.5_vt19.6" / "config.yaml");
+  const auto other = write_suite("other", kHead + "Grid:\n  Cluster:v_t: [1, 2]\n");
+  expect_refused(gcstream("suite plan " + other.string() + " --out " + dir.string()), "was planned from a different suite");
+  CHECK(read_text(dir / "manifest.json") == manifest);
+  CHECK(read_text(dir / "runs" / "SCu_rp0.5_vt19.6" / "config.yaml") == config);
+  // A folder that is not a suite is refused too.
+  expect_refused(gcstream("suite plan " + kSmoke + " --out " + (dir / "runs").string()), "is not a planned suite");
+  // --overwrite replaces the plan and moves the changed run that had outputs aside.
+  const auto over = gcstream("suite plan " + other.string() + " --out " + dir.string() + " --overwrite");
+  REQUIRE(over.status == 0);
+  CHECK_THAT(over.out, Catch::Contains("1 changed run directories moved to replaced/"));
+  bool kept = false;
+  for (const auto& e : fs::directory_iterator(dir / "replaced")) kept = kept || fs::exists(e.path() / "marker.txt");
+  CHECK(kept);
+  CHECK(by_name(status_json(dir)).size() == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("suite submit --dry-run writes the array script, and without sbatch submit is one line and DIR is kept") {
+  const fs::path dir = fresh_dir("dry");
+  REQUIRE(gcstream("suite plan " + kSmoke + " --out " + dir.string()).status == 0);
+  const auto dry = gcstream("suite submit " + dir.string() + " --scheduler slurm --time 02:00:00 --max-parallel 3 --dry-run");
+  REQUIRE(dry.status == 0);
+  const std::string script = read_text(dir / "slurm" / "array.sbatch");
+  CHECK_THAT(script, Catch::Contains("#SBATCH --array=0-7%3") && Catch::Contains("#SBATCH --signal=B:TERM@300") &&
+                         Catch::Contains("#SBATCH --requeue") && Catch::Contains("#SBATCH --time=02:00:00"));
+  const std::string tasks = read_text(dir / "slurm" / "tasks-1.txt");
+  CHECK(lines(tasks) == 8);
+  CHECK_THAT(tasks, Catch::Contains("SCo_rp0.5_vt-11.7\n"));
+  CHECK(nlohmann::json::parse(read_text(dir / "manifest.json"))["slurm_jobs"].empty());
+  const std::string manifest = read_text(dir / "manifest.json");
+  expect_refused(gcstream("suite submit " + dir.string() + " --scheduler slurm", "PATH=/nonexistent"), "sbatch not found on PATH");
+  CHECK(read_text(dir / "manifest.json") == manifest);
+  expect_refused(gcstream("suite submit " + dir.string() + " --scheduler slurm --time 1h --dry-run"), "--time '1h'");
+  expect_refused(gcstream("suite status " + (dir / "runs").string()), "not a planned suite");
+  fs::remove_all(dir);
+}

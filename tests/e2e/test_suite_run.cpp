@@ -1,0 +1,205 @@
+// The smoke suite end to end: through a real single-node Slurm (tools/slurm-test-cluster)
+// with one run given a bad value and tasks signalled before their one-minute limit
+// (requeued, continued from their checkpoints), and through `suite run --jobs 2`
+// stopped by SIGTERM and called again. Both give bitwise the same final states; collect
+// gives the numbers of gcstream analyze; population fits the collected table.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "e2e/suite_support.h"
+
+namespace {
+
+const std::string kSource = GCSTREAM_SOURCE_DIR;
+const std::string kBadRun = "SCo_rp0.5_vt10.8";
+
+// Starts the test cluster; stops it (only its own processes) when it goes out of scope.
+struct TestCluster {
+  fs::path dir;
+  explicit TestCluster(fs::path d) : dir(std::move(d)) {
+    const std::string cmd = kSource + "/tools/slurm-test-cluster start " + dir.string() + " > /dev/null";
+    // tools/setup installs slurm-wlm and munge: a missing Slurm is a failure, not a skip.
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    ::setenv("SLURM_CONF", (dir / "etc" / "slurm.conf").c_str(), 1);
+  }
+  ~TestCluster() {
+    const std::string cmd = kSource + "/tools/slurm-test-cluster stop " + dir.string();
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "could not stop the test cluster in %s\n", dir.c_str());
+    ::unsetenv("SLURM_CONF");
+  }
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Polls suite status until every run is done or failed.
+nlohmann::json wait_until_settled(const fs::path& dir, double timeout_s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (;;) {
+    const auto records = status_json(dir);
+    bool settled = true;
+    for (const auto& r : records) settled = settled && (r["state"] == "done" || r["state"] == "failed");
+    if (settled) return records;
+    if (seconds_since(t0) > timeout_s) {
+      FAIL("the suite did not finish within " << timeout_s << " s: " << records.dump());
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+  }
+}
+
+std::string replace_once(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  REQUIRE(p != std::string::npos);
+  return s.replace(p, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives the same final states") {
+  const fs::path root = fresh_dir("smoke");
+  const fs::path via_slurm = root / "via-slurm", via_local = root / "via-local";
+  fs::create_directories(root);
+  for (const auto& d : {via_slurm, via_local})
+    REQUIRE(gcstream("suite plan " + kSource + "/examples/suites/smoke.yaml --out " + d.string()).status == 0);
+  // One run of the Slurm suite gets a bad value.
+  const fs::path bad_cfg = via_slurm / "runs" / kBadRun / "config.yaml";
+  std::ofstream(bad_cfg.string() + ".new") << replace_once(read_text(bad_cfg), "  W0: 2.5", "  W0: -1");
+  fs::rename(bad_cfg.string() + ".new", bad_cfg);
+
+  double slurm_s = 0, local_s = 0;
+  {
+    TestCluster cluster(root / "cluster");
+    // sbatch refusing the job: one line, nothing recorded.
+    const std::string manifest = read_text(via_slurm / "manifest.json");
+    const auto refused = gcstream("suite submit " + via_slurm.string() + " --scheduler slurm --partition nosuch");
+    CHECK(refused.status == 1);
+    CHECK_THAT(refused.err, Catch::Contains("sbatch refused the job") && Catch::Contains("artition"));
+    CHECK(lines(refused.err) == 1);
+    CHECK(read_text(via_slurm / "manifest.json") == manifest);
+
+    // One-minute tasks, TERM 55 s before the limit: a task running at one of
+    // slurmctld's 30 s time-limit checks checkpoints, is requeued and continues.
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto sub = gcstream("suite submit " + via_slurm.string() +
+                              " --scheduler slurm --time 00:01:00 --signal-seconds 55 --max-parallel 2");
+    REQUIRE(sub.status == 0);
+    CHECK_THAT(sub.out, Catch::Contains("8 array tasks"));
+    const auto again = gcstream("suite submit " + via_slurm.string() + " --scheduler slurm --time 00:01:00");
+    CHECK(again.status == 0);
+    CHECK_THAT(again.out, Catch::Contains("nothing to submit"));
+    const auto records = by_name(wait_until_settled(via_slurm, 300));
+    slurm_s = seconds_since(t0);
+    for (const auto& [name, r] : records) {
+      INFO(name << ": " << r.dump());
+      if (name == kBadRun) {
+        CHECK(r["state"] == "failed");
+        CHECK_THAT(r["error"].get<std::string>(), Catch::Contains("Cluster:W0"));
+      } else {
+        CHECK(r["state"] == "done");
+        CHECK(r["model"].is_string());
+        CHECK(r["Cluster:v_t"].get<double>() == r["v_t"].get<double>());
+      }
+    }
+    // At least one task stopped with a checkpoint (exit 75), was requeued and finished.
+    int requeued = 0;
+    for (const auto& [name, r] : records) {
+      const std::string attempts = read_text(via_slurm / "runs" / name / "attempts.log");
+      if (attempts.find("executor=slurm") != std::string::npos && attempts.find(" exit=75 ") != std::string::npos &&
+          r["state"] == "done")
+        ++requeued;
+    }
+    CHECK(requeued >= 1);
+    const auto table = gcstream("suite status " + via_slurm.string());
+    CHECK_THAT(table.out, Catch::Contains("7 done") && Catch::Contains("1 failed"));
+    std::printf("smoke suite through Slurm: %.1f s for 8 tasks (%d requeued)\n", slurm_s, requeued);
+  }
+
+  // collect: the numbers of gcstream analyze on each final snapshot.
+  const auto collected = gcstream("suite collect " + via_slurm.string() + " --segment-deg 5,10 --json -");
+  REQUIRE(collected.status == 0);
+  int streams = 0;
+  for (const auto& rec : nlohmann::json::parse(collected.out)) {
+    const std::string name = rec["name"];
+    INFO(name);
+    if (name == kBadRun) {
+      CHECK_THAT(rec["reason"].get<std::string>(), Catch::Contains("not finished (failed)"));
+      continue;
+    }
+    const auto snap = final_snapshot(via_slurm / "runs" / name);
+    const auto analyzed = gcstream("analyze " + snap.string() + " --segment-deg 5,10 --json -");
+    REQUIRE(analyzed.status == 0);
+    const auto s = nlohmann::json::parse(analyzed.out)["snapshots"][0];
+    CHECK(rec["n_stream"] == s["n_stream"]);
+    CHECK(rec["status"] == s["status"]);
+    if (s["status"] != "ok") continue;
+    ++streams;
+    for (int k = 0; k < 2; ++k)
+      for (const char* key : {"w_pc", "w_pc_err", "sigma_lz", "sigma_lz_err", "sigma_vlos", "sigma_vlos_err"})
+        CHECK(rec["statistics"][k][key] == s["statistics"][k][key]);
+  }
+  CHECK(streams >= 6);
+  const std::string csv = read_text(via_slurm / "results.csv");
+  CHECK(csv.rfind("name,model,r_p,v_t,f_gc,n_stream,w_pc,w_pc_err,sigma_lz,sigma_lz_err,sigma_vlos,sigma_vlos_err,w_pc_10deg,", 0) == 0);
+  // A second collect analyzes nothing new.
+  const auto recollect = gcstream("suite collect " + via_slurm.string() + " --segment-deg 5,10");
+  CHECK_THAT(recollect.out, Catch::Contains("0 analyzed, 7 from the cache"));
+
+  // suite run --jobs 2, stopped by SIGTERM once the first run finished, then called again.
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string log = (root / "local-1.log").string();
+    std::freopen(log.c_str(), "w", stdout);
+    ::execl(GCSTREAM_EXE, GCSTREAM_EXE, "suite", "run", via_local.c_str(), "--jobs", "2", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  bool first_done = false;
+  while (!first_done && seconds_since(t0) < 120) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    for (const auto& e : fs::directory_iterator(via_local / "runs")) first_done = first_done || fs::exists(e.path() / "attempts.log");
+  }
+  REQUIRE(first_done);
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // the next run is past its set-up
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 75);
+  int interrupted = 0;
+  for (const auto& [name, r] : by_name(status_json(via_local))) interrupted += r["state"] == "interrupted";
+  CHECK(interrupted >= 1);
+  const auto rest = gcstream("suite run " + via_local.string() + " --jobs 2");
+  local_s = seconds_since(t0);
+  CHECK(rest.status == 0);
+  CHECK_THAT(rest.out, Catch::Contains("restarting from its checkpoint"));
+  for (const auto& [name, r] : by_name(status_json(via_local))) CHECK(r["state"] == "done");
+  std::printf("smoke suite through suite run --jobs 2: %.1f s for 8 runs (%d interrupted by SIGTERM and continued)\n",
+              local_s, interrupted);
+
+  // Bitwise the same final states.
+  for (const auto& e : fs::directory_iterator(via_local / "runs")) {
+    const std::string name = e.path().filename();
+    if (name == kBadRun) continue;
+    INFO(name);
+    CHECK(same_state(final_snapshot(via_slurm / "runs" / name), final_snapshot(e.path())));
+  }
+
+  // gcstream population on the collected suite: the table and the figure.
+  REQUIRE(gcstream("suite collect " + via_local.string()).status == 0);
+  const auto pop = gcstream("population " + via_local.string() + " --plot " + (root / "figures").string() + " --json -");
+  REQUIRE(pop.status == 0);
+  std::set<std::string> groups;
+  for (const auto& r : nlohmann::json::parse(pop.out)) groups.insert(r["group"].get<std::string>());
+  CHECK(groups == std::set<std::string>{"SCu", "SCo"});
+  CHECK(fs::file_size(root / "figures" / "population_comparison.png") > 1000);
+  fs::remove_all(root);
+}

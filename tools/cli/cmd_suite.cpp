@@ -1,0 +1,119 @@
+// gcstream suite plan|run|submit|status|collect: a grid of runs (examples/suites/) on
+// this machine or a Slurm cluster.
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/suite_commands.h"
+#include "suite/local_executor.h"
+#include "suite/plan.h"
+#include "suite/run_state.h"
+#include "suite/slurm.h"
+
+namespace gcstream::cli {
+namespace {
+
+struct SuiteOptions {
+  std::string suite_file, dir;
+  bool overwrite = false;
+  suite::LocalOptions local;
+  std::string scheduler = "slurm";
+  suite::SlurmOptions slurm;
+  bool dry_run = false;
+  SuiteStatusOptions status;
+  SuiteCollectOptions collect;
+};
+
+int plan(const SuiteOptions& o) {
+  const auto r = suite::plan_suite(o.suite_file, o.dir, o.overwrite);
+  if (r.unchanged)
+    std::printf("%s already holds this plan (%zu runs): nothing to do\n", o.dir.c_str(), r.runs);
+  else
+    std::printf("planned %zu runs in %s (suite.yaml, manifest.json, runs/NAME/config.yaml)%s\n", r.runs, o.dir.c_str(),
+                r.replaced ? (", " + std::to_string(r.replaced) + " changed run directories moved to replaced/").c_str() : "");
+  std::printf("next: gcstream suite run %s --jobs N (this machine) or gcstream suite submit %s --scheduler slurm\n",
+              o.dir.c_str(), o.dir.c_str());
+  return 0;
+}
+
+int run_here(const SuiteOptions& o) {
+  auto l = o.local;
+  l.dir = o.dir;
+  const auto r = suite::run_local(l);
+  std::printf("suite run %s: %d started, %d done, %d failed, %d interrupted (%d were done already)\n", o.dir.c_str(),
+              r.started, r.done, r.failed, r.interrupted, r.skipped_done);
+  if (r.stopped) return suite::kExitInterrupted;
+  return r.failed > 0 ? 1 : 0;
+}
+
+int submit(const SuiteOptions& o) {
+  if (o.scheduler != "slurm") throw std::runtime_error("--scheduler must be slurm, not '" + o.scheduler + "'");
+  const auto r = suite::submit_suite(o.dir, o.slurm, o.dry_run, stdout);
+  if (r.tasks == 0) {
+    std::printf("nothing to submit: %zu runs done, %zu queued or running\n", r.skipped_done, r.skipped_active);
+    return 0;
+  }
+  if (o.dry_run)
+    std::printf("wrote %s (%zu array tasks, list %s); not submitted (--dry-run): sbatch %s\n", r.script.c_str(), r.tasks,
+                r.task_file.c_str(), r.script.c_str());
+  else
+    std::printf("job %s: %zu array tasks (%zu done, %zu queued or running left out); gcstream suite status %s\n",
+                r.job_id.c_str(), r.tasks, r.skipped_done, r.skipped_active, o.dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Action add_suite_command(CLI::App& app) {
+  auto o = std::make_shared<SuiteOptions>();
+  auto* sub = app.add_subcommand("suite", "Suites of runs over a grid (the paper's Table 1): plan, run, submit, status, collect");
+  sub->require_subcommand(1);
+
+  auto* p = sub->add_subcommand("plan", "Resolve a suite file into DIR: suite.yaml, runs/NAME/config.yaml, manifest.json");
+  p->add_option("suite", o->suite_file, "Suite file (YAML: Suite, Base, Grid)")->required();
+  p->add_option("--out", o->dir, "Suite directory")->required();
+  p->add_flag("--overwrite", o->overwrite, "Replace a different plan in DIR (changed run directories move to DIR/replaced/)");
+
+  auto* r = sub->add_subcommand("run", "Run the unfinished runs of DIR on this machine, N at a time");
+  r->add_option("dir", o->dir, "Suite directory")->required();
+  r->add_option("--jobs", o->local.jobs, "Runs at a time (default 1)")->check(CLI::PositiveNumber);
+  r->add_option("--devices", o->local.devices, "OpenCL devices, comma-separated, assigned round-robin to the runs")
+      ->delimiter(',');
+
+  auto* s = sub->add_subcommand("submit", "Submit the unfinished runs of DIR as a Slurm array job");
+  s->add_option("dir", o->dir, "Suite directory")->required();
+  s->add_option("--scheduler", o->scheduler, "slurm (the only one)");
+  s->add_option("--partition", o->slurm.partition, "Slurm partition");
+  s->add_option("--time", o->slurm.time, "Time limit per task, HH:MM:SS");
+  s->add_option("--gpus-per-task", o->slurm.gpus_per_task, "GPUs per task")->check(CLI::NonNegativeNumber);
+  s->add_option("--max-parallel", o->slurm.max_parallel, "At most K tasks at once (the array's %K)")
+      ->check(CLI::PositiveNumber);
+  s->add_option("--signal-seconds", o->slurm.signal_seconds,
+                "TERM this many seconds before the time limit, to checkpoint (default: a quarter of --time, 10-300 s)")
+      ->check(CLI::PositiveNumber);
+  s->add_option("--sbatch-arg", o->slurm.sbatch_args, "Extra sbatch option, e.g. --account=A (repeatable)")
+      ->allow_extra_args(false);
+  s->add_flag("--dry-run", o->dry_run, "Write DIR/slurm/array.sbatch without submitting");
+
+  auto* st = sub->add_subcommand("status", "One line per run: state, simulated time, wall time; counts and the time left");
+  st->add_option("dir", o->status.dir, "Suite directory")->required();
+  st->add_option("--json", o->status.json, "Also write one record per run as JSON to FILE ('-' for stdout)");
+
+  auto* c = sub->add_subcommand("collect", "Analyze each finished run's final snapshot into DIR/results.csv and results.json");
+  c->add_option("dir", o->collect.dir, "Suite directory")->required();
+  c->add_option("--segment-deg", o->collect.segment_deg, "Segment lengths in degrees, comma-separated (default 5)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  c->add_option("--json", o->collect.json, "Also write the results as JSON to FILE ('-' for stdout)");
+
+  return [o, p, r, s, st, c] {
+    if (p->parsed()) return plan(*o);
+    if (r->parsed()) return run_here(*o);
+    if (s->parsed()) return submit(*o);
+    if (st->parsed()) return run_suite_status(o->status);
+    if (c->parsed()) return run_suite_collect(o->collect);
+    return 2;
+  };
+}
+
+}  // namespace gcstream::cli

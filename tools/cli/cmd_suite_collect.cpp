@@ -1,0 +1,188 @@
+// gcstream suite collect DIR: every finished run's final snapshot through the code of
+// `gcstream analyze` (cli/analyze_report), cached in RUN_DIR/analysis.json under the
+// snapshot's size and time stamp and the options, into DIR/results.csv and
+// DIR/results.json. Runs without a stream are listed with the reason.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "analysis/time_series.h"
+#include "cli/analyze_report.h"
+#include "cli/json_output.h"
+#include "cli/suite_commands.h"
+#include "io/snapshot.h"
+#include "run/output_dir.h"
+#include "suite/manifest.h"
+#include "suite/run_state.h"
+
+namespace gcstream::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// The column suffix of a segment length after the first: "_10deg".
+std::string suffix(double deg) {
+  std::ostringstream s;
+  s << "_" << deg << "deg";
+  return s.str();
+}
+
+json cache_key(const std::string& snapshot, const AnalyzeOptions& a) {
+  std::error_code ec;
+  const auto mtime = fs::last_write_time(snapshot, ec).time_since_epoch().count();
+  return {{"snapshot", fs::path(snapshot).filename().string()}, {"size", fs::file_size(snapshot, ec)},
+          {"mtime", static_cast<long long>(mtime)}, {"segment_deg", a.segment_deg}};
+}
+
+double bound_mass(const json& clump) { return clump.is_object() ? clump.value("bound_mass_msun", 0.0) : 0.0; }
+
+// One run's record from gcstream analyze's report of its final snapshot.
+json measure(const std::string& snapshot, const AnalyzeOptions& a) {
+  std::FILE* quiet = std::fopen("/dev/null", "w");
+  AnalyzeOutput out;
+  try {
+    out = run_analysis(a, quiet);
+  } catch (...) {
+    std::fclose(quiet);
+    throw;
+  }
+  std::fclose(quiet);
+  const json& s = out.report["snapshots"].at(0);
+  const io::Snapshot snap = io::read_snapshot(snapshot);
+  double dm = 0;
+  for (std::size_t i = 0; i < snap.particles.size(); ++i)
+    if (snap.components[i] == io::Component::dark_matter) dm += snap.particles.mass[i];
+  const double n_stars = s.value("n_species", 0.0);
+  const json& gc = s["gc_remnant"];
+  json rec{{"snapshot", snapshot}, {"time_gyr", s["time_gyr"]}, {"n_stream", s["n_stream"]}, {"status", s["status"]},
+           {"f_gc", gc.is_object() && n_stars > 0 ? gc.value("bound_count", 0.0) / n_stars : 0.0},
+           {"subhalo_bound_fraction", dm > 0 ? json(bound_mass(s["subhalo_remnant"]) / dm) : json(nullptr)},
+           {"remnant_mass_msun", bound_mass(gc)}, {"micro_galaxy_mass_msun", bound_mass(s["micro_galaxy"])},
+           {"statistics", json::array()}};
+  if (s["status"] != "ok") rec["reason"] = s["message"];
+  for (std::size_t k = 0; k < a.segment_deg.size(); ++k) {
+    json st = json::object();
+    if (s["status"] == "ok" && k < s["statistics"].size()) {
+      const json& x = s["statistics"][k];
+      for (const char* key : {"w_pc", "w_pc_err", "sigma_lz", "sigma_lz_err", "sigma_vlos", "sigma_vlos_err"}) st[key] = x[key];
+    }
+    st["segment_deg"] = a.segment_deg[k];
+    rec["statistics"].push_back(st);
+  }
+  return rec;
+}
+
+std::string csv_cell(const json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) {
+    const std::string s = v.get<std::string>();
+    if (s.find_first_of(",\"") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  }
+  if (v.is_number_float()) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.10g", v.get<double>());
+    return buf;
+  }
+  return v.dump();
+}
+
+}  // namespace
+
+int run_suite_collect(const SuiteCollectOptions& o) {
+  const auto manifest = suite::read_manifest(o.dir);
+  std::FILE* out = table_stream(o.json);
+  AnalyzeOptions a;
+  a.segment_deg = o.segment_deg;
+  json results = json::array();
+  std::size_t analyzed = 0, cached = 0, streams = 0;
+  for (const auto& r : manifest["runs"]) {
+    const std::string name = r.at("name"), rd = suite::run_directory(o.dir, r);
+    const auto state = suite::read_run_state(rd);
+    json rec{{"name", name}, {"state", state.state}};
+    for (const char* k : {"model", "r_p", "v_t", "L0_over_Lcirc"})
+      if (r.contains(k)) rec[k] = r[k];
+    rec["parameters"] = r["parameters"];
+    if (state.state != "done") {
+      rec["reason"] = "not finished (" + state.state + ")";
+      results.push_back(rec);
+      std::fprintf(out, "%-24s %s\n", name.c_str(), rec["reason"].get<std::string>().c_str());
+      continue;
+    }
+    const std::string snapshot = analysis::run_snapshots(rd).back();
+    a.input = snapshot;
+    const json key = cache_key(snapshot, a);
+    const std::string cache_path = rd + "/analysis.json";
+    json m;
+    if (std::ifstream in(cache_path); in) {
+      try {
+        const json c = json::parse(in);
+        if (c.value("key", json()) == key) m = c["result"], ++cached;
+      } catch (const json::exception&) {
+        // a damaged cache is measured again
+      }
+    }
+    if (m.is_null()) {
+      m = measure(snapshot, a);
+      run::write_text_atomically(cache_path, json{{"key", key}, {"result", m}}.dump(1) + "\n");
+      ++analyzed;
+    }
+    rec.update(m);
+    streams += m["status"] == "ok";
+    results.push_back(rec);
+    const json& st = m["statistics"][0];
+    if (m["status"] == "ok")
+      std::fprintf(out, "%-24s f_GC %.3f  n_stream %5d  w %.1f +- %.1f pc  sigma_Lz %.2f +- %.2f  sigma_vlos %.3f +- %.3f\n",
+                   name.c_str(), m["f_gc"].get<double>(), m["n_stream"].get<int>(), st.value("w_pc", NAN),
+                   st.value("w_pc_err", NAN), st.value("sigma_lz", NAN), st.value("sigma_lz_err", NAN),
+                   st.value("sigma_vlos", NAN), st.value("sigma_vlos_err", NAN));
+    else
+      std::fprintf(out, "%-24s no stream: %s\n", name.c_str(), m.value("reason", "").c_str());
+  }
+
+  // results.csv: the contract columns, then the others.
+  std::vector<std::string> header{"name", "model", "r_p", "v_t", "f_gc", "n_stream"};
+  const char* stats[] = {"w_pc", "w_pc_err", "sigma_lz", "sigma_lz_err", "sigma_vlos", "sigma_vlos_err"};
+  for (std::size_t k = 0; k < o.segment_deg.size(); ++k)
+    for (const char* s : stats) header.push_back(std::string(s) + (k ? suffix(o.segment_deg[k]) : ""));
+  for (const char* s : {"L0_over_Lcirc", "state", "status", "reason", "time_gyr", "subhalo_bound_fraction",
+                        "remnant_mass_msun", "micro_galaxy_mass_msun"})
+    header.push_back(s);
+  const std::vector<std::string> grid_keys = manifest.value("grid_keys", std::vector<std::string>{});
+  for (const auto& k : grid_keys) header.push_back(k);
+  std::string csv;
+  for (std::size_t i = 0; i < header.size(); ++i) csv += (i ? "," : "") + header[i];
+  csv += "\n";
+  for (const auto& rec : results) {
+    std::vector<std::string> cells;
+    for (const auto& col : header) {
+      json v;
+      bool found = false;
+      for (std::size_t k = 0; k < o.segment_deg.size() && !found; ++k)
+        for (const char* s : stats)
+          if (col == std::string(s) + (k ? suffix(o.segment_deg[k]) : "")) {
+            if (rec.contains("statistics") && rec["statistics"][k].contains(s)) v = rec["statistics"][k][s];
+            found = true;
+            break;
+          }
+      if (!found && rec.contains("parameters") && rec["parameters"].contains(col)) v = rec["parameters"][col], found = true;
+      if (!found && rec.contains(col)) v = rec[col];
+      cells.push_back(csv_cell(v));
+    }
+    for (std::size_t i = 0; i < cells.size(); ++i) csv += (i ? "," : "") + cells[i];
+    csv += "\n";
+  }
+  run::write_text_atomically((fs::path(o.dir) / "results.csv").string(), csv);
+  run::write_text_atomically((fs::path(o.dir) / "results.json").string(), json(results).dump(2) + "\n");
+  std::fprintf(out, "collected %zu runs (%zu with a stream; %zu analyzed, %zu from the cache) into %s/results.csv and results.json\n",
+               results.size(), streams, analyzed, cached, o.dir.c_str());
+  write_json(o.json, results);
+  return 0;
+}
+
+}  // namespace gcstream::cli
