@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "run/output_dir.h"
+#include "io/atomic_file.h"
 #include "suite/suite_error.h"
 
 namespace gcstream::suite {
@@ -42,7 +42,7 @@ nlohmann::json read_manifest(const std::string& dir) {
 }
 
 void write_manifest(const std::string& dir, const nlohmann::json& manifest) {
-  run::write_text_atomically((fs::path(dir) / "manifest.json").string(), manifest.dump(2) + "\n");
+  io::write_text_file((fs::path(dir) / "manifest.json").string(), manifest.dump(2) + "\n");
 }
 
 std::string run_directory(const std::string& dir, const nlohmann::json& run) {

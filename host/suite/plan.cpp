@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "run/output_dir.h"
+#include "io/atomic_file.h"
 #include "suite/grid.h"
 #include "suite/manifest.h"
 #include "suite/suite_error.h"
@@ -102,9 +102,9 @@ PlanResult plan_suite(const std::string& suite_file, const std::string& dir, boo
     const fs::path rd = fs::path(dir) / "runs" / r.name;
     fs::create_directories(rd, ec);
     if (ec) throw SuiteError("cannot create " + rd.string() + ": " + ec.message());
-    run::write_text_atomically((rd / "config.yaml").string(), r.config.to_yaml(true));
+    io::write_text_file((rd / "config.yaml").string(), r.config.to_yaml(true));
   }
-  run::write_text_atomically((fs::path(dir) / "suite.yaml").string(), resolved);
+  io::write_text_file((fs::path(dir) / "suite.yaml").string(), resolved);
   auto manifest = make_manifest(spec, runs);
   manifest["slurm_jobs"] = old_jobs;
   write_manifest(dir, manifest);

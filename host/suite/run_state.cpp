@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/run_directory.h"
+
 namespace gcstream::suite {
 namespace {
 
@@ -56,7 +58,8 @@ void record_attempt(const std::string& run_dir, const std::string& executor, int
 RunState read_run_state(const std::string& run_dir) {
   RunState s;
   std::error_code ec;
-  s.restartable = fs::exists(fs::path(run_dir) / "checkpoint.h5", ec) || fs::exists(fs::path(run_dir) / "checkpoint.prev.h5", ec);
+  const io::RunDirectory rd(run_dir);
+  s.restartable = rd.has_checkpoint();
 
   // The executors' record of finished attempts.
   std::string last;
@@ -72,7 +75,7 @@ RunState read_run_state(const std::string& run_dir) {
 
   // gcstream run's own status.
   bool have_status = false;
-  std::ifstream in((fs::path(run_dir) / "status.json").string());
+  std::ifstream in(rd.status());
   if (in) {
     try {
       const auto j = nlohmann::json::parse(in);
@@ -92,7 +95,7 @@ RunState read_run_state(const std::string& run_dir) {
   }
   const bool ended = s.last_exit >= 0 && fs::exists(fs::path(run_dir) / "attempts.log", ec) &&
                      (!have_status || fs::last_write_time(fs::path(run_dir) / "attempts.log", ec) >=
-                                          fs::last_write_time(fs::path(run_dir) / "status.json", ec));
+                                          fs::last_write_time(rd.status(), ec));
   if (have_status && s.state == "running") {
     // A run that ended without its final status (killed): interrupted when it can restart.
     const bool gone = ended || (s.hostname == this_host() && !alive(s.pid));

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "run/output_dir.h"
+#include "io/atomic_file.h"
 #include "suite/manifest.h"
 #include "suite/process.h"
 #include "suite/run_command.h"
@@ -107,9 +107,9 @@ SubmitResult submit_suite(const std::string& dir_in, const SlurmOptions& o, bool
   for (const auto& n : names) list += n + "\n";
   ScriptInput in{dir, manifest.value("suite", "suite"), self_executable(), res.task_file, names.size(), o};
   const std::string script = sbatch_script(in);  // checks the options before anything is written
-  run::write_text_atomically(res.task_file, list);
+  io::write_text_file(res.task_file, list);
   res.script = (fs::path(dir) / "slurm" / "array.sbatch").string();
-  run::write_text_atomically(res.script, script);
+  io::write_text_file(res.script, script);
   fs::permissions(res.script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add);
   if (dry_run) return res;
 

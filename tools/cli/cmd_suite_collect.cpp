@@ -8,12 +8,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/time_series.h"
+#include "io/run_directory.h"
 #include "cli/analyze_report.h"
 #include "cli/json_output.h"
 #include "cli/suite_commands.h"
 #include "io/snapshot.h"
-#include "run/output_dir.h"
+#include "io/atomic_file.h"
 #include "suite/manifest.h"
 #include "suite/run_state.h"
 
@@ -114,7 +114,7 @@ int run_suite_collect(const SuiteCollectOptions& o) {
       std::fprintf(out, "%-24s %s\n", name.c_str(), rec["reason"].get<std::string>().c_str());
       continue;
     }
-    const std::string snapshot = analysis::run_snapshots(rd).back();
+    const std::string snapshot = io::RunDirectory(rd).snapshots().back();
     a.input = snapshot;
     const json key = cache_key(snapshot, a);
     const std::string cache_path = rd + "/analysis.json";
@@ -129,7 +129,7 @@ int run_suite_collect(const SuiteCollectOptions& o) {
     }
     if (m.is_null()) {
       m = measure(snapshot, a);
-      run::write_text_atomically(cache_path, json{{"key", key}, {"result", m}}.dump(1) + "\n");
+      io::write_text_file(cache_path, json{{"key", key}, {"result", m}}.dump(1) + "\n");
       ++analyzed;
     }
     rec.update(m);
@@ -177,8 +177,8 @@ int run_suite_collect(const SuiteCollectOptions& o) {
     for (std::size_t i = 0; i < cells.size(); ++i) csv += (i ? "," : "") + cells[i];
     csv += "\n";
   }
-  run::write_text_atomically((fs::path(o.dir) / "results.csv").string(), csv);
-  run::write_text_atomically((fs::path(o.dir) / "results.json").string(), json(results).dump(2) + "\n");
+  io::write_text_file((fs::path(o.dir) / "results.csv").string(), csv);
+  io::write_text_file((fs::path(o.dir) / "results.json").string(), json(results).dump(2) + "\n");
   std::fprintf(out, "collected %zu runs (%zu with a stream; %zu analyzed, %zu from the cache) into %s/results.csv and results.json\n",
                results.size(), streams, analyzed, cached, o.dir.c_str());
   write_json(o.json, results);
