@@ -129,7 +129,7 @@ LocalResult run_local(const LocalOptions& o) {
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count();
     const RunState s = read_run_state(c.run_dir);
     if (s.state == "done") ++result.done;
-    else if (s.state == "interrupted") ++result.interrupted;
+    else if (s.state == "interrupted" || s.state == "pending") ++result.interrupted;  // pending: stopped in its set-up
     else ++result.failed;
     std::fprintf(o.log, "%s: %s after %.1f s (exit %d)%s%s\n", c.name.c_str(), s.state.c_str(), secs, code,
                  s.state == "failed" ? ": " : "", s.state == "failed" ? s.error.c_str() : "");

@@ -96,7 +96,13 @@ RunState read_run_state(const std::string& run_dir) {
   const bool ended = s.last_exit >= 0 && fs::exists(fs::path(run_dir) / "attempts.log", ec) &&
                      (!have_status || fs::last_write_time(fs::path(run_dir) / "attempts.log", ec) >=
                                           fs::last_write_time(rd.status(), ec));
-  if (have_status && s.state == "running") {
+  // Killed by SIGINT, SIGTERM or SIGKILL (a stop that came during the set-up, a time
+  // limit): nothing is lost; it continues from its checkpoint, or starts again.
+  const bool stopped = ended && (s.last_exit == 130 || s.last_exit == 143 || s.last_exit == 137);
+  if (stopped && (!have_status || s.state == "running")) {
+    s.state = s.restartable ? "interrupted" : "pending";
+    s.reason = "killed by signal " + std::to_string(s.last_exit - 128);
+  } else if (have_status && s.state == "running") {
     // A run that ended without its final status (killed): interrupted when it can restart.
     const bool gone = ended || (s.hostname == this_host() && !alive(s.pid));
     if (gone) {

@@ -10,6 +10,13 @@
 #include <string>
 
 #include "e2e/gcstream_process.h"
+
+// gcstream() of gcstream_process.h under a name that the engine's namespace gcstream
+// (io/snapshot.h below) does not make ambiguous.
+namespace {
+Result run_gcstream(const std::string& args, const std::string& env = "") { return gcstream(args, env); }
+}  // namespace
+
 #include "io/snapshot.h"
 
 namespace {
@@ -30,7 +37,7 @@ std::string read_text(const fs::path& p) {
 }
 
 nlohmann::json status_json(const fs::path& dir) {
-  const auto r = gcstream("suite status " + dir.string() + " --json -");
+  const auto r = run_gcstream("suite status " + dir.string() + " --json -");
   REQUIRE(r.status == 0);
   return nlohmann::json::parse(r.out);
 }

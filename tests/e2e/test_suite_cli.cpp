@@ -33,7 +33,7 @@ void expect_refused(const Result& r, const std::string& text) {
 
 TEST_CASE("suite plan of paper-table1.yaml: Table 1's 104 runs, every config valid, listed by suite status") {
   const fs::path dir = fresh_dir("table1");
-  const auto r = gcstream("suite plan " + std::string(GCSTREAM_SOURCE_DIR) + "/examples/suites/paper-table1.yaml --out " + dir.string());
+  const auto r = run_gcstream("suite plan " + std::string(GCSTREAM_SOURCE_DIR) + "/examples/suites/paper-table1.yaml --out " + dir.string());
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("planned 104 runs"));
   const auto runs = by_name(status_json(dir));
@@ -66,22 +66,34 @@ TEST_CASE("suite plan of paper-table1.yaml: Table 1's 104 runs, every config val
   // Planning it again, or its resolved suite.yaml, is a no-op.
   const std::string manifest = read_text(dir / "manifest.json");
   for (const std::string& src : {std::string(GCSTREAM_SOURCE_DIR) + "/examples/suites/paper-table1.yaml", (dir / "suite.yaml").string()}) {
-    const auto again = gcstream("suite plan " + src + " --out " + dir.string());
+    const auto again = run_gcstream("suite plan " + src + " --out " + dir.string());
     CHECK(again.status == 0);
     CHECK_THAT(again.out, Catch::Contains("already holds this plan (104 runs)"));
   }
   CHECK(read_text(dir / "manifest.json") == manifest);
+  // The real subset (SCo-rp1.yaml): four of these runs, with the same names and seeds.
+  const fs::path subset = fresh_dir("SCo-rp1");
+  REQUIRE(run_gcstream("suite plan " + std::string(GCSTREAM_SOURCE_DIR) + "/examples/suites/SCo-rp1.yaml --out " + subset.string()).status == 0);
+  const auto four = by_name(status_json(subset));
+  CHECK(four.size() == 4);
+  for (const char* name : {"SCo_rp1.0_vt-4.9", "SCo_rp1.0_vt-2.9", "SCo_rp1.0_vt2.9", "SCo_rp1.0_vt4.9"}) {
+    INFO(name);
+    REQUIRE(four.count(name));
+    CHECK(four.at(name)["seed"] == runs.at(name)["seed"]);
+    CHECK(read_text(subset / "runs" / name / "config.yaml") == read_text(dir / "runs" / name / "config.yaml"));
+  }
+  fs::remove_all(subset);
   fs::remove_all(dir);
 }
 
 TEST_CASE("suite plan refuses bad suites with one line and writes nothing") {
   const fs::path dir = fresh_dir("bad");
-  expect_refused(gcstream("suite plan " + write_suite("nokey", kHead + "Grid:\n  Cluster:mass_ratio: [1, 2]\n").string() +
+  expect_refused(run_gcstream("suite plan " + write_suite("nokey", kHead + "Grid:\n  Cluster:mass_ratio: [1, 2]\n").string() +
                           " --out " + dir.string()),
                  "grid key 'Cluster:mass_ratio' does not exist");
-  expect_refused(gcstream("suite plan " + write_suite("empty", kHead + "Grid: {}\n").string() + " --out " + dir.string()),
+  expect_refused(run_gcstream("suite plan " + write_suite("empty", kHead + "Grid: {}\n").string() + " --out " + dir.string()),
                  "the grid is empty");
-  expect_refused(gcstream("suite plan " + write_suite("range", kHead + "Grid:\n  Cluster:W0: [2.5, 3, 20]\n").string() +
+  expect_refused(run_gcstream("suite plan " + write_suite("range", kHead + "Grid:\n  Cluster:W0: [2.5, 3, 20]\n").string() +
                           " --out " + dir.string()),
                  "run w020.0: -P Cluster:W0=20: Cluster:W0 = '20'");
   CHECK_FALSE(fs::exists(dir));
@@ -89,17 +101,17 @@ TEST_CASE("suite plan refuses bad suites with one line and writes nothing") {
 
 TEST_CASE("An existing suite directory planned from another suite is refused and kept") {
   const fs::path dir = fresh_dir("other");
-  REQUIRE(gcstream("suite plan " + kSmoke + " --out " + dir.string()).status == 0);
+  REQUIRE(run_gcstream("suite plan " + kSmoke + " --out " + dir.string()).status == 0);
   std::ofstream(dir / "runs" / "SCu_rp0.5_vt19.6" / "marker.txt") << "an output";
   const std::string manifest = read_text(dir / "manifest.json"), config = read_text(dir / "runs" / "SCu_rp0.5_vt19.6" / "config.yaml");
   const auto other = write_suite("other", kHead + "Grid:\n  Cluster:v_t: [1, 2]\n");
-  expect_refused(gcstream("suite plan " + other.string() + " --out " + dir.string()), "was planned from a different suite");
+  expect_refused(run_gcstream("suite plan " + other.string() + " --out " + dir.string()), "was planned from a different suite");
   CHECK(read_text(dir / "manifest.json") == manifest);
   CHECK(read_text(dir / "runs" / "SCu_rp0.5_vt19.6" / "config.yaml") == config);
   // A folder that is not a suite is refused too.
-  expect_refused(gcstream("suite plan " + kSmoke + " --out " + (dir / "runs").string()), "is not a planned suite");
+  expect_refused(run_gcstream("suite plan " + kSmoke + " --out " + (dir / "runs").string()), "is not a planned suite");
   // --overwrite replaces the plan and moves the changed run that had outputs aside.
-  const auto over = gcstream("suite plan " + other.string() + " --out " + dir.string() + " --overwrite");
+  const auto over = run_gcstream("suite plan " + other.string() + " --out " + dir.string() + " --overwrite");
   REQUIRE(over.status == 0);
   CHECK_THAT(over.out, Catch::Contains("1 changed run directories moved to replaced/"));
   bool kept = false;
@@ -111,8 +123,8 @@ TEST_CASE("An existing suite directory planned from another suite is refused and
 
 TEST_CASE("suite submit --dry-run writes the array script, and without sbatch submit is one line and DIR is kept") {
   const fs::path dir = fresh_dir("dry");
-  REQUIRE(gcstream("suite plan " + kSmoke + " --out " + dir.string()).status == 0);
-  const auto dry = gcstream("suite submit " + dir.string() + " --scheduler slurm --time 02:00:00 --max-parallel 3 --dry-run");
+  REQUIRE(run_gcstream("suite plan " + kSmoke + " --out " + dir.string()).status == 0);
+  const auto dry = run_gcstream("suite submit " + dir.string() + " --scheduler slurm --time 02:00:00 --max-parallel 3 --dry-run");
   REQUIRE(dry.status == 0);
   const std::string script = read_text(dir / "slurm" / "array.sbatch");
   CHECK_THAT(script, Catch::Contains("#SBATCH --array=0-7%3") && Catch::Contains("#SBATCH --signal=B:TERM@300") &&
@@ -122,9 +134,9 @@ TEST_CASE("suite submit --dry-run writes the array script, and without sbatch su
   CHECK_THAT(tasks, Catch::Contains("SCo_rp0.5_vt-11.7\n"));
   CHECK(nlohmann::json::parse(read_text(dir / "manifest.json"))["slurm_jobs"].empty());
   const std::string manifest = read_text(dir / "manifest.json");
-  expect_refused(gcstream("suite submit " + dir.string() + " --scheduler slurm", "PATH=/nonexistent"), "sbatch not found on PATH");
+  expect_refused(run_gcstream("suite submit " + dir.string() + " --scheduler slurm", "PATH=/nonexistent"), "sbatch not found on PATH");
   CHECK(read_text(dir / "manifest.json") == manifest);
-  expect_refused(gcstream("suite submit " + dir.string() + " --scheduler slurm --time 1h --dry-run"), "--time '1h'");
-  expect_refused(gcstream("suite status " + (dir / "runs").string()), "not a planned suite");
+  expect_refused(run_gcstream("suite submit " + dir.string() + " --scheduler slurm --time 1h --dry-run"), "--time '1h'");
+  expect_refused(run_gcstream("suite status " + (dir / "runs").string()), "not a planned suite");
   fs::remove_all(dir);
 }

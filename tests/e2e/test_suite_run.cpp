@@ -68,7 +68,7 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
   const fs::path via_slurm = root / "via-slurm", via_local = root / "via-local";
   fs::create_directories(root);
   for (const auto& d : {via_slurm, via_local})
-    REQUIRE(gcstream("suite plan " + kSource + "/examples/suites/smoke.yaml --out " + d.string()).status == 0);
+    REQUIRE(run_gcstream("suite plan " + kSource + "/examples/suites/smoke.yaml --out " + d.string()).status == 0);
   // One run of the Slurm suite gets a bad value.
   const fs::path bad_cfg = via_slurm / "runs" / kBadRun / "config.yaml";
   std::ofstream(bad_cfg.string() + ".new") << replace_once(read_text(bad_cfg), "  W0: 2.5", "  W0: -1");
@@ -79,7 +79,7 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
     TestCluster cluster(root / "cluster");
     // sbatch refusing the job: one line, nothing recorded.
     const std::string manifest = read_text(via_slurm / "manifest.json");
-    const auto refused = gcstream("suite submit " + via_slurm.string() + " --scheduler slurm --partition nosuch");
+    const auto refused = run_gcstream("suite submit " + via_slurm.string() + " --scheduler slurm --partition nosuch");
     CHECK(refused.status == 1);
     CHECK_THAT(refused.err, Catch::Contains("sbatch refused the job") && Catch::Contains("artition"));
     CHECK(lines(refused.err) == 1);
@@ -88,11 +88,11 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
     // One-minute tasks, TERM 55 s before the limit: a task running at one of
     // slurmctld's 30 s time-limit checks checkpoints, is requeued and continues.
     const auto t0 = std::chrono::steady_clock::now();
-    const auto sub = gcstream("suite submit " + via_slurm.string() +
+    const auto sub = run_gcstream("suite submit " + via_slurm.string() +
                               " --scheduler slurm --time 00:01:00 --signal-seconds 55 --max-parallel 2");
     REQUIRE(sub.status == 0);
     CHECK_THAT(sub.out, Catch::Contains("8 array tasks"));
-    const auto again = gcstream("suite submit " + via_slurm.string() + " --scheduler slurm --time 00:01:00");
+    const auto again = run_gcstream("suite submit " + via_slurm.string() + " --scheduler slurm --time 00:01:00");
     CHECK(again.status == 0);
     CHECK_THAT(again.out, Catch::Contains("nothing to submit"));
     const auto records = by_name(wait_until_settled(via_slurm, 300));
@@ -117,13 +117,13 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
         ++requeued;
     }
     CHECK(requeued >= 1);
-    const auto table = gcstream("suite status " + via_slurm.string());
+    const auto table = run_gcstream("suite status " + via_slurm.string());
     CHECK_THAT(table.out, Catch::Contains("7 done") && Catch::Contains("1 failed"));
     std::printf("smoke suite through Slurm: %.1f s for 8 tasks (%d requeued)\n", slurm_s, requeued);
   }
 
   // collect: the numbers of gcstream analyze on each final snapshot.
-  const auto collected = gcstream("suite collect " + via_slurm.string() + " --segment-deg 5,10 --json -");
+  const auto collected = run_gcstream("suite collect " + via_slurm.string() + " --segment-deg 5,10 --json -");
   REQUIRE(collected.status == 0);
   int streams = 0;
   for (const auto& rec : nlohmann::json::parse(collected.out)) {
@@ -134,7 +134,7 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
       continue;
     }
     const auto snap = final_snapshot(via_slurm / "runs" / name);
-    const auto analyzed = gcstream("analyze " + snap.string() + " --segment-deg 5,10 --json -");
+    const auto analyzed = run_gcstream("analyze " + snap.string() + " --segment-deg 5,10 --json -");
     REQUIRE(analyzed.status == 0);
     const auto s = nlohmann::json::parse(analyzed.out)["snapshots"][0];
     CHECK(rec["n_stream"] == s["n_stream"]);
@@ -149,7 +149,7 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
   const std::string csv = read_text(via_slurm / "results.csv");
   CHECK(csv.rfind("name,model,r_p,v_t,f_gc,n_stream,w_pc,w_pc_err,sigma_lz,sigma_lz_err,sigma_vlos,sigma_vlos_err,w_pc_10deg,", 0) == 0);
   // A second collect analyzes nothing new.
-  const auto recollect = gcstream("suite collect " + via_slurm.string() + " --segment-deg 5,10");
+  const auto recollect = run_gcstream("suite collect " + via_slurm.string() + " --segment-deg 5,10");
   CHECK_THAT(recollect.out, Catch::Contains("0 analyzed, 7 from the cache"));
 
   // suite run --jobs 2, stopped by SIGTERM once the first run finished, then called again.
@@ -177,7 +177,7 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
   int interrupted = 0;
   for (const auto& [name, r] : by_name(status_json(via_local))) interrupted += r["state"] == "interrupted";
   CHECK(interrupted >= 1);
-  const auto rest = gcstream("suite run " + via_local.string() + " --jobs 2");
+  const auto rest = run_gcstream("suite run " + via_local.string() + " --jobs 2");
   local_s = seconds_since(t0);
   CHECK(rest.status == 0);
   CHECK_THAT(rest.out, Catch::Contains("restarting from its checkpoint"));
@@ -194,8 +194,8 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
   }
 
   // gcstream population on the collected suite: the table and the figure.
-  REQUIRE(gcstream("suite collect " + via_local.string()).status == 0);
-  const auto pop = gcstream("population " + via_local.string() + " --plot " + (root / "figures").string() + " --json -");
+  REQUIRE(run_gcstream("suite collect " + via_local.string()).status == 0);
+  const auto pop = run_gcstream("population " + via_local.string() + " --plot " + (root / "figures").string() + " --json -");
   REQUIRE(pop.status == 0);
   std::set<std::string> groups;
   for (const auto& r : nlohmann::json::parse(pop.out)) groups.insert(r["group"].get<std::string>());
