@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "io/atomic_file.h"
 #include "suite/grid.h"
@@ -46,12 +47,29 @@ bool has_outputs(const fs::path& run_dir) {
   return false;
 }
 
+// The base config's values, less those its Subhalo preset filled in: a grid over
+// Subhalo:model must re-resolve them for each model.
+std::string base_without_presets(const io::RunConfig& base) {
+  std::istringstream in(base.to_yaml(false));
+  std::string out, section;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != ' ' && line.back() == ':') section = line.substr(0, line.size() - 1);
+    const auto colon = line.find(':');
+    if (line.rfind("  ", 0) == 0 && colon != std::string::npos) {
+      const std::string key = line.substr(2, colon - 2);
+      if (io::find_parameter(section, key) && base.origin(section, key) == io::Origin::Preset) continue;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 PlanResult plan_suite(const std::string& suite_file, const std::string& dir, bool overwrite) {
   const SuiteSpec spec = load_suite(suite_file);
   const std::vector<PlannedRun> runs = expand_grid(spec);  // validates every run first
-  const std::string resolved = resolved_suite_yaml(spec, base_config(spec).to_yaml(false));
+  const std::string resolved = resolved_suite_yaml(spec, base_without_presets(base_config(spec)));
   PlanResult result;
   result.runs = runs.size();
 

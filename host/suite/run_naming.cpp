@@ -1,6 +1,7 @@
 #include "suite/run_naming.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -22,8 +23,9 @@ std::string value_label(const std::string& name, const std::string& value) {
   if (spec && spec->type == io::ParamType::Real && end && *end == '\0' && !value.empty()) {
     // The shortest text that reads back to x, with a decimal point: 1 -> "1.0".
     char buf[40];
-    for (int p = 1; p <= 17; ++p) {
-      std::snprintf(buf, sizeof buf, "%.*g", p, x);
+    const bool fixed = x == 0 || (std::fabs(x) >= 1e-4 && std::fabs(x) < 1e6);
+    for (int p = fixed ? 0 : 1; p <= 17; ++p) {
+      std::snprintf(buf, sizeof buf, fixed ? "%.*f" : "%.*g", p, x);
       if (std::strtod(buf, nullptr) == x) break;
     }
     v = buf;

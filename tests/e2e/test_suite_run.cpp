@@ -11,14 +11,38 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <set>
 #include <thread>
 
 #include "e2e/suite_support.h"
+#include "io/snapshot.h"
 
 namespace {
 
 const std::string kSource = GCSTREAM_SOURCE_DIR;
 const std::string kBadRun = "SCo_rp0.5_vt10.8";
+
+// The last snapshot of a run directory.
+fs::path final_snapshot(const fs::path& run_dir) {
+  fs::path last;
+  for (const auto& e : fs::directory_iterator(run_dir))
+    if (std::regex_match(e.path().filename().string(), std::regex("snapshot_[0-9]+\\.hdf5")) && e.path() > last) last = e.path();
+  return last;
+}
+
+// Bitwise equal particle datasets (positions, velocities, masses, ids) and time.
+bool same_state(const fs::path& a, const fs::path& b) {
+  const auto x = gcstream::io::read_snapshot(a.string()), y = gcstream::io::read_snapshot(b.string());
+  if (x.time != y.time || x.ids != y.ids || x.particles.size() != y.particles.size()) return false;
+  for (std::size_t i = 0; i < x.particles.size(); ++i) {
+    const auto &p = x.particles.pos[i], &q = y.particles.pos[i], &u = x.particles.vel[i], &v = y.particles.vel[i];
+    if (p.x != q.x || p.y != q.y || p.z != q.z || u.x != v.x || u.y != v.y || u.z != v.z ||
+        x.particles.mass[i] != y.particles.mass[i])
+      return false;
+  }
+  return true;
+}
+
 
 // Starts the test cluster; stops it (only its own processes) when it goes out of scope.
 struct TestCluster {
