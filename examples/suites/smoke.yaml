@@ -1,5 +1,5 @@
 # The smoke suite: eight small runs for tests and first contact (5-15 s each on
-# 2 cores). A King GC that overfills its Jacobi radius (W0 = 2.5, 5e4 Msun in 2000 stars,
+# 2 cores). A King GC that overfills its Jacobi radius (W0 = 2.5, 5e4 Msun in 1000 stars,
 # r_t = 0.2 kpc) launched in a coarse SCu or SCo subhalo (DM particles of 1e6 Msun) on
 # an eccentric orbit in the DB98 Milky Way; the launch speeds are Table 1's largest, so the
 # GC leaves its subhalo and sheds a stream within the simulated 1 Gyr.
@@ -17,7 +17,7 @@ Base:
     W0: 2.5
     tidal_radius: 0.2
     mass: 5e4
-    particle_mass: 25
+    particle_mass: 50
     softening: 0.002
   Orbit:
     radius: 60

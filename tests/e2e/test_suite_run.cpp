@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 #include <thread>
@@ -64,6 +65,11 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// Seconds since a file was last written (the controller's pid file: its start).
+double seconds_since_file(const fs::path& p) {
+  return std::chrono::duration<double>(fs::file_time_type::clock::now() - fs::last_write_time(p)).count();
+}
+
 // Polls suite status until every run is done or failed.
 nlohmann::json wait_until_settled(const fs::path& dir, double timeout_s) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -109,11 +115,58 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
     CHECK(lines(refused.err) == 1);
     CHECK(read_text(via_slurm / "manifest.json") == manifest);
 
-    // One-minute tasks, TERM 55 s before the limit: a task running at one of
-    // slurmctld's 30 s time-limit checks checkpoints, is requeued and continues.
+    // suite run --jobs 2, stopped by SIGTERM once the first run finished, then called again.
+    const auto local_t0 = std::chrono::steady_clock::now();
+    std::fflush(stdout);  // the child must not write this process's buffered output again
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      const std::string log = (root / "local-1.log").string();
+      std::freopen(log.c_str(), "w", stdout);
+      ::execl(GCSTREAM_EXE, GCSTREAM_EXE, "suite", "run", via_local.c_str(), "--jobs", "2", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    bool first_done = false;
+    while (!first_done && seconds_since(local_t0) < 120) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      for (const auto& e : fs::directory_iterator(via_local / "runs")) first_done = first_done || fs::exists(e.path() / "attempts.log");
+    }
+    REQUIRE(first_done);
+    // The runs going on are past their set-up (gcstream run logs "device: ..." just before
+    // it takes over SIGTERM).
+    for (bool set_up = false; !set_up && seconds_since(local_t0) < 120;) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      set_up = true;
+      for (const auto& e : fs::directory_iterator(via_local / "runs"))
+        if (fs::exists(e.path() / "run.out") && !fs::exists(e.path() / "attempts.log"))
+          set_up = set_up && read_text(e.path() / "run.out").find("\ndevice: ") != std::string::npos;
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    ::kill(pid, SIGTERM);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 75);
+    int interrupted = 0;
+    for (const auto& [name, r] : by_name(status_json(via_local))) interrupted += r["state"] == "interrupted";
+    CHECK(interrupted >= 1);
+    const auto rest = run_gcstream("suite run " + via_local.string() + " --jobs 2");
+    local_s = seconds_since(local_t0);
+    CHECK(rest.status == 0);
+    CHECK_THAT(rest.out, Catch::Contains("restarting from its checkpoint"));
+    for (const auto& [name, r] : by_name(status_json(via_local))) CHECK(r["state"] == "done");
+    std::printf("smoke suite through suite run --jobs 2: %.1f s for 8 runs (%d interrupted by SIGTERM and continued)\n",
+                local_s, interrupted);
+
+    // One-minute tasks, TERM 59 s before the limit: a task running at one of
+    // slurmctld's time-limit checks (every 30 s from its start) is told to stop; it
+    // checkpoints, is requeued and continues. Submitted 22 s after a check, so that the
+    // first two tasks (they start ~2 s later) are some 6 s into their runs at the next.
+    const double phase = std::fmod(seconds_since_file(cluster.dir / "run" / "slurmctld.pid"), 30.0);
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::fmod(22.0 - phase + 30.0, 30.0)));
     const auto t0 = std::chrono::steady_clock::now();
     const auto sub = run_gcstream("suite submit " + via_slurm.string() +
-                              " --scheduler slurm --time 00:01:00 --signal-seconds 55 --max-parallel 2");
+                                  " --scheduler slurm --time 00:01:00 --signal-seconds 59 --max-parallel 2");
     REQUIRE(sub.status == 0);
     CHECK_THAT(sub.out, Catch::Contains("8 array tasks"));
     const auto again = run_gcstream("suite submit " + via_slurm.string() + " --scheduler slurm --time 00:01:00");
@@ -175,39 +228,6 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
   // A second collect analyzes nothing new.
   const auto recollect = run_gcstream("suite collect " + via_slurm.string() + " --segment-deg 5,10");
   CHECK_THAT(recollect.out, Catch::Contains("0 analyzed, 7 from the cache"));
-
-  // suite run --jobs 2, stopped by SIGTERM once the first run finished, then called again.
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const std::string log = (root / "local-1.log").string();
-    std::freopen(log.c_str(), "w", stdout);
-    ::execl(GCSTREAM_EXE, GCSTREAM_EXE, "suite", "run", via_local.c_str(), "--jobs", "2", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  bool first_done = false;
-  while (!first_done && seconds_since(t0) < 120) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    for (const auto& e : fs::directory_iterator(via_local / "runs")) first_done = first_done || fs::exists(e.path() / "attempts.log");
-  }
-  REQUIRE(first_done);
-  std::this_thread::sleep_for(std::chrono::seconds(3));  // the next run is past its set-up
-  ::kill(pid, SIGTERM);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  CHECK(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 75);
-  int interrupted = 0;
-  for (const auto& [name, r] : by_name(status_json(via_local))) interrupted += r["state"] == "interrupted";
-  CHECK(interrupted >= 1);
-  const auto rest = run_gcstream("suite run " + via_local.string() + " --jobs 2");
-  local_s = seconds_since(t0);
-  CHECK(rest.status == 0);
-  CHECK_THAT(rest.out, Catch::Contains("restarting from its checkpoint"));
-  for (const auto& [name, r] : by_name(status_json(via_local))) CHECK(r["state"] == "done");
-  std::printf("smoke suite through suite run --jobs 2: %.1f s for 8 runs (%d interrupted by SIGTERM and continued)\n",
-              local_s, interrupted);
 
   // Bitwise the same final states.
   for (const auto& e : fs::directory_iterator(via_local / "runs")) {
