@@ -132,16 +132,15 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
       for (const auto& e : fs::directory_iterator(via_local / "runs")) first_done = first_done || fs::exists(e.path() / "attempts.log");
     }
     REQUIRE(first_done);
-    // The runs going on are past their set-up (gcstream run logs "device: ..." just before
-    // it takes over SIGTERM).
+    // The runs going on are past their set-up: gcstream run takes over SIGTERM just before
+    // it writes its first snapshot.
     for (bool set_up = false; !set_up && seconds_since(local_t0) < 120;) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
       set_up = true;
       for (const auto& e : fs::directory_iterator(via_local / "runs"))
         if (fs::exists(e.path() / "run.out") && !fs::exists(e.path() / "attempts.log"))
-          set_up = set_up && read_text(e.path() / "run.out").find("\ndevice: ") != std::string::npos;
+          set_up = set_up && fs::exists(e.path() / "snapshot_000.hdf5");
     }
-    std::this_thread::sleep_for(std::chrono::seconds(1));
     ::kill(pid, SIGTERM);
     int status = 0;
     ::waitpid(pid, &status, 0);
