@@ -49,3 +49,25 @@ TEST_CASE("results tables: a row with the wrong number of cells names its line",
   CHECK_THROWS_WITH(read_csv(path), Catch::Contains("line 2: 3 cells where the header has 4"));
   std::filesystem::remove(path);
 }
+
+TEST_CASE("results tables: a run without a stream (empty cells, as suite collect lists it) is left out and named", "[population]") {
+  const auto path = write_table("nostream.csv",
+                                "name,model,w_pc,w_pc_err\n"
+                                "a,SCo,100,10\n"
+                                "b,SCo,,\n"
+                                "c,SCo,110,11\n"
+                                "d,SCo,120,12\n"
+                                "e,SCo,NaN,12\n");
+  const auto t = read_csv(path);
+  // NaN is still an error; an empty pair is not.
+  CHECK_THROWS_WITH(group_measurements(t, "model", "w_pc"), Catch::Contains("not a finite number"));
+  const auto ok = write_table("nostream-ok.csv", "name,model,w_pc,w_pc_err\na,SCo,100,10\nb,SCo,,\nc,SCo,110,11\nd,SCo,120,12\n");
+  const auto groups = group_measurements(read_csv(ok), "model", "w_pc");
+  REQUIRE(groups.size() == 1);
+  CHECK(groups[0].m.size() == 3);
+  CHECK(groups[0].without_value == std::vector<std::string>{"b"});
+  // Left out, a group may fall below 3 streams: still refused.
+  const auto few = write_table("nostream-few.csv", "name,model,w_pc,w_pc_err\na,SCo,100,10\nb,SCo,,\nc,SCo,110,11\n");
+  CHECK_THROWS_WITH(group_measurements(read_csv(few), "model", "w_pc"), Catch::Contains("has 2 streams"));
+  std::filesystem::remove(path), std::filesystem::remove(ok), std::filesystem::remove(few);
+}
