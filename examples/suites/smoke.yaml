@@ -1,5 +1,5 @@
-# The smoke suite: eight small runs for tests and first contact (5-15 s each on
-# 2 cores). A King GC that overfills its Jacobi radius (W0 = 2.5, 5e4 Msun in 1000 stars,
+# The smoke suite: eight small runs for tests and first contact (10-20 s each on
+# 2 cores). A King GC that overfills its Jacobi radius (W0 = 2.5, 5e4 Msun in 2000 stars,
 # r_t = 0.2 kpc) launched in a coarse SCu or SCo subhalo (DM particles of 1e6 Msun) on
 # an eccentric orbit in the DB98 Milky Way; the launch speeds are Table 1's largest, so the
 # GC leaves its subhalo and sheds a stream within the simulated 1 Gyr.
@@ -17,13 +17,13 @@ Base:
     W0: 2.5
     tidal_radius: 0.2
     mass: 5e4
-    particle_mass: 50
+    particle_mass: 25
     softening: 0.002
   Orbit:
     radius: 60
     eccentricity: 0.5
   Integration:
-    t_end: 0.5
+    t_end: 1.5
     dt_max: 1
     fixed_step: true
   Gravity:

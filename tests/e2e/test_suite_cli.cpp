@@ -97,6 +97,7 @@ TEST_CASE("suite plan refuses bad suites with one line and writes nothing") {
                           " --out " + dir.string()),
                  "run w020.0: -P Cluster:W0=20: Cluster:W0 = '20'");
   CHECK_FALSE(fs::exists(dir));
+  for (const char* name : {"nokey", "empty", "range"}) fs::remove_all(fresh_dir(std::string(name) + "-file"));
 }
 
 TEST_CASE("An existing suite directory planned from another suite is refused and kept") {
@@ -119,6 +120,7 @@ TEST_CASE("An existing suite directory planned from another suite is refused and
   CHECK(kept);
   CHECK(by_name(status_json(dir)).size() == 2);
   fs::remove_all(dir);
+  fs::remove_all(other.parent_path());
 }
 
 TEST_CASE("suite submit --dry-run writes the array script, and without sbatch submit is one line and DIR is kept") {

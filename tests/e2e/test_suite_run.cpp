@@ -159,10 +159,10 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
 
     // One-minute tasks, TERM 59 s before the limit: a task running at one of
     // slurmctld's time-limit checks (every 30 s from its start) is told to stop; it
-    // checkpoints, is requeued and continues. Submitted 22 s after a check, so that the
-    // first two tasks (they start ~2 s later) are some 6 s into their runs at the next.
+    // checkpoints, is requeued and continues. Submitted 20 s after a check, so that the
+    // first two tasks (they start ~2 s later) are past their set-up at the next.
     const double phase = std::fmod(seconds_since_file(cluster.dir / "run" / "slurmctld.pid"), 30.0);
-    std::this_thread::sleep_for(std::chrono::duration<double>(std::fmod(22.0 - phase + 30.0, 30.0)));
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::fmod(20.0 - phase + 30.0, 30.0)));
     const auto t0 = std::chrono::steady_clock::now();
     const auto sub = run_gcstream("suite submit " + via_slurm.string() +
                                   " --scheduler slurm --time 00:01:00 --signal-seconds 59 --max-parallel 2");
