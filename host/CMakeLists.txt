@@ -3,12 +3,13 @@
 #
 #   util        vectors, quadrature, random numbers, units.h (host/ root)
 #   cl          OpenCL runtime and the embedded kernels
-#   potential   -> util
+#   potential   -> io (the run config: a cycle, issue 12), util
 #   orbit       -> potential, util
-#   sim         -> cl, potential, util
+#   sim         -> cl, io (the run config: a cycle, issue 12), potential, util
 #   ic          -> orbit, potential, sim, util
 #   io          -> ic, sim, util
 #   run         -> analysis, cl, ic, io, potential, sim
+#   suite       -> ic, io, potential
 #
 # Every .cpp of a folder belongs to its library (GLOB with CONFIGURE_DEPENDS: a file
 # added to a folder joins at the next build); a new folder needs its own
@@ -24,7 +25,7 @@ function(gcstream_folder_library name)
   target_link_libraries(gcstream_${name} PUBLIC ${arg_DEPENDS})
 endfunction()
 
-foreach(folder util cl potential orbit sim ic io run)
+foreach(folder util cl potential orbit sim ic io run suite)
   add_subdirectory(${folder})
 endforeach()
 

@@ -27,7 +27,7 @@ function(gcstream_test name)
 endfunction()
 
 # One test program per folder: tests/<area>/*.cpp -> test_<area>.
-foreach(area cl kernels sim potential orbit ic tree io analysis run)
+foreach(area cl kernels sim potential orbit ic tree io analysis run suite)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     gcstream_test(test_${area} ${sources})
@@ -36,6 +36,7 @@ endforeach()
 
 target_link_libraries(test_sim PRIVATE gcstream_run)  # the run's force-reference choice
 target_link_libraries(test_run PRIVATE gcstream_run)  # the run driver's parts (progress)
+target_link_libraries(test_suite PRIVATE gcstream_suite)
 
 gcstream_test(test_e2e e2e/test_cli.cpp e2e/test_restart.cpp e2e/test_run_status.cpp e2e/test_population_cli.cpp
               e2e/test_run_host_galaxy.cpp)
@@ -52,6 +53,12 @@ add_test(NAME docs.physics_anchors COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE
 # links: the library graph is the folder tree.
 add_test(NAME layout.folder_dependencies COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
          -P ${CMAKE_SOURCE_DIR}/cmake/CheckFolderDeps.cmake)
+
+# Suites end to end: plans, the local executor and a real single-node Slurm.
+gcstream_test(test_suite_e2e e2e/test_suite_cli.cpp e2e/test_suite_run.cpp)
+target_link_libraries(test_suite_e2e PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_suite_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_suite_e2e gcstream)
 
 # pynbody, yt, astropy and gala on gcstream's outputs (tests/python/CMakeLists.txt).
 add_subdirectory(python)
