@@ -9,7 +9,7 @@
 #   ic          -> orbit, potential, sim, util
 #   io          -> ic, sim, util
 #   run         -> analysis, cl, ic, io, potential, sim
-#   suite       -> ic, io, potential
+#   suite       -> ic, io, potential, util
 #
 # Every .cpp of a folder belongs to its library (GLOB with CONFIGURE_DEPENDS: a file
 # added to a folder joins at the next build); a new folder needs its own
@@ -23,6 +23,9 @@ function(gcstream_folder_library name)
   add_library(gcstream_${name} STATIC ${sources})
   target_include_directories(gcstream_${name} PUBLIC ${PROJECT_SOURCE_DIR}/host)
   target_link_libraries(gcstream_${name} PUBLIC ${arg_DEPENDS})
+  # sim and potential read the run config from io, which builds on them: until the
+  # config has a folder of its own, the linker must see that cycle more than twice.
+  set_target_properties(gcstream_${name} PROPERTIES LINK_INTERFACE_MULTIPLICITY 3)
 endfunction()
 
 foreach(folder util cl potential orbit sim ic io run suite)

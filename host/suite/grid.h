@@ -18,7 +18,7 @@ struct PlannedRun {
   std::vector<std::pair<std::string, std::string>> parameters;  // grid "Section:key" -> value text
   io::RunConfig config;  // base + grid values + Seed:value, validated
   // Derived columns (with a subhalo): the model, r_p, v_t, v_circ(r_p) of the isolated
-  // Dehnen subhalo and L0/Lcirc = v_t / v_circ(r_p) (physics.md section 5).
+  // Dehnen subhalo and L0/Lcirc = v_t / v_circ(r_p) (docs/physics.md#table1).
   bool has_subhalo = false;
   std::string model;
   double r_p = 0, v_t = 0, v_circ = 0, L0_over_Lcirc = 0;

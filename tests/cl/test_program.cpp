@@ -1,5 +1,8 @@
 // Program builds: embedded sources, -D options, build failures and the binary cache.
 #include <catch2/catch.hpp>
+#include <map>
+#include <utility>
+#include <vector>
 #include <cstdlib>
 #include <filesystem>
 #include <unistd.h>
@@ -18,12 +21,18 @@ TEST_CASE("every kernel file is embedded and builds on its own with default opti
   // The shared helpers (common.cl, vector_math.cl) are joined first, as the solvers do.
   const std::string common = gcl::embedded_kernel_source("common.cl");
   const std::string vector_math = gcl::embedded_kernel_source("vector_math.cl");
+  // A file that builds on another one's functions is joined after it, as its solver does.
+  const std::map<std::string, std::vector<std::string>> prerequisites = {
+      {"fmm_walk.cl", {"tree_targets.cl", "fmm_expansion.cl"}}};
   for (const auto& k : gcl::embedded_kernels()) {
     const std::string name = k.name;
     if (name == "common.cl" || name == "vector_math.cl") continue;
     INFO(k.name);
-    CHECK_NOTHROW(gcl::build_program_from_sources(
-        rt->context(), rt->info(), {{"common.cl", common}, {"vector_math.cl", vector_math}, {k.name, k.source}}, ""));
+    std::vector<std::pair<std::string, std::string>> sources = {{"common.cl", common}, {"vector_math.cl", vector_math}};
+    if (auto it = prerequisites.find(name); it != prerequisites.end())
+      for (const auto& before : it->second) sources.emplace_back(before, gcl::embedded_kernel_source(before));
+    sources.emplace_back(k.name, k.source);
+    CHECK_NOTHROW(gcl::build_program_from_sources(rt->context(), rt->info(), sources, ""));
   }
   CHECK_THROWS_WITH(gcl::embedded_kernel_source("missing.cl"), Catch::Contains("missing.cl"));
 }

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "ic/rng.h"
+#include "util/rng.h"
 #include "potential/analytic.h"
 #include "potential/device_table.h"
 #include "potential/galpot.h"
