@@ -1,8 +1,10 @@
-# The smoke suite: eight small runs for tests and first contact (10-20 s each on
+# The smoke suite: eight small runs for tests and first contact (15-30 s each on
 # 2 cores). A King GC that overfills its Jacobi radius (W0 = 2.5, 5e4 Msun in 2000 stars,
 # r_t = 0.2 kpc) launched in a coarse SCu or SCo subhalo (DM particles of 1e6 Msun) on
 # an eccentric orbit in the DB98 Milky Way; the launch speeds are Table 1's largest, so the
-# GC leaves its subhalo and sheds a stream within the simulated 1 Gyr.
+# GC leaves its subhalo and sheds a stream within the simulated 3 Gyr. Runs last long enough
+# (t_end 3) to be past their set-up at slurmctld's first time-limit check in the tests, on
+# PoCL and on Intel's faster runtime alike (at t_end 1.5 Intel's runs ended before it).
 Suite:
   name: smoke
   seed: 7
@@ -23,7 +25,7 @@ Base:
     radius: 60
     eccentricity: 0.5
   Integration:
-    t_end: 1.5
+    t_end: 3
     dt_max: 1
     fixed_step: true
   Gravity:
