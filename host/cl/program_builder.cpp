@@ -81,7 +81,9 @@ bool try_cached(const ::cl::Context& context, const DeviceInfo& device, const Bi
                                          const std::vector<std::pair<std::string, std::string>>& sources,
                                          const std::string& requested_options) {
   // Argument names and types are kept (clGetKernelArgInfo), for tests and diagnostics
-  // that check kernels by their declared signatures (tests/support/ftz_driver.h).
+  // that check kernels by their declared signatures (tests/support/ftz_driver.h). Intel's
+  // CPU runtime drops them from a program loaded from a binary: such checks run with
+  // GCSTREAM_CACHE_DIR=off.
   const std::string options = requested_options + " -cl-kernel-arg-info";
   const std::string text = joined_source(sources);
   const BinaryCache cache;

@@ -4,21 +4,11 @@
 
 #include "cl/device.h"
 #include "cl/error.h"
+#include "support/scoped_env.h"
 
 using namespace gcstream;
 namespace gcl = gcstream::cl;
 
-namespace {
-struct EnvGuard {
-  explicit EnvGuard(const char* name) : name_(name) {
-    if (const char* v = std::getenv(name)) old_ = v, had_ = true;
-  }
-  ~EnvGuard() { had_ ? setenv(name_, old_.c_str(), 1) : unsetenv(name_); }
-  const char* name_;
-  std::string old_;
-  bool had_ = false;
-};
-}  // namespace
 
 TEST_CASE("devices are listed with their properties", "[cl][device]") {
   const auto devices = gcl::list_devices();
@@ -31,8 +21,7 @@ TEST_CASE("devices are listed with their properties", "[cl][device]") {
 }
 
 TEST_CASE("a device is picked by index, name substring or GCSTREAM_DEVICE", "[cl][device]") {
-  EnvGuard guard("GCSTREAM_DEVICE");
-  unsetenv("GCSTREAM_DEVICE");
+  test::ScopedEnv no_device_choice("GCSTREAM_DEVICE", nullptr);
   const auto devices = gcl::list_devices();
   CHECK(gcl::select_device("0").index == 0);
   const auto& first = devices.front();
@@ -44,8 +33,7 @@ TEST_CASE("a device is picked by index, name substring or GCSTREAM_DEVICE", "[cl
 TEST_CASE("a platform name picks that platform, before device names are searched", "[cl][device]") {
   // PoCL names its CPU device after the processor ("...-Intel(R) Xeon(R)..."): the spec
   // "Intel" must still mean Intel's runtime where that is installed.
-  EnvGuard guard("GCSTREAM_DEVICE");
-  unsetenv("GCSTREAM_DEVICE");
+  test::ScopedEnv no_device_choice("GCSTREAM_DEVICE", nullptr);
   for (const auto& d : gcl::list_devices()) {
     CHECK(gcl::select_device(d.platform).platform == d.platform);
     const std::string first_word = d.platform.substr(0, d.platform.find(' '));
@@ -54,8 +42,7 @@ TEST_CASE("a platform name picks that platform, before device names are searched
 }
 
 TEST_CASE("an unknown device is a clear error", "[cl][device]") {
-  EnvGuard guard("GCSTREAM_DEVICE");
-  unsetenv("GCSTREAM_DEVICE");
+  test::ScopedEnv no_device_choice("GCSTREAM_DEVICE", nullptr);
   CHECK_THROWS_WITH(gcl::select_device("no-such-device-xyz"), Catch::Contains("unknown device 'no-such-device-xyz'"));
   CHECK_THROWS_WITH(gcl::select_device("999"), Catch::Contains("unknown device '999'"));
   setenv("GCSTREAM_DEVICE", "bogus-gpu", 1);

@@ -8,6 +8,7 @@
 #include "cl/kernel_profile.h"
 #include "sim/direct_solver.h"
 #include "sim/tree_solver.h"
+#include "support/scoped_env.h"
 #include "support/test_runtime.h"
 
 using namespace gcstream;
@@ -83,9 +84,7 @@ TEST_CASE("solvers build every vector width without a failed compile (no fallbac
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("gcstream-profile-test-" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const char* old = std::getenv("GCSTREAM_CACHE_DIR");
-  const std::string saved = old ? old : "";
-  setenv("GCSTREAM_CACHE_DIR", dir.c_str(), 1);
+  test::ScopedEnv cache_dir("GCSTREAM_CACHE_DIR", dir.c_str());
   auto rt = std::make_shared<gcl::Runtime>(test::runtime()->info());  // a fresh program cache
   for (unsigned vw : {4u, 8u, 16u}) {
     DirectKernelConfig d;
@@ -100,7 +99,6 @@ TEST_CASE("solvers build every vector width without a failed compile (no fallbac
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().filename().string().rfind("build-", 0) == 0) ++logs;
   CHECK(logs == 0);
-  old ? setenv("GCSTREAM_CACHE_DIR", saved.c_str(), 1) : unsetenv("GCSTREAM_CACHE_DIR");
   fs::remove_all(dir);
 }
 

@@ -10,6 +10,7 @@
 #include "cl/embedded_kernels.h"
 #include "cl/error.h"
 #include "cl/program_builder.h"
+#include "support/scoped_env.h"
 #include "support/test_runtime.h"
 
 using namespace gcstream;
@@ -58,9 +59,7 @@ TEST_CASE("build options (-D) reach the kernel and compiled binaries are cached 
   auto rt = test::runtime();
   const fs::path dir = fs::temp_directory_path() / ("gcstream-cache-test-" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const char* old = std::getenv("GCSTREAM_CACHE_DIR");
-  const std::string saved = old ? old : "";
-  setenv("GCSTREAM_CACHE_DIR", dir.c_str(), 1);
+  test::ScopedEnv cache_dir("GCSTREAM_CACHE_DIR", dir.c_str());
   const std::string src = "__kernel void fill(__global int* x) { x[get_global_id(0)] = VALUE; }\n";
   for (int round = 0; round < 2; ++round) {  // the second round loads the cached binary
     auto program = gcl::build_program_from_sources(rt->context(), rt->info(), {{"fill.cl", src}}, "-DVALUE=42");
@@ -75,6 +74,5 @@ TEST_CASE("build options (-D) reach the kernel and compiled binaries are cached 
     for (const auto& entry : fs::directory_iterator(dir)) files += entry.path().extension() == ".clbin";
     CHECK(files == 1);
   }
-  old ? setenv("GCSTREAM_CACHE_DIR", saved.c_str(), 1) : unsetenv("GCSTREAM_CACHE_DIR");
   fs::remove_all(dir);
 }

@@ -19,14 +19,18 @@ std::string ForceErrors::summary() const {
 
 std::vector<cl_double4> device_forces(ForceSolver& solver, const Particles& p, double G,
                                       const std::vector<std::uint32_t>& targets) {
-  auto rt = runtime();
-  DeviceParticles dp(*rt, p);
-  cl::DeviceArray<cl_double4> acc(*rt, p.size(), "test accelerations");
+  return device_forces(*runtime(), solver, p, G, targets);
+}
+
+std::vector<cl_double4> device_forces(cl::Runtime& rt, ForceSolver& solver, const Particles& p, double G,
+                                      const std::vector<std::uint32_t>& targets) {
+  DeviceParticles dp(rt, p);
+  cl::DeviceArray<cl_double4> acc(rt, p.size(), "test accelerations");
   std::vector<cl_double4> zero(p.size(), cl_double4{{0, 0, 0, 0}});
-  acc.write(*rt, zero);
-  const ActiveSet active = targets.empty() ? ActiveSet::everyone(*rt, p.size()) : ActiveSet::subset(*rt, targets);
+  acc.write(rt, zero);
+  const ActiveSet active = targets.empty() ? ActiveSet::everyone(rt, p.size()) : ActiveSet::subset(rt, targets);
   solver.compute(dp, active, {}, G, acc);
-  return acc.read(*rt);
+  return acc.read(rt);
 }
 
 ForceErrors errors_on_sample(const std::vector<cl_double4>& got, const Particles& p, double G,

@@ -25,9 +25,12 @@ ForceErrors compare_with_reference(ForceSolver& solver, const Particles& p, doub
 ForceErrors errors_on_sample(const std::vector<cl_double4>& got, const Particles& p, double G,
                              const std::vector<std::uint32_t>& sample);
 
-// Device accelerations and potentials of all particles, read back.
+// Device accelerations and potentials of all particles, read back; `rt` is the runtime
+// the solver was made with (the shared test runtime in the first form).
 std::vector<cl_double4> device_forces(ForceSolver& solver, const Particles& p, double G,
                                       const std::vector<std::uint32_t>& targets = {});
+std::vector<cl_double4> device_forces(cl::Runtime& rt, ForceSolver& solver, const Particles& p, double G,
+                                      const std::vector<std::uint32_t>& targets);
 
 // N particles in a clumpy, mixed-species configuration: random masses (1-1000),
 // softening 2 pc or 20 pc, positions from a few overlapping Plummer-like clumps.

@@ -15,6 +15,7 @@
 #include "sim/direct_solver.h"
 #include "sim/tree_solver.h"
 #include "support/ftz_driver.h"
+#include "support/scoped_env.h"
 #include "support/test_runtime.h"
 #include "tree_bodies.h"
 #include "units.h"
@@ -49,8 +50,11 @@ struct Solver {
 TEST_CASE("force solvers give the same forces on a driver that flushes denormal floats and canonicalises NaNs",
           "[tree][direct][ftz]") {
   // The GPU variants too (the CI pass under GCSTREAM_KERNEL_PROFILE=gpu runs this test
-  // with every kernel in its GPU shape).
-  auto rt = test::runtime();
+  // with every kernel in its GPU shape). Every program is compiled from source in a
+  // runtime of its own: Intel's runtime keeps no argument types in a program loaded
+  // from a cached binary, and the emulation finds float arguments by their types.
+  test::ScopedEnv no_cached_binaries("GCSTREAM_CACHE_DIR", "off");
+  auto rt = std::make_shared<gcstream::cl::Runtime>(test::runtime()->info());
   DirectKernelConfig tiled;
   tiled.variant = DirectKernelConfig::Variant::tiled;
   TreeConfig gpu_walk;
@@ -68,13 +72,13 @@ TEST_CASE("force solvers give the same forces on a driver that flushes denormal 
     for (const auto& targets : target_sets) {
       const char* which = targets.empty() ? "all" : "subset";
       auto plain_solver = s.make();
-      const auto plain = test::device_forces(*plain_solver, p, units::G, targets);
+      const auto plain = test::device_forces(*rt, *plain_solver, p, units::G, targets);
       auto solver = s.make();  // a fresh one: nothing carried over from the plain run
       test::FtzDriverReport report;
       std::vector<cl_double4> flushed;
       {
         test::FtzDriverEmulation ftz;
-        flushed = test::device_forces(*solver, p, units::G, targets);
+        flushed = test::device_forces(*rt, *solver, p, units::G, targets);
         report = ftz.report();
       }
       const double change = max_relative_change(flushed, plain);
