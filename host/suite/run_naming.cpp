@@ -13,8 +13,9 @@ std::string value_label(const std::string& name, const std::string& value) {
   const auto colon = name.find(':');
   const std::string section = name.substr(0, colon), key = name.substr(colon + 1);
   if (name == "Subhalo:model") return value;
+  // A section's lone "value" (Seed:value) is named after its section: "seed3", not "value3".
   std::string label;
-  for (char c : key)
+  for (char c : key == "value" ? section : key)
     if (c != '_') label += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   std::string v = value;
   const auto* spec = io::find_parameter(section, key);

@@ -83,6 +83,18 @@ TEST_CASE("Run names and seeds do not depend on the order of the grid or of its 
   CHECK(derived_seed(3, "x") >= 1);
 }
 
+TEST_CASE("Seeds in the grid are the runs' seeds and their names") {
+  // Realisations of one set-up (examples/suites/SCo-seeds.yaml): the grid's seeds replace
+  // the derived ones.
+  const auto runs = plan_text("Grid:\n  Seed:value: [1, 2, 3]\n");
+  REQUIRE(runs.size() == 3);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    CHECK(runs[i].name == "seed" + std::to_string(i + 1));
+    CHECK(runs[i].seed == static_cast<std::int64_t>(i + 1));
+    CHECK(runs[i].config.integer("Seed", "value") == static_cast<std::int64_t>(i + 1));
+  }
+}
+
 TEST_CASE("Ranges include both ends") {
   const auto runs = plan_text("Grid:\n  Cluster:v_t: {from: -1, to: 1, step: 0.5}\n");
   REQUIRE(runs.size() == 5);
