@@ -8,6 +8,7 @@
 #include "cl/device_array.h"
 #include "cl/program_builder.h"
 #include "support/ftz_driver.h"
+#include "support/scoped_env.h"
 #include "support/test_runtime.h"
 
 using namespace gcstream;
@@ -37,6 +38,7 @@ TEST_CASE("the FTZ driver emulation rewrites integers carried in a kernel's floa
   // A kernel that carries integers through float lanes, as the tree records once did:
   // on a flushing driver the small integers (denormal bit patterns) arrive as 0.
   auto rt = test::runtime();
+  test::ScopedEnv no_cached_binaries("GCSTREAM_CACHE_DIR", "off");  // argument types: see ftz_driver.h
   const auto program = gcl::build_program_from_sources(
       rt->context(), rt->info(),
       {{"carry.cl", "__kernel void carry(__global const float2* f, const float s, __global const uint* u,\n"

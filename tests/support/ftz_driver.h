@@ -30,6 +30,9 @@ struct FtzDriverReport {
 // knowing the solver, so any kernel that carries integers in float lanes is caught.
 // It works by interposing clSetKernelArg, clCreateKernel and clEnqueueNDRangeKernel in
 // the test executable (they forward to the real ones; inactive, nothing else changes).
+// The kernels' programs must be compiled from source (GCSTREAM_CACHE_DIR=off while they
+// are built): Intel's CPU runtime gives no argument types for a program loaded from a
+// cached binary, and such launches are counted in kernels_without_info.
 // One at a time; not thread-safe.
 class FtzDriverEmulation {
  public:
