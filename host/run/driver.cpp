@@ -1,4 +1,5 @@
 #include "run/driver.h"
+#include "run/stop_signal.h"
 
 #include <chrono>
 #include <cmath>
@@ -298,6 +299,9 @@ RunDriver::RunDriver(RunRequest request) : s_(std::make_unique<State>()) { s_->r
 RunDriver::~RunDriver() = default;
 
 RunSummary RunDriver::run() {
+  // From the first moment: a batch system's SIGTERM during the set-up (device, initial
+  // conditions; seconds) must stop the run at its first step, not kill it.
+  install_stop_handlers();
   try {
     if (!s_->read_configuration()) {
       RunSummary sum;

@@ -96,8 +96,8 @@ RunState read_run_state(const std::string& run_dir) {
   const bool ended = s.last_exit >= 0 && fs::exists(fs::path(run_dir) / "attempts.log", ec) &&
                      (!have_status || fs::last_write_time(fs::path(run_dir) / "attempts.log", ec) >=
                                           fs::last_write_time(rd.status(), ec));
-  // Killed by SIGINT, SIGTERM or SIGKILL (a stop that came during the set-up, a time
-  // limit): nothing is lost; it continues from its checkpoint, or starts again.
+  // Killed by SIGINT, SIGTERM or SIGKILL (a stop before gcstream held signals, a time
+  // limit's KILL): nothing is lost; it continues from its checkpoint, or starts again.
   const bool stopped = ended && (s.last_exit == 130 || s.last_exit == 143 || s.last_exit == 137);
   if (stopped && (!have_status || s.state == "running")) {
     s.state = s.restartable ? "interrupted" : "pending";

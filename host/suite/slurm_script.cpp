@@ -89,8 +89,8 @@ wait "$child"
 rc=$?
 if [ "$term" -eq 1 ]; then wait "$child"; rc=$?; fi
 echo "$(date -u +%Y-%m-%dT%H:%M:%SZ) executor=slurm job=${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID} exit=$rc log=$log" >> "$run/attempts.log"
-# Stopped with a checkpoint (75), or killed by the forwarded TERM while it was still
-# setting up (143, nothing lost): run the task again.
+# Stopped with a checkpoint (75), or killed by the forwarded TERM before gcstream held
+# signals (its first milliseconds: 143, nothing lost): run the task again.
 if [ "$rc" -eq )SH" + std::to_string(kExitInterrupted) + R"SH( ] || { [ "$term" -eq 1 ] && [ "$rc" -eq 143 ]; }; then
   # This task only: for task 1 of array 1, SLURM_JOB_ID is 1, which names the whole array.
   echo "gcstream stopped with a checkpoint: requeueing ${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"

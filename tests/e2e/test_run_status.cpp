@@ -100,6 +100,27 @@ TEST_CASE("a stop file stops the run with a checkpoint and exit 75, and is remov
   CHECK(done["step"] == 2000);
 }
 
+TEST_CASE("SIGTERM while the run is still starting (device, initial conditions) stops it with a checkpoint and exit 75",
+          "[e2e][restart][status]") {
+  // A batch system may stop a job at any moment: the signal is held from the start, the
+  // set-up finishes, and the run stops cleanly at its first step (it was killed before).
+  const Dir d("early-term");
+  const fs::path out = d.path / "run";
+  const std::string cmd = "(" + std::string(GCSTREAM_EXE) + " run" + long_run + " -P Integration:t_end=0.1 --out " +
+                          out.string() + " > " + (d.path / "a.log").string() + " 2>&1 & pid=$!; sleep 0.05; kill -TERM $pid; wait $pid)";
+  const int rc = std::system(cmd.c_str());
+  INFO(read_text(d.path / "a.log"));
+  REQUIRE(WIFEXITED(rc));
+  CHECK(WEXITSTATUS(rc) == 75);
+  const auto s = status_of(out);
+  CHECK(s["state"] == "interrupted");
+  CHECK(s["reason"] == "signal");
+  CHECK(s["restartable"] == true);
+  CHECK(s["step"].get<long>() <= 1);
+  REQUIRE(run("run --restart " + out.string(), d.path / "b.log") == 0);
+  CHECK(status_of(out)["state"] == "done");
+}
+
 TEST_CASE("Output:max_run_time stops the run with a checkpoint and exit 75", "[e2e][restart][status]") {
   const Dir d("maxtime");
   const fs::path out = d.path / "run";
