@@ -14,27 +14,7 @@
 #define BLOCK 1024
 #endif
 
-// VW, floatv and friends, and gc_twice_inv_r() come from vector_math.cl.
-
-// One source j against the VW targets; SELF_TEST zeroes the pairs of a target with itself.
-#define GC_INTERACT(j, SELF_TEST)                                     \
-  {                                                                   \
-    const float4 s = src[j];                                          \
-    const floatv dx = s.x - xi, dy = s.y - yi, dz = s.z - zi;         \
-    const floatv e = hi + src_half_eps[j];                            \
-    const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e * e)));   \
-    floatv w = gc_twice_inv_r(r2); /* 2/r */                          \
-    w = select(w, (floatv)(0.0f), r2 == 0.0f); /* r = 0: no force */  \
-    SELF_TEST;                                                        \
-    const floatv mw = s.w * w;     /* 2 m/r */                        \
-    const floatv mw3 = mw * w * w; /* 8 m/r^3 */                      \
-    bx = fma(mw3, dx, bx);                                            \
-    by = fma(mw3, dy, by);                                            \
-    bz = fma(mw3, dz, bz);                                            \
-    bp -= mw;                                                         \
-  }
-#define GC_NO_TEST
-#define GC_SKIP_SELF(j) w = select(w, (floatv)(0.0f), (ti == (uintv)(j)))
+// VW, floatv and friends, gc_load_target() and gc_softened_pair() come from vector_math.cl.
 
 __kernel void direct_vector(const uint n_targets, __global const uint* target_index, const int use_index,
                             const uint n_sources, __global const float4* src, __global const float* src_half_eps,
@@ -47,13 +27,8 @@ __kernel void direct_vector(const uint n_targets, __global const uint* target_in
   uint tid[VW];
   for (uint l = 0; l < VW; ++l) {
     // Lanes past the end repeat the last target; their results are not stored.
-    const uint i = gc_target(target_index, use_index, first + min(l, count - 1));
-    const float4 s = src[i];
-    tid[l] = i;
-    tx[l] = s.x;
-    ty[l] = s.y;
-    tz[l] = s.z;
-    th[l] = src_half_eps[i];
+    gc_load_target(l, gc_target(target_index, use_index, first + min(l, count - 1)), src, src_half_eps, tx, ty, tz,
+                   th, tid);
   }
   const floatv xi = vloadv(0, tx), yi = vloadv(0, ty), zi = vloadv(0, tz), hi = vloadv(0, th);
   const uintv ti = vloadv(0, tid);
@@ -66,9 +41,11 @@ __kernel void direct_vector(const uint n_targets, __global const uint* target_in
     const uint j1 = min(j0 + BLOCK, n_sources);
     floatv bx = 0.0f, by = 0.0f, bz = 0.0f, bp = 0.0f;
     if (j1 <= self_lo || j0 >= self_hi) {
-      for (uint j = j0; j < j1; ++j) GC_INTERACT(j, GC_NO_TEST)
+      for (uint j = j0; j < j1; ++j)
+        gc_softened_pair(src[j], src_half_eps[j], xi, yi, zi, hi, (intv)(0), &bx, &by, &bz, &bp);
     } else {
-      for (uint j = j0; j < j1; ++j) GC_INTERACT(j, GC_SKIP_SELF(j))
+      for (uint j = j0; j < j1; ++j)
+        gc_softened_pair(src[j], src_half_eps[j], xi, yi, zi, hi, ti == (uintv)(j), &bx, &by, &bz, &bp);
     }
     ax += convert_doublev(0.125f * bx);
     ay += convert_doublev(0.125f * by);

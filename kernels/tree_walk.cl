@@ -28,29 +28,18 @@
 // Float32 partial sums are moved into double after this many interactions.
 #define TREE_FLUSH 256
 
-// VW, floatv and friends, and gc_twice_inv_r() come from vector_math.cl.
+// VW, floatv and friends, gc_load_target() and gc_softened_pair() come from vector_math.cl.
 
 // Sums are kept in the units of 2/r: acceleration x 8, potential x 2 (see TREE_FLUSH).
 
-// One source particle j (sorted index) against every target vector.
-#define TREE_PARTICLE(j, SELF)                                                  \
-  {                                                                             \
-    const float4 s = src[j];                                                    \
-    const float hj = src_half_eps[j];                                           \
-    for (uint v = 0; v < NV; ++v) {                                             \
-      const floatv dx = s.x - xi[v], dy = s.y - yi[v], dz = s.z - zi[v];        \
-      const floatv e = hi[v] + hj;                                              \
-      const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e * e)));           \
-      floatv w = gc_twice_inv_r(r2);                                            \
-      w = select(w, (floatv)(0.0f), r2 == 0.0f); /* r = 0: no force */          \
-      if (SELF) w = select(w, (floatv)(0.0f), ti[v] == (uintv)(j));             \
-      const floatv mw = s.w * w;                                                \
-      const floatv mw3 = mw * w * w;                                            \
-      bx[v] = fma(mw3, dx, bx[v]);                                              \
-      by[v] = fma(mw3, dy, by[v]);                                              \
-      bz[v] = fma(mw3, dz, bz[v]);                                              \
-      bp[v] -= mw;                                                              \
-    }                                                                           \
+// One source particle j (sorted index) against every target vector; SELF: test for the self pair.
+#define TREE_PARTICLE(j, SELF)                                                                              \
+  {                                                                                                         \
+    const float4 s = src[j];                                                                                \
+    const float hj = src_half_eps[j];                                                                       \
+    for (uint v = 0; v < NV; ++v)                                                                           \
+      gc_softened_pair(s, hj, xi[v], yi[v], zi[v], hi[v], (SELF) ? ti[v] == (uintv)(j) : (intv)(0), &bx[v], \
+                       &by[v], &bz[v], &bp[v]);                                                             \
   }
 
 // Particles [b, e); only the part that can hold a target (the group's own chunk
@@ -93,12 +82,7 @@ __kernel void tree_walk(const uint n, __global const uint* group_list, const int
   for (uint l = 0; l < GROUP; ++l) {
     // Lanes past the end repeat the last target; their results are not stored.
     const uint s = first + min(l, count - 1);
-    const float4 p = src[s];
-    tid[l] = s;
-    tx[l] = p.x;
-    ty[l] = p.y;
-    tz[l] = p.z;
-    th[l] = src_half_eps[s];
+    const float4 p = gc_load_target(l, s, src, src_half_eps, tx, ty, tz, th, tid);
     lo = fmin(lo, p.xyz);
     hi3 = fmax(hi3, p.xyz);
     h_group = fmax(h_group, th[l]);

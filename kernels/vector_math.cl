@@ -1,5 +1,6 @@
 // Shared by the CPU force kernels (direct_vector.cl, tree_walk.cl): VW-wide float
-// vector types, and 2/r computed fast where the compiler has the x86 estimate.
+// vector types, 2/r computed fast where the compiler has the x86 estimate, and the
+// target loading and softened pair interaction both kernels use.
 // PoCL lowers rsqrt() to a full-precision sqrt and divide, which cost more than the
 // rest of an interaction; the estimate plus one Newton step, 2/r = y (3 - r^2 y^2), is
 // accurate to float precision. The factor 2 is removed once per partial sum.
@@ -16,6 +17,7 @@
 #define vloadv GC_CAT(vload, VW)
 #define vstorev GC_CAT(vstore, VW)
 #define convert_doublev GC_CAT(convert_double, VW)
+#define intv GC_CAT(int, VW)
 
 // GC_X86_RSQRT asks for the estimate; where the compiler lacks the builtins (Intel's
 // runtime, AVX2-only CPUs at VW=16, GPUs) the portable GC_RSQRT serves instead, without
@@ -49,3 +51,38 @@ inline floatv gc_twice_inv_r(floatv r2) { return 2.0f * GC_RSQRT(r2); }
 
 // 1 when the x86 estimate was compiled, 0 for GC_RSQRT.
 __kernel void gc_rsqrt_path(__global int* path) { path[0] = GC_RSQRT_PATH; }
+
+// Lane l of the targets: sorted source i's position and half softening into the lane
+// arrays (later loaded as vectors), its index into tid. Returns the source.
+inline float4 gc_load_target(const uint l, const uint i, __global const float4* src,
+                             __global const float* src_half_eps, float* tx, float* ty, float* tz, float* th,
+                             uint* tid) {
+  const float4 s = src[i];
+  tid[l] = i;
+  tx[l] = s.x;
+  ty[l] = s.y;
+  tz[l] = s.z;
+  th[l] = src_half_eps[i];
+  return s;
+}
+
+// One source s (G m in .w, half softening hj) against VW targets at (xi, yi, zi) with
+// half softenings hi: pair softening e = hi + hj (Plummer, eps_ij = (eps_i + eps_j) / 2).
+// Adds 8 x the acceleration to (bx, by, bz) and 2 x the potential to bp (sums in the
+// units of 2/r). A pair at r = 0 (coincident, unsoftened) adds nothing, as in the host
+// reference (1/sqrt(0) * 0 would be NaN); so do the lanes set in skip (the self pair).
+inline void gc_softened_pair(const float4 s, const float hj, const floatv xi, const floatv yi, const floatv zi,
+                             const floatv hi, const intv skip, floatv* bx, floatv* by, floatv* bz, floatv* bp) {
+  const floatv dx = s.x - xi, dy = s.y - yi, dz = s.z - zi;
+  const floatv e = hi + hj;
+  const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e * e)));
+  floatv w = gc_twice_inv_r(r2);               /* 2/r */
+  w = select(w, (floatv)(0.0f), r2 == 0.0f);   /* r = 0: no force */
+  w = select(w, (floatv)(0.0f), skip);
+  const floatv mw = s.w * w;                   /* 2 m/r */
+  const floatv mw3 = mw * w * w;               /* 8 m/r^3 */
+  *bx = fma(mw3, dx, *bx);
+  *by = fma(mw3, dy, *by);
+  *bz = fma(mw3, dz, *bz);
+  *bp -= mw;
+}
