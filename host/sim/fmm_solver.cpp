@@ -195,22 +195,17 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
 }
 
 TreeStats FmmSolver::last_stats() {
-  TreeStats s;
-  s.nodes = tree_.n_nodes;
-  s.levels = tree_.level_first.size();
-  if (tree_.n_nodes == 0) return s;
+  if (tree_.n_nodes == 0) return TreeStats::from_totals(tree_, 0, 0, 0);
   std::vector<cl_uint4> g(tree_.n_nodes);
   stats_.read(*rt_, g.data(), g.size());
+  // Per node: particle pairs, M2L and M2P terms, and targets stored (fmm_level).
   double pp = 0, cells = 0, targets = 0;
   for (const auto& k : g) {
     pp += k.s[0];
     cells += double(k.s[1]) + k.s[2];
     targets += k.s[3];
   }
-  s.targets = static_cast<std::size_t>(targets);
-  s.particle_interactions = targets > 0 ? pp / targets : 0;
-  s.cell_interactions = targets > 0 ? cells / targets : 0;
-  return s;
+  return TreeStats::from_totals(tree_, pp, cells, targets);
 }
 
 }  // namespace gcstream

@@ -121,23 +121,28 @@ void TreeSolver::walk(std::size_t items, bool use_list, cl::DeviceArray<cl_doubl
   });
 }
 
-TreeStats TreeSolver::last_stats() {
+TreeStats TreeStats::from_totals(const DeviceTree& tree, double particle_total, double cell_total, double targets) {
   TreeStats s;
-  s.nodes = tree_.n_nodes;
-  s.levels = tree_.level_first.size();
-  if (last_items_ == 0) return s;
+  s.nodes = tree.n_nodes;
+  s.levels = tree.level_first.size();
+  s.targets = static_cast<std::size_t>(targets);
+  s.particle_interactions = targets > 0 ? particle_total / targets : 0;
+  s.cell_interactions = targets > 0 ? cell_total / targets : 0;
+  return s;
+}
+
+TreeStats TreeSolver::last_stats() {
+  if (last_items_ == 0) return TreeStats::from_totals(tree_, 0, 0, 0);
   std::vector<cl_uint4> g(last_items_);
   stats_.read(*rt_, g.data(), last_items_);
+  // Per walk item: the particle and cell interactions of each of its targets, and how many it stored.
   double pp = 0, pc = 0, targets = 0;
   for (const auto& k : g) {
     pp += double(k.s[2]) * k.s[0];
     pc += double(k.s[2]) * k.s[1];
     targets += k.s[2];
   }
-  s.targets = static_cast<std::size_t>(targets);
-  s.particle_interactions = targets > 0 ? pp / targets : 0;
-  s.cell_interactions = targets > 0 ? pc / targets : 0;
-  return s;
+  return TreeStats::from_totals(tree_, pp, pc, targets);
 }
 
 }  // namespace gcstream

@@ -15,6 +15,9 @@ struct TreeStats {
   double particle_interactions = 0;  // per target
   double cell_interactions = 0;      // per target
   double interactions() const { return particle_interactions + cell_interactions; }
+  // The tree's size and the walk's interaction totals over `targets` targets as
+  // per-target averages (what both tree solvers report).
+  static TreeStats from_totals(const DeviceTree& tree, double particle_total, double cell_total, double targets);
 };
 
 // Barnes-Hut octree with monopole + quadrupole cells, rebuilt on the device at every

@@ -155,21 +155,22 @@ int run_bench_tree(const BenchTreeOptions& o) {
   auto rt = cl::Runtime::open(o.common.device);
   std::FILE* out = table_stream(o.common.json);
   std::fprintf(out, "device: %s (%s)\n", rt->info().name.c_str(), rt->info().platform.c_str());
-  auto tree_config = [&](double theta) {
-    TreeConfig c;
+  // The options both solvers take (TreeConfig or FmmConfig), over that solver's defaults.
+  auto with_shared_options = [&](auto c, double theta) {
     c.theta = theta;
     if (o.leaf_size > 0) c.leaf_size = o.leaf_size;
     if (o.soft_open >= 0) c.soft_open = o.soft_open;
+    return c;
+  };
+  auto tree_config = [&](double theta) {
+    TreeConfig c = with_shared_options(TreeConfig{}, theta);
     if (o.group_vectors > 0) c.group_vectors = o.group_vectors;
     c.vector_width = o.vector_width;
     c.bmax_opening = o.bmax_opening;
     return c;
   };
   auto fmm_config = [&](double theta) {
-    FmmConfig c;
-    c.theta = theta;
-    if (o.leaf_size > 0) c.leaf_size = o.leaf_size;
-    if (o.soft_open >= 0) c.soft_open = o.soft_open;
+    FmmConfig c = with_shared_options(FmmConfig{}, theta);
     if (o.fmm_order > 0) c.order = o.fmm_order;
     return c;
   };
