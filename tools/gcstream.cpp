@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<CLI::App*, gcstream::cli::Action> actions;
   using namespace gcstream::cli;
-  for (auto add : {add_devices_command, add_bench_command, add_run_command, add_potential_command, add_ic_command, add_table1_command, add_analyze_command, add_plot_command, add_convert_command, add_population_command, add_classify_command, add_suite_command}) {
+#define GCSTREAM_COMMAND_ENTRY(name) add_##name##_command,
+  for (auto add : {GCSTREAM_COMMANDS(GCSTREAM_COMMAND_ENTRY)}) {
+#undef GCSTREAM_COMMAND_ENTRY
     const std::size_t before = app.get_subcommands({}).size();
     Action action = add(app);
     actions[app.get_subcommands({})[before]] = action;

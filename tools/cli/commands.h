@@ -42,17 +42,14 @@ Action reporting(std::shared_ptr<Options> options, std::string Options::*json, R
 // reporting subcommand has (cli/json_output.h writes it).
 CLI::Option* add_json_option(CLI::App* sub, std::string& path, const std::string& what);
 
-Action add_devices_command(CLI::App& app);
-Action add_bench_command(CLI::App& app);
-Action add_run_command(CLI::App& app);
-Action add_potential_command(CLI::App& app);
-Action add_ic_command(CLI::App& app);
-Action add_table1_command(CLI::App& app);
-Action add_analyze_command(CLI::App& app);
-Action add_plot_command(CLI::App& app);
-Action add_convert_command(CLI::App& app);
-Action add_population_command(CLI::App& app);
-Action add_classify_command(CLI::App& app);
-Action add_suite_command(CLI::App& app);
+// The subcommands, in the order `gcstream --help` lists them; add_NAME_command registers
+// NAME. This one list declares them here and registers them in gcstream.cpp, so a new
+// subcommand is added in one place.
+#define GCSTREAM_COMMANDS(X) \
+  X(devices) X(bench) X(run) X(potential) X(ic) X(table1) X(analyze) X(plot) X(convert) X(population) X(classify) X(suite)
+
+#define GCSTREAM_DECLARE_COMMAND(name) Action add_##name##_command(CLI::App& app);
+GCSTREAM_COMMANDS(GCSTREAM_DECLARE_COMMAND)
+#undef GCSTREAM_DECLARE_COMMAND
 
 }  // namespace gcstream::cli
