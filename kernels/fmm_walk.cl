@@ -78,6 +78,45 @@ inline void fmm_source_terms(const double4 c, const double8 q, double* Q) {
 // e^2 of a target with half-softening h against a cell: sum m (h + h_j)^2 / M.
 inline double fmm_cell_e2(const double h, const double8 q) { return h * h + 2.0 * h * q.s6 + q.s7; }
 
+// Source cell (c, q)'s monopole + quadrupole into the expansion L (up to `order`) about
+// a point at X - c.xyz = X_rel from it, whose targets have half-softening h.
+inline void fmm_m2l_cell(const double3 X_rel, const double h, const double4 c, const double8 q, const int order,
+                         double* L) {
+  double Q[7];
+  fmm_source_terms(c, q, Q);
+  fmm_m2l(X_rel, fmm_cell_e2(h, q), Q, order, L);
+}
+
+// The depth-first walk over a target's pending sources and the descendants it splits,
+// shared by internal cells and leaves: each pending source in turn, its split children
+// before the next one.
+typedef struct {
+  uint stack[FMM_STACK];
+  uint sp, next;
+} fmm_source_walk;
+
+inline fmm_source_walk fmm_walk_begin(void) {
+  fmm_source_walk w;
+  w.sp = 0;
+  w.next = 0;
+  return w;
+}
+
+// The next source to test into *s, or false when the walk is done.
+inline bool fmm_walk_next(fmm_source_walk* w, __global const uint* pending, const uint n_pending, uint* s) {
+  if (w->sp == 0) {
+    if (w->next == n_pending) return false;
+    w->stack[w->sp++] = pending[w->next++];
+  }
+  *s = w->stack[--w->sp];
+  return true;
+}
+
+// Source node nd is split: its children are tested next.
+inline void fmm_walk_split(fmm_source_walk* w, const uint4 nd) {
+  for (uint c = nd.z; c < nd.z + (nd.w >> 8); ++c) w->stack[w->sp++] = c;
+}
+
 // An internal target cell: pass 0 counts the sources it defers; pass 1 sums the
 // accepted ones into L and writes the deferred ones to out; pass 2 (no room) only sums.
 inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, const double4 st,
@@ -86,30 +125,22 @@ inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, co
                               __global const double4* size, const double inv_theta, const double soft_open,
                               double* L, __global uint* out, uint* m2l) {
   const bool uniform = st.y == st.z;
-  uint stack[FMM_STACK];
   uint deferred = 0;
-  for (uint p = 0; p < n_pending; ++p) {
-    uint sp = 0;
-    stack[sp++] = pending[p];
-    while (sp > 0) {
-      const uint s = stack[--sp];
-      const double4 cs = cell[s], ss = size[s];
-      const uint4 nd = node[s];
-      const uint nchild = nd.w >> 8;
-      if (uniform && fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
-        if (pass > 0) {
-          const double8 q = quad[s];
-          double Q[7];
-          fmm_source_terms(cs, q, Q);
-          fmm_m2l(ct.xyz - cs.xyz, fmm_cell_e2(st.y, q), Q, FMM_ORDER, L);
-          ++*m2l;
-        }
-      } else if (nchild == 0 || ss.x <= st.x) {
-        if (pass == 1) out[deferred] = s;
-        ++deferred;
-      } else {
-        for (uint c = nd.z; c < nd.z + nchild; ++c) stack[sp++] = c;
+  fmm_source_walk walk = fmm_walk_begin();
+  uint s;
+  while (fmm_walk_next(&walk, pending, n_pending, &s)) {
+    const double4 cs = cell[s], ss = size[s];
+    const uint4 nd = node[s];
+    if (uniform && fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
+      if (pass > 0) {
+        fmm_m2l_cell(ct.xyz - cs.xyz, st.y, cs, quad[s], FMM_ORDER, L);
+        ++*m2l;
       }
+    } else if ((nd.w >> 8) == 0 || ss.x <= st.x) {
+      if (pass == 1) out[deferred] = s;
+      ++deferred;
+    } else {
+      fmm_walk_split(&walk, nd);
     }
   }
   return deferred;
@@ -184,52 +215,45 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       xt[l] = src_double[tg[l]].xyz;
       ht[l] = src_half_eps[tg[l]];
     }
-    uint stack[FMM_STACK];
-    for (uint p = 0; p < n_pending; ++p) {
-      uint sp = 0;
-      stack[sp++] = pending[p];
-      while (sp > 0) {
-        const uint s = stack[--sp];
-        const double4 cs = cell[s], ss = size[s];
-        const uint4 ns = node[s];
-        const uint sch = ns.w >> 8;
-        if (fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
-          const double8 q = quad[s];
-          double Q[7];
-          fmm_source_terms(cs, q, Q);
-          if (uniform) {
-            if (chunk == 0) {
-              fmm_m2l(ct.xyz - cs.xyz, fmm_cell_e2(st.y, q), Q, FMM_ORDER, L);
-              ++m2l;
-            }
-          } else {
-            // Mixed softening: each target with its own pair softening (Lt = Phi, grad Phi).
-            for (uint l = 0; l < nt; ++l) {
-              double Lt[4] = {0.0, 0.0, 0.0, 0.0};
-              fmm_m2l(xt[l] - cs.xyz, fmm_cell_e2(ht[l], q), Q, 1, Lt);
-              acc[l] += (double4)(-Lt[1], -Lt[2], -Lt[3], Lt[0]);
-            }
-            m2p += nt;
+    fmm_source_walk walk = fmm_walk_begin();
+    uint s;
+    while (fmm_walk_next(&walk, pending, n_pending, &s)) {
+      const double4 cs = cell[s], ss = size[s];
+      const uint4 ns = node[s];
+      if (fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
+        const double8 q = quad[s];
+        if (uniform) {
+          if (chunk == 0) {
+            fmm_m2l_cell(ct.xyz - cs.xyz, st.y, cs, q, FMM_ORDER, L);
+            ++m2l;
           }
-        } else if (sch > 0) {
-          for (uint c = ns.z; c < ns.z + sch; ++c) stack[sp++] = c;
         } else {
-          for (uint i = ns.x; i < ns.x + ns.y; ++i) {
-            const double4 sj = src_double[i];
-            const double gm = G * sj.w, hj = src_half_eps[i];
-            for (uint l = 0; l < nt; ++l) {
-              const double3 d = sj.xyz - xt[l];
-              const double e = ht[l] + hj;
-              const double r2 = dot(d, d) + e * e;
-              // The self-pair, and coincident point masses (as on the host), add nothing.
-              if (tg[l] == i || r2 == 0.0) continue;
-              const double w = rsqrt(r2);
-              const double mw = gm * w;
-              acc[l] += (double4)(mw * w * w * d, -mw);
-            }
+          // Mixed softening: each target with its own pair softening (Lt = Phi, grad Phi).
+          for (uint l = 0; l < nt; ++l) {
+            double Lt[4] = {0.0, 0.0, 0.0, 0.0};
+            fmm_m2l_cell(xt[l] - cs.xyz, ht[l], cs, q, 1, Lt);
+            acc[l] += (double4)(-Lt[1], -Lt[2], -Lt[3], Lt[0]);
           }
-          p2p += ns.y * nt;
+          m2p += nt;
         }
+      } else if ((ns.w >> 8) > 0) {
+        fmm_walk_split(&walk, ns);
+      } else {
+        for (uint i = ns.x; i < ns.x + ns.y; ++i) {
+          const double4 sj = src_double[i];
+          const double gm = G * sj.w, hj = src_half_eps[i];
+          for (uint l = 0; l < nt; ++l) {
+            const double3 d = sj.xyz - xt[l];
+            const double e = ht[l] + hj;
+            const double r2 = dot(d, d) + e * e;
+            // The self-pair, and coincident point masses (as on the host), add nothing.
+            if (tg[l] == i || r2 == 0.0) continue;
+            const double w = rsqrt(r2);
+            const double mw = gm * w;
+            acc[l] += (double4)(mw * w * w * d, -mw);
+          }
+        }
+        p2p += ns.y * nt;
       }
     }
     for (uint l = 0; l < nt; ++l) acc_pot[order[tg[l]]] = acc[l] + fmm_l2p(L, xt[l] - ct.xyz);
