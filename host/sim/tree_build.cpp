@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cl/error.h"
+#include "cl/kernel_args.h"
 #include "cl/kernel_profile.h"
 
 namespace gcstream {
@@ -77,13 +78,8 @@ void TreeBuilder::bounding_box(const DeviceParticles& p, DeviceTree& tree) {
   std::vector<cl_double4> lo(chunks), hi(chunks);
   std::vector<cl_double2> mb(chunks);
   cl::checked("computing the tree bounding box", [&] {
-    bounds_.setArg(0, static_cast<cl_uint>(p.n));
-    bounds_.setArg(1, chunk);
-    bounds_.setArg(2, p.pos.buffer());
-    bounds_.setArg(3, p.mass.buffer());
-    bounds_.setArg(4, part_lo_.buffer());
-    bounds_.setArg(5, part_hi_.buffer());
-    bounds_.setArg(6, part_mass_.buffer());
+    cl::set_args(bounds_, static_cast<cl_uint>(p.n), chunk, p.pos.buffer(), p.mass.buffer(), part_lo_.buffer(),
+                 part_hi_.buffer(), part_mass_.buffer());
     rt_->queue().enqueueNDRangeKernel(bounds_, ::cl::NullRange, ::cl::NDRange(chunks),
                                       single_item_groups_ ? ::cl::NDRange(1) : ::cl::NullRange);
   });
@@ -130,12 +126,8 @@ void TreeBuilder::sort_particles(const DeviceParticles& p, const Vec3& reference
   }
   const ::cl::NDRange global(groups_of(n, 64));
   cl::checked("computing the tree keys", [&] {
-    keys_.setArg(0, static_cast<cl_uint>(n));
-    keys_.setArg(1, p.pos.buffer());
-    keys_.setArg(2, to_cl(tree.box_lo));
-    keys_.setArg(3, std::ldexp(1.0, key_bits) / tree.box_side);
-    keys_.setArg(4, tree.keys.buffer());
-    keys_.setArg(5, tree.order.buffer());
+    cl::set_args(keys_, static_cast<cl_uint>(n), p.pos.buffer(), to_cl(tree.box_lo),
+                 std::ldexp(1.0, key_bits) / tree.box_side, tree.keys.buffer(), tree.order.buffer());
     rt_->queue().enqueueNDRangeKernel(keys_, ::cl::NullRange, global, ::cl::NullRange);
   });
   primitives_.sort_pairs(tree.keys, tree.order, n);
@@ -146,17 +138,9 @@ void TreeBuilder::gather(const DeviceParticles& p, const Vec3& reference, double
   const std::size_t n = p.n;
   const ::cl::NDRange global(groups_of(n, 64));
   cl::checked("gathering the particles in key order", [&] {
-    gather_.setArg(0, static_cast<cl_uint>(n));
-    gather_.setArg(1, tree.order.buffer());
-    gather_.setArg(2, p.pos.buffer());
-    gather_.setArg(3, p.mass.buffer());
-    gather_.setArg(4, p.softening.buffer());
-    gather_.setArg(5, to_cl(reference));
-    gather_.setArg(6, G);
-    gather_.setArg(7, tree.src.buffer());
-    gather_.setArg(8, tree.src_half_eps.buffer());
-    gather_.setArg(9, tree.src_double.buffer());
-    gather_.setArg(10, tree.rank.buffer());
+    cl::set_args(gather_, static_cast<cl_uint>(n), tree.order.buffer(), p.pos.buffer(), p.mass.buffer(),
+                 p.softening.buffer(), to_cl(reference), G, tree.src.buffer(), tree.src_half_eps.buffer(),
+                 tree.src_double.buffer(), tree.rank.buffer());
     rt_->queue().enqueueNDRangeKernel(gather_, ::cl::NullRange, global, ::cl::NullRange);
   });
 }
@@ -180,14 +164,9 @@ void TreeBuilder::build_nodes(unsigned leaf_size, DeviceTree& tree) {
     grow(*rt_, child_range_, 8 * count, 0, "tree child ranges");
     const ::cl::NDRange global(groups_of(count, 64));
     cl::checked("splitting tree nodes", [&] {
-      split_.setArg(0, level);
-      split_.setArg(1, static_cast<cl_uint>(first));
-      split_.setArg(2, static_cast<cl_uint>(count));
-      split_.setArg(3, static_cast<cl_uint>(leaf_size));
-      split_.setArg(4, tree.node.buffer());
-      split_.setArg(5, tree.keys.buffer());
-      split_.setArg(6, n_children_.buffer());
-      split_.setArg(7, child_range_.buffer());
+      cl::set_args(split_, level, static_cast<cl_uint>(first), static_cast<cl_uint>(count),
+                   static_cast<cl_uint>(leaf_size), tree.node.buffer(), tree.keys.buffer(), n_children_.buffer(),
+                   child_range_.buffer());
       rt_->queue().enqueueNDRangeKernel(split_, ::cl::NullRange, global, ::cl::NullRange);
     });
     primitives_.exclusive_scan(n_children_, count, level_total_);
@@ -196,13 +175,8 @@ void TreeBuilder::build_nodes(unsigned leaf_size, DeviceTree& tree) {
     if (total == 0) break;
     reserve_nodes(tree, tree.n_nodes + total);
     cl::checked("linking tree nodes", [&] {
-      link_.setArg(0, level);
-      link_.setArg(1, static_cast<cl_uint>(first));
-      link_.setArg(2, static_cast<cl_uint>(count));
-      link_.setArg(3, static_cast<cl_uint>(tree.n_nodes));
-      link_.setArg(4, tree.node.buffer());
-      link_.setArg(5, n_children_.buffer());
-      link_.setArg(6, child_range_.buffer());
+      cl::set_args(link_, level, static_cast<cl_uint>(first), static_cast<cl_uint>(count),
+                   static_cast<cl_uint>(tree.n_nodes), tree.node.buffer(), n_children_.buffer(), child_range_.buffer());
       rt_->queue().enqueueNDRangeKernel(link_, ::cl::NullRange, global, ::cl::NullRange);
     });
     tree.level_first.push_back(tree.n_nodes);
@@ -237,20 +211,10 @@ void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta,
                                         ::cl::NullRange);
     }
     const double inv_theta = theta > 0 ? 1.0 / theta : std::numeric_limits<double>::infinity();
-    pack_.setArg(0, static_cast<cl_uint>(tree.n_nodes));
-    pack_.setArg(1, tree.node.buffer());
-    pack_.setArg(2, tree.keys.buffer());
-    pack_.setArg(3, tree.com_m.buffer());
-    pack_.setArg(4, tree.second.buffer());
-    pack_.setArg(5, tree.h_max.buffer());
-    pack_.setArg(6, tree.b_max.buffer());
-    pack_.setArg(7, cl_int(bmax_opening ? 1 : 0));
-    pack_.setArg(8, to_cl(tree.box_lo - reference));
-    pack_.setArg(9, tree.box_side);
-    pack_.setArg(10, inv_theta);
-    pack_.setArg(11, G);
-    pack_.setArg(12, tree.cell_walk.buffer());
-    pack_.setArg(13, tree.cell_quad.buffer());
+    cl::set_args(pack_, static_cast<cl_uint>(tree.n_nodes), tree.node.buffer(), tree.keys.buffer(), tree.com_m.buffer(),
+                 tree.second.buffer(), tree.h_max.buffer(), tree.b_max.buffer(), cl_int(bmax_opening ? 1 : 0),
+                 to_cl(tree.box_lo - reference), tree.box_side, inv_theta, G, tree.cell_walk.buffer(),
+                 tree.cell_quad.buffer());
     rt_->queue().enqueueNDRangeKernel(pack_, ::cl::NullRange, ::cl::NDRange(groups_of(tree.n_nodes, 64)),
                                       ::cl::NullRange);
   });
