@@ -1,9 +1,9 @@
 # Stream observables, diagnostics and population statistics: knows particles, not
 # OpenCL queues -- except linalg_clblast.cpp, the device path of Linalg, which is handed
 # a context and queue. Every .cpp here belongs to it (GLOB with CONFIGURE_DEPENDS).
-# Depends on host/ io (snapshots), sim (particles), potential (the observer's host), cl
-# and util, and on CLBlast.
+# Depends on host/ io (snapshots), potential (the observer's host), cl and util
+# (particles), and on CLBlast.
 file(GLOB GCSTREAM_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gcstream_analysis STATIC ${GCSTREAM_ANALYSIS_SOURCES})
 target_include_directories(gcstream_analysis PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gcstream_analysis PUBLIC gcstream_io gcstream_sim gcstream_potential gcstream_cl gcstream_util clblast)
+target_link_libraries(gcstream_analysis PUBLIC gcstream_io gcstream_potential gcstream_cl gcstream_util clblast)

@@ -1,7 +1,7 @@
 #pragma once
 #include <vector>
 
-#include "sim/particles.h"
+#include "util/particles.h"
 
 namespace gcstream::analysis {
 

@@ -27,7 +27,7 @@ function(gcstream_test name)
 endfunction()
 
 # One test program per folder: tests/<area>/*.cpp -> test_<area>.
-foreach(area cl kernels sim potential orbit ic tree io analysis run suite)
+foreach(area cl kernels config sim potential orbit ic tree io analysis run suite)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     gcstream_test(test_${area} ${sources})
@@ -49,8 +49,8 @@ add_dependencies(test_e2e gcstream)
 add_test(NAME docs.physics_anchors COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
          -P ${CMAKE_SOURCE_DIR}/cmake/CheckDocAnchors.cmake)
 
-# Each folder of host/ and analysis/ includes only from the folders its CMakeLists.txt
-# links: the library graph is the folder tree.
+# Each folder of host/ and analysis/ links exactly the folders it includes from, and
+# those links form no cycle: the library graph is the folder tree.
 add_test(NAME layout.folder_dependencies COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
          -P ${CMAKE_SOURCE_DIR}/cmake/CheckFolderDeps.cmake)
 

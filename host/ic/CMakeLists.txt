@@ -1,3 +1,3 @@
 # Initial conditions: King clusters, Dehnen subhalos (Eddington and Jeans), Plummer
-# spheres, the paper's presets, and their placement on orbits.
-gcstream_folder_library(ic DEPENDS gcstream_orbit gcstream_potential gcstream_sim gcstream_util Threads::Threads)
+# spheres, and their placement on orbits.
+gcstream_folder_library(ic DEPENDS gcstream_orbit gcstream_potential gcstream_util Threads::Threads)

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "potential/potential.h"
-#include "sim/particles.h"
+#include "util/particles.h"
 
 namespace gcstream::ic {
 

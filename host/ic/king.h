@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/particles.h"
 #include "units.h"
+#include "util/particles.h"
 
 namespace gcstream::ic {
 

@@ -3,7 +3,7 @@
 
 #include "orbit/orbit_integrator.h"
 #include "potential/potential.h"
-#include "sim/particles.h"
+#include "util/particles.h"
 
 namespace gcstream::ic {
 

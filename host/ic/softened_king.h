@@ -2,7 +2,7 @@
 #include <cstdint>
 
 #include "ic/king.h"
-#include "sim/particles.h"
+#include "util/particles.h"
 
 namespace gcstream::ic {
 

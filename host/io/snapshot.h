@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim/particles.h"
+#include "util/particles.h"
 
 namespace gcstream::io {
 

@@ -15,7 +15,7 @@ std::string unquoted(const std::string& v) {
 
 }  // namespace
 
-HostGalaxySpec HostGalaxySpec::from_config(const io::RunConfig& cfg) {
+HostGalaxySpec HostGalaxySpec::from_config(const config::RunConfig& cfg) {
   HostGalaxySpec s;
   s.model = cfg.string("HostGalaxy", "model");
   s.galpot_file = cfg.string("HostGalaxy", "galpot_file");
@@ -62,6 +62,6 @@ PotentialPtr make_host_galaxy(const HostGalaxySpec& spec) {
   throw std::invalid_argument("unknown host galaxy model '" + spec.model + "' (expected DB98, galpot or none)");
 }
 
-PotentialPtr make_host_galaxy(const io::RunConfig& cfg) { return make_host_galaxy(HostGalaxySpec::from_config(cfg)); }
+PotentialPtr make_host_galaxy(const config::RunConfig& cfg) { return make_host_galaxy(HostGalaxySpec::from_config(cfg)); }
 
 }  // namespace gcstream::potential

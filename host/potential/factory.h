@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/config.h"
+#include "config/run_config.h"
 #include "potential/multipole.h"
 #include "potential/potential.h"
 
@@ -19,7 +19,7 @@ struct HostGalaxySpec {
   std::string galpot_file;
   MultipoleGrid grid;
 
-  static HostGalaxySpec from_config(const io::RunConfig& cfg);
+  static HostGalaxySpec from_config(const config::RunConfig& cfg);
   // From the flat "Section:key" -> value parameters a snapshot carries (its run's used
   // parameters); a snapshot without them is taken to be a DB98 run, as runs default to.
   static HostGalaxySpec from_parameters(const std::vector<std::pair<std::string, std::string>>& parameters);
@@ -35,6 +35,6 @@ struct HostGalaxySpec {
 // "none" (an isolated run). Throws std::invalid_argument (one line naming the file and
 // the problem) for an unreadable GalPot file, or an unknown model name.
 PotentialPtr make_host_galaxy(const HostGalaxySpec& spec);
-PotentialPtr make_host_galaxy(const io::RunConfig& cfg);
+PotentialPtr make_host_galaxy(const config::RunConfig& cfg);
 
 }  // namespace gcstream::potential

@@ -14,7 +14,7 @@ const char* reason_word(StopReason r) {
   return "";
 }
 
-CheckpointPolicy CheckpointPolicy::from_config(const io::RunConfig& cfg) {
+CheckpointPolicy CheckpointPolicy::from_config(const config::RunConfig& cfg) {
   CheckpointPolicy p;
   p.interval_s = 60 * cfg.real("Output", "checkpoint_interval");
   p.max_run_time_hours = cfg.real("Output", "max_run_time");

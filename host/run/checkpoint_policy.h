@@ -6,7 +6,7 @@
 // invocation has run for Output:max_run_time hours.
 #include <chrono>
 
-#include "io/config.h"
+#include "config/run_config.h"
 #include "io/run_directory.h"
 
 namespace gcstream::run {
@@ -19,7 +19,7 @@ struct CheckpointPolicy {
   double interval_s = 1800;       // wall-clock seconds between checkpoints
   double max_run_time_hours = 0;  // 0: no limit
   // Output:checkpoint_interval (minutes), Output:max_run_time (hours).
-  static CheckpointPolicy from_config(const io::RunConfig& cfg);
+  static CheckpointPolicy from_config(const config::RunConfig& cfg);
 };
 
 class StopConditions {

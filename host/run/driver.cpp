@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "cl/runtime.h"
+#include "config/restart_settings.h"
+#include "config/run_config.h"
 #include "io/checkpoint.h"
-#include "io/config.h"
-#include "io/restart_settings.h"
 #include "io/run_directory.h"
 #include "potential/device_table.h"
 #include "potential/factory.h"
@@ -33,7 +33,7 @@ using Clock = std::chrono::steady_clock;
 
 // Refuses, before sampling anything, a configuration whose particles cannot fit on the
 // device (state, forces, field and solver buffers: about 256 bytes per particle).
-void check_fits(const io::RunConfig& cfg, const cl::DeviceInfo& device) {
+void check_fits(const config::RunConfig& cfg, const cl::DeviceInfo& device) {
   if (!cfg.string("InitialConditions", "file").empty()) return;
   double n = 0;
   if (cfg.has_subhalo())
@@ -63,10 +63,10 @@ struct RunDriver::State {
   RunRequest req;
   Clock::time_point wall0 = Clock::now();
   bool restart = false;
-  io::RunConfig cfg;
+  config::RunConfig cfg;
   io::RunDirectory dir{""};
   io::Checkpoint cp;  // restart only
-  io::RestartPlan plan;
+  config::RestartPlan plan;
   RunClock clock;
   std::string used_yaml;
 
@@ -107,7 +107,7 @@ struct RunDriver::State {
 bool RunDriver::State::read_configuration() {
   restart = !req.restart_dir.empty();
   if (!restart) {
-    cfg = req.config_path.empty() ? io::RunConfig::quick_demo() : io::RunConfig::load(req.config_path, req.overrides);
+    cfg = req.config_path.empty() ? config::RunConfig::quick_demo() : config::RunConfig::load(req.config_path, req.overrides);
     if (req.config_path.empty()) cfg.apply_overrides(req.overrides);
     dir = io::RunDirectory(req.out_dir.empty() ? cfg.string("Output", "directory") : req.out_dir);
     clock = RunClock::from_config(cfg);
@@ -116,8 +116,8 @@ bool RunDriver::State::read_configuration() {
   dir = io::RunDirectory(req.restart_dir);
   cp = io::read_latest_checkpoint(dir.path());
   if (!cp.note.empty()) std::fprintf(req.log, "%s\n", cp.note.c_str());
-  cfg = io::RunConfig::from_yaml(cp.config_yaml, dir.used_parameters(), req.overrides);
-  plan = io::plan_restart(io::RunConfig::from_yaml(cp.config_yaml, dir.used_parameters()), cfg, cp.integer("Step"));
+  cfg = config::RunConfig::from_yaml(cp.config_yaml, dir.used_parameters(), req.overrides);
+  plan = config::plan_restart(config::RunConfig::from_yaml(cp.config_yaml, dir.used_parameters()), cfg, cp.integer("Step"));
   clock = RunClock::from_config(cfg);
   clock.step = plan.step;
   if (clock.done()) {

@@ -7,7 +7,7 @@
 
 namespace gcstream::run {
 
-OutputSettings OutputSettings::from_config(const io::RunConfig& cfg) {
+OutputSettings OutputSettings::from_config(const config::RunConfig& cfg) {
   const double dt = cfg.real("Integration", "dt_max") / units::time_unit_myr;  // internal units
   OutputSettings s;
   s.snapshot_every = std::max(1L, std::lround(cfg.real("Output", "snapshot_interval") / units::time_unit_gyr / dt));

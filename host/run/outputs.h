@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <memory>
 
+#include "config/run_config.h"
 #include "io/checkpoint.h"
-#include "io/config.h"
 #include "io/run_directory.h"
 #include "run/diagnostics.h"
 
@@ -15,7 +15,7 @@ namespace gcstream::run {
 struct OutputSettings {
   long snapshot_every = 1, diagnostics_every = 1;  // in steps
   // Output:snapshot_interval (Gyr), Output:diagnostics_interval (Myr), Integration:dt_max (Myr).
-  static OutputSettings from_config(const io::RunConfig& cfg);
+  static OutputSettings from_config(const config::RunConfig& cfg);
 };
 
 class RunOutputs {

@@ -4,8 +4,8 @@
 // checkpoint falls on a whole step, where all particles are synchronised.
 #include <cmath>
 
+#include "config/run_config.h"
 #include "io/checkpoint.h"
-#include "io/config.h"
 #include "units.h"
 
 namespace gcstream::run {
@@ -15,7 +15,7 @@ struct RunClock {
   long total_steps = 1;  // t_end / dt_max, at least one
   long step = 0;
 
-  static RunClock from_config(const io::RunConfig& cfg) {
+  static RunClock from_config(const config::RunConfig& cfg) {
     RunClock c;
     c.dt = cfg.real("Integration", "dt_max") / units::time_unit_myr;
     c.total_steps = std::max(1L, std::lround(cfg.real("Integration", "t_end") / units::time_unit_gyr / c.dt));
@@ -27,7 +27,7 @@ struct RunClock {
   bool done() const { return step >= total_steps; }
 
   // Checkpoint state: Step, in steps of the dt_max the run had when it was written (a
-  // restart with another dt_max converts it: io::plan_restart).
+  // restart with another dt_max converts it: config::plan_restart).
   void dump(io::Checkpoint& cp) const { cp.integers["Step"] = step; }
 };
 

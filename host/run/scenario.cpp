@@ -21,14 +21,14 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 
   return buf;
 }
 
-ic::KingParams king_params(const io::RunConfig& cfg) {
+ic::KingParams king_params(const config::RunConfig& cfg) {
   return {cfg.real("Cluster", "W0"), cfg.real("Cluster", "tidal_radius"), cfg.real("Cluster", "mass"),
           cfg.real("Cluster", "particle_mass"), cfg.real("Cluster", "softening")};
 }
 
 // The five keys a Dehnen component (the subhalo, its stellar halo) shares in its section.
 template <class DehnenParams>
-DehnenParams dehnen_component(const io::RunConfig& cfg, const char* section) {
+DehnenParams dehnen_component(const config::RunConfig& cfg, const char* section) {
   DehnenParams p;
   for (auto [key, field] : {std::pair{"mass", &DehnenParams::mass}, std::pair{"r0", &DehnenParams::r0},
                             std::pair{"gamma", &DehnenParams::gamma},
@@ -48,7 +48,7 @@ void append(io::Snapshot& s, const Particles& p, io::Component c) {
 
 }  // namespace
 
-Scenario build_scenario(const io::RunConfig& cfg) {
+Scenario build_scenario(const config::RunConfig& cfg) {
   Scenario sc;
   sc.host = potential::make_host_galaxy(cfg);
   sc.log.push_back(sc.host ? "host galaxy: " + sc.host->name() : "host galaxy: none (isolated run)");

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "io/config.h"
+#include "config/run_config.h"
 #include "io/snapshot.h"
 #include "potential/potential.h"
 
@@ -21,6 +21,6 @@ struct Scenario {
 // the subhalo (or an in-situ GC) on its host orbit, the GC at r_p with v_t inside the
 // subhalo in the plane of the subhalo's orbit; each system's centre-of-mass motion is
 // removed before the shift. Or reads InitialConditions:file when set.
-Scenario build_scenario(const io::RunConfig& cfg);
+Scenario build_scenario(const config::RunConfig& cfg);
 
 }  // namespace gcstream::run

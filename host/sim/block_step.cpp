@@ -44,7 +44,7 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
   });
 }
 
-BlockStepConfig BlockStepConfig::from_config(const io::RunConfig& cfg) {
+BlockStepConfig BlockStepConfig::from_config(const config::RunConfig& cfg) {
   BlockStepConfig c;
   c.dt_max = cfg.real("Integration", "dt_max") / units::time_unit_myr;
   c.max_level = cfg.boolean("Integration", "fixed_step") ? 0 : static_cast<unsigned>(cfg.integer("Integration", "levels"));

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "config/run_config.h"
 #include "io/checkpoint.h"
-#include "io/config.h"
 #include "sim/external_field.h"
 #include "sim/force_evaluation.h"
 #include "sim/force_solver.h"
@@ -22,7 +22,7 @@ struct BlockStepConfig {
   bool host_orbit_criterion = true;
 
   // Integration:dt_max (Myr, converted), levels (0 with fixed_step), eta, host_orbit_criterion.
-  static BlockStepConfig from_config(const io::RunConfig& cfg);
+  static BlockStepConfig from_config(const config::RunConfig& cfg);
 };
 
 // Why `levels` (say, from a checkpoint) cannot serve n particles on at most max_level

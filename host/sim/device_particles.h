@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "cl/device_array.h"
-#include "sim/particles.h"
+#include "util/particles.h"
 
 namespace gcstream {
 

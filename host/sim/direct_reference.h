@@ -2,7 +2,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/particles.h"
+#include "util/particles.h"
 
 namespace gcstream {
 

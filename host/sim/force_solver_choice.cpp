@@ -15,7 +15,7 @@ SolverKind parse_solver_kind(const std::string& name) {
   throw std::invalid_argument("force solver must be auto, direct, tree or fmm, not '" + name + "'");
 }
 
-ForceSolverSettings ForceSolverSettings::from_config(const io::RunConfig& cfg) {
+ForceSolverSettings ForceSolverSettings::from_config(const config::RunConfig& cfg) {
   ForceSolverSettings s;
   s.kind = parse_solver_kind(cfg.string("Gravity", "solver"));
   s.tree.theta = cfg.real("Gravity", "theta");

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "cl/runtime.h"
-#include "io/config.h"
+#include "config/run_config.h"
 #include "sim/fmm_solver.h"
 #include "sim/force_solver.h"
 #include "sim/tree_config.h"
@@ -28,7 +28,7 @@ struct ForceSolverSettings {
   std::size_t direct_max_particles = 20000;  // the schema's default of Gravity:direct_max_particles
 
   // Gravity:solver, theta, fmm_theta, direct_max_particles.
-  static ForceSolverSettings from_config(const io::RunConfig& cfg);
+  static ForceSolverSettings from_config(const config::RunConfig& cfg);
   // The solver for n particles (auto resolved).
   SolverKind choose(std::size_t n) const;
 };

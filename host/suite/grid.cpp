@@ -7,7 +7,7 @@
 #include <functional>
 #include <map>
 
-#include "ic/subhalo_presets.h"
+#include "config/subhalo_presets.h"
 #include "potential/analytic.h"
 #include "suite/run_naming.h"
 #include "suite/suite_error.h"
@@ -26,7 +26,7 @@ bool same_value(const std::string& a, const std::string& b) {
   return a == b;
 }
 
-std::string value_of(const std::string& key, const Assignment& so_far, const io::RunConfig& base) {
+std::string value_of(const std::string& key, const Assignment& so_far, const config::RunConfig& base) {
   for (const auto& [k, v] : so_far)
     if (k == key) return v;
   const auto colon = key.find(':');
@@ -35,12 +35,12 @@ std::string value_of(const std::string& key, const Assignment& so_far, const io:
 
 // Table 1's launch speeds for (model, r_p), signed (v_t > 0 prograde), ascending.
 std::vector<std::string> table1_values(const std::string& model, const std::string& r_p, const std::string& where) {
-  for (const auto& row : ic::table1_rows()) {
+  for (const auto& row : config::table1_rows()) {
     if (row.model != model || !same_value(r_p, std::to_string(row.r_p))) continue;
     std::vector<double> v;
     for (const auto& l : row.launches) {
-      if (l.sense != ic::Sense::Prograde) v.push_back(-l.v_t);
-      if (l.sense != ic::Sense::Retrograde) v.push_back(l.v_t);
+      if (l.sense != config::Sense::Prograde) v.push_back(-l.v_t);
+      if (l.sense != config::Sense::Retrograde) v.push_back(l.v_t);
     }
     std::sort(v.begin(), v.end());
     std::vector<std::string> out;
@@ -55,7 +55,7 @@ std::vector<std::string> table1_values(const std::string& model, const std::stri
                    " (Table 1: SCu, SCo, LCu, LCo at r_p 0.5 and 1.0)");
 }
 
-std::vector<std::string> axis_values(const GridAxis& a, const Assignment& so_far, const io::RunConfig& base) {
+std::vector<std::string> axis_values(const GridAxis& a, const Assignment& so_far, const config::RunConfig& base) {
   if (a.per.empty()) return a.values;
   std::vector<std::string> combo;
   for (const auto& k : a.per) combo.push_back(value_of(k, so_far, base));
@@ -82,18 +82,18 @@ void derive_columns(PlannedRun& r) {
 
 }  // namespace
 
-io::RunConfig base_config(const SuiteSpec& spec) {
+config::RunConfig base_config(const SuiteSpec& spec) {
   try {
-    auto cfg = io::RunConfig::from_yaml(spec.base_yaml, spec.base_source);
+    auto cfg = config::RunConfig::from_yaml(spec.base_yaml, spec.base_source);
     cfg.validate();
     return cfg;
-  } catch (const io::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     throw SuiteError(spec.source + ": base config: " + e.what());
   }
 }
 
 std::vector<PlannedRun> expand_grid(const SuiteSpec& spec) {
-  const io::RunConfig base = base_config(spec);
+  const config::RunConfig base = base_config(spec);
   std::vector<Assignment> combos{{}};
   for (const auto& axis : spec.grid) {
     for (const auto& k : axis.per) {
@@ -131,7 +131,7 @@ std::vector<PlannedRun> expand_grid(const SuiteSpec& spec) {
       else r.seed = r.config.integer("Seed", "value");
       r.config.apply_override("Output:directory=runs/" + r.name);
       r.config.validate();
-    } catch (const io::ConfigError& e) {
+    } catch (const config::ConfigError& e) {
       throw SuiteError(spec.source + ": run " + r.name + ": " + e.what());
     }
     for (const auto& [k, v] : c) {

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/config.h"
+#include "config/run_config.h"
 #include "suite/suite_spec.h"
 
 namespace gcstream::suite {
@@ -16,7 +16,7 @@ struct PlannedRun {
   std::string name;
   std::int64_t seed = 0;
   std::vector<std::pair<std::string, std::string>> parameters;  // grid "Section:key" -> value text
-  io::RunConfig config;  // base + grid values + Seed:value, validated
+  config::RunConfig config;  // base + grid values + Seed:value, validated
   // Derived columns (with a subhalo): the model, r_p, v_t, v_circ(r_p) of the isolated
   // Dehnen subhalo and L0/Lcirc = v_t / v_circ(r_p) (docs/physics.md#table1).
   bool has_subhalo = false;
@@ -29,6 +29,6 @@ struct PlannedRun {
 std::vector<PlannedRun> expand_grid(const SuiteSpec& spec);
 
 // The base config alone (validated), for the resolved suite.
-io::RunConfig base_config(const SuiteSpec& spec);
+config::RunConfig base_config(const SuiteSpec& spec);
 
 }  // namespace gcstream::suite

@@ -31,7 +31,7 @@ std::set<std::string> unchanged_runs(const std::string& dir, const std::vector<P
     const fs::path cfg = fs::path(dir) / "runs" / r.name / "config.yaml";
     if (!fs::exists(cfg)) continue;
     try {
-      if (io::RunConfig::load(cfg.string()) == r.config) same.insert(r.name);
+      if (config::RunConfig::load(cfg.string()) == r.config) same.insert(r.name);
     } catch (const std::exception&) {
       // an edited, invalid config differs from the plan
     }
@@ -49,7 +49,7 @@ bool has_outputs(const fs::path& run_dir) {
 
 // The base config's values, less those its Subhalo preset filled in: a grid over
 // Subhalo:model must re-resolve them for each model.
-std::string base_without_presets(const io::RunConfig& base) {
+std::string base_without_presets(const config::RunConfig& base) {
   std::istringstream in(base.to_yaml(false));
   std::string out, section;
   for (std::string line; std::getline(in, line);) {
@@ -57,7 +57,7 @@ std::string base_without_presets(const io::RunConfig& base) {
     const auto colon = line.find(':');
     if (line.rfind("  ", 0) == 0 && colon != std::string::npos) {
       const std::string key = line.substr(2, colon - 2);
-      if (io::find_parameter(section, key) && base.origin(section, key) == io::Origin::Preset) continue;
+      if (config::find_parameter(section, key) && base.origin(section, key) == config::Origin::Preset) continue;
     }
     out += line + "\n";
   }

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "io/config.h"
+#include "config/run_config.h"
 
 namespace gcstream::suite {
 
@@ -18,10 +18,10 @@ std::string value_label(const std::string& name, const std::string& value) {
   for (char c : key == "value" ? section : key)
     if (c != '_') label += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   std::string v = value;
-  const auto* spec = io::find_parameter(section, key);
+  const auto* spec = config::find_parameter(section, key);
   char* end = nullptr;
   const double x = std::strtod(value.c_str(), &end);
-  if (spec && spec->type == io::ParamType::Real && end && *end == '\0' && !value.empty()) {
+  if (spec && spec->type == config::ParamType::Real && end && *end == '\0' && !value.empty()) {
     // The shortest text that reads back to x, with a decimal point: 1 -> "1.0".
     char buf[40];
     const bool fixed = x == 0 || (std::fabs(x) >= 1e-4 && std::fabs(x) < 1e6);

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "io/config.h"
+#include "config/run_config.h"
 #include "suite/suite_error.h"
 
 namespace gcstream::suite {
@@ -33,11 +33,11 @@ void check_key(const std::string& name, const std::string& where) {
   if (colon == std::string::npos)
     throw SuiteError(where + ": grid key '" + name + "' is not of the form Section:key");
   const std::string section = name.substr(0, colon), key = name.substr(colon + 1);
-  if (io::find_parameter(section, key)) return;
-  const auto keys = io::schema_keys(section);
+  if (config::find_parameter(section, key)) return;
+  const auto keys = config::schema_keys(section);
   if (keys.empty())
     throw SuiteError(where + ": grid key '" + name + "' does not exist: no section '" + section + "' (sections: " +
-                     join(io::schema_sections(), ", ") + ")");
+                     join(config::schema_sections(), ", ") + ")");
   throw SuiteError(where + ": grid key '" + name + "' does not exist (" + section + " has: " + join(keys, ", ") + ")");
 }
 

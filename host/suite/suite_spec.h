@@ -10,7 +10,7 @@
 //     Cluster:v_t:                 # per-combination lists of earlier keys
 //       per: [Subhalo:model, Cluster:r_p]
 //       values: {"SCu,0.5": [-17.6, 17.6], "SCo,0.5": [7.8]}
-//     # or  Cluster:v_t: table1    (Table 1's v_t of each model and r_p, ic/subhalo_presets)
+//     # or  Cluster:v_t: table1    (Table 1's v_t of each model and r_p, config/subhalo_presets)
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,7 +18,7 @@
 namespace gcstream::suite {
 
 struct GridAxis {
-  std::string name;  // "Section:key", checked against io::parameter_schema()
+  std::string name;  // "Section:key", checked against config::parameter_schema()
   std::vector<std::string> values;  // a plain list: YAML scalar texts
   // Dependent lists: the earlier axes (or base keys) they depend on, and for each
   // combination of their values the list.

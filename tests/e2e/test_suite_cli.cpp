@@ -5,9 +5,9 @@
 
 #include <cmath>
 
+#include "config/run_config.h"
+#include "config/subhalo_presets.h"
 #include "e2e/suite_support.h"
-#include "ic/subhalo_presets.h"
-#include "io/config.h"
 
 namespace {
 
@@ -39,10 +39,10 @@ TEST_CASE("suite plan of paper-table1.yaml: Table 1's 104 runs, every config val
   const auto runs = by_name(status_json(dir));
   REQUIRE(runs.size() == 104);
   std::size_t matched = 0;
-  for (const auto& row : gcstream::ic::table1_rows())
+  for (const auto& row : gcstream::config::table1_rows())
     for (const auto& l : row.launches)
       for (int sign : {-1, 1}) {
-        if ((sign < 0 && l.sense == gcstream::ic::Sense::Prograde) || (sign > 0 && l.sense == gcstream::ic::Sense::Retrograde))
+        if ((sign < 0 && l.sense == gcstream::config::Sense::Prograde) || (sign > 0 && l.sense == gcstream::config::Sense::Retrograde))
           continue;
         char name[64];
         std::snprintf(name, sizeof name, "%s_rp%.1f_vt%.1f", row.model.c_str(), row.r_p, sign * l.v_t);
@@ -57,7 +57,7 @@ TEST_CASE("suite plan of paper-table1.yaml: Table 1's 104 runs, every config val
         // The printed L0/Lcirc (0.1 precision, over v_circ printed 2% low: gcstream table1).
         CHECK(std::abs(std::abs(j["L0_over_Lcirc"].get<double>()) - l.L0_over_Lcirc) < 0.1);
         // Every config is a valid run config with the derived seed.
-        const auto cfg = gcstream::io::RunConfig::load((dir / "runs" / name / "config.yaml").string());
+        const auto cfg = gcstream::config::RunConfig::load((dir / "runs" / name / "config.yaml").string());
         CHECK(cfg.string("Subhalo", "model") == row.model);
         CHECK(cfg.integer("Seed", "value") == j["seed"].get<std::int64_t>());
         ++matched;

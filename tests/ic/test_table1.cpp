@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "config/subhalo_presets.h"
 #include "ic/jeans.h"
-#include "ic/subhalo_presets.h"
 #include "potential/analytic.h"
 #include "units.h"
 
@@ -74,19 +74,19 @@ TEST_CASE("Jeans sigma_r: a tracer in a separate potential, truncation, bad inpu
 }
 
 TEST_CASE("Subhalo presets: the four models and the unknown-name error", "[ic][table1]") {
-  REQUIRE(ic::subhalo_presets().size() == 4);
-  const auto& scu = ic::subhalo_preset("SCu");
+  REQUIRE(config::subhalo_presets().size() == 4);
+  const auto& scu = config::subhalo_preset("SCu");
   CHECK(scu.M0 == 1e8);
   CHECK(scu.r0 == 0.75);
   CHECK(scu.gamma == 1);
   CHECK(scu.particle_mass == 750);
   CHECK(scu.softening == 0.02);
-  CHECK(ic::subhalo_preset("SCo").gamma == 0);
-  CHECK(ic::subhalo_preset("LCu").M0 == 1e9);
-  CHECK(ic::subhalo_preset("LCo").r0 == 1.60);
-  CHECK(ic::subhalo_preset("LCo").potential()->gamma() == 0);
+  CHECK(config::subhalo_preset("SCo").gamma == 0);
+  CHECK(config::subhalo_preset("LCu").M0 == 1e9);
+  CHECK(config::subhalo_preset("LCo").r0 == 1.60);
+  CHECK(config::subhalo_preset("LCo").gamma == 0);
   try {
-    ic::subhalo_preset("lcu");  // names are case-sensitive
+    config::subhalo_preset("lcu");  // names are case-sensitive
     FAIL("no exception for an unknown model");
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
@@ -96,13 +96,14 @@ TEST_CASE("Subhalo presets: the four models and the unknown-name error", "[ic][t
 }
 
 TEST_CASE("Table 1: computed v_circ and sigma_r within 4% of the paper", "[ic][table1]") {
-  const auto& rows = ic::table1_rows();
+  const auto& rows = config::table1_rows();
   REQUIRE(rows.size() == 8);
   std::size_t launches = 0;
   for (const auto& row : rows) {
-    const auto halo = ic::subhalo_preset(row.model).potential();
-    const double v_circ = std::sqrt(units::G * halo->enclosed_mass(row.r_p) / row.r_p);
-    const double sigma_r = ic::jeans_sigma_r(*halo, row.r_p);
+    const config::SubhaloPreset& preset = config::subhalo_preset(row.model);
+    const potential::Dehnen halo(preset.M0, preset.r0, preset.gamma);  // isolated, untruncated
+    const double v_circ = std::sqrt(units::G * halo.enclosed_mass(row.r_p) / row.r_p);
+    const double sigma_r = ic::jeans_sigma_r(halo, row.r_p);
     std::printf("%s r_p = %.1f: v_circ %.3f (paper %.1f, %+.1f%%), sigma_r %.3f (paper %.1f, %+.1f%%)\n",
                 row.model.c_str(), row.r_p, v_circ, row.v_circ, 100 * (row.v_circ / v_circ - 1), sigma_r,
                 row.sigma_r, 100 * (row.sigma_r / sigma_r - 1));

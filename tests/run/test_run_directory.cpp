@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "config/run_config.h"
 #include "io/atomic_file.h"
-#include "io/config.h"
 #include "io/run_directory.h"
 #include "run/checkpoint_policy.h"
 #include "run/run_status.h"
@@ -136,7 +136,7 @@ TEST_CASE("stop conditions: the stop file is taken once, max_run_time counts fro
   TempDir t;
   const io::RunDirectory d(t.path.string());
   const auto policy = run::CheckpointPolicy::from_config(
-      io::RunConfig::from_yaml("Output:\n  checkpoint_interval: 0.5\n  max_run_time: 0.0002\n", "t.yaml"));
+      config::RunConfig::from_yaml("Output:\n  checkpoint_interval: 0.5\n  max_run_time: 0.0002\n", "t.yaml"));
   CHECK(policy.interval_s == 30);
   CHECK(policy.max_run_time_hours == 0.0002);
   run::StopConditions stops(d, policy);
@@ -149,5 +149,5 @@ TEST_CASE("stop conditions: the stop file is taken once, max_run_time counts fro
   ::usleep(800000);  // past 0.0002 h = 0.72 s
   CHECK(stops.check() == run::StopReason::max_run_time);
   // No limit by default.
-  CHECK(run::CheckpointPolicy::from_config(io::RunConfig()).max_run_time_hours == 0);
+  CHECK(run::CheckpointPolicy::from_config(config::RunConfig()).max_run_time_hours == 0);
 }

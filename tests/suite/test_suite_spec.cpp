@@ -7,7 +7,7 @@
 #include <map>
 #include <set>
 
-#include "ic/subhalo_presets.h"
+#include "config/subhalo_presets.h"
 #include "suite/grid.h"
 #include "suite/run_naming.h"
 #include "suite/slurm_script.h"
@@ -60,7 +60,7 @@ TEST_CASE("A grid is the product of its lists, dependent lists per combination")
     CHECK(r.config.integer("Seed", "value") == r.seed);
     CHECK(r.config.string("Output", "directory") == "runs/" + r.name);
     // The preset's mass, radius and slope follow the grid's model.
-    CHECK(r.config.real("Subhalo", "r0") == ic::subhalo_preset(r.model).r0);
+    CHECK(r.config.real("Subhalo", "r0") == config::subhalo_preset(r.model).r0);
     CHECK(r.L0_over_Lcirc == Approx(r.v_t / r.v_circ));
   }
 }
@@ -106,9 +106,9 @@ TEST_CASE("Ranges include both ends") {
 TEST_CASE("table1 gives each model and r_p its printed launch speeds: 104 runs in all") {
   const auto runs = plan_text("Grid:\n  Subhalo:model: [SCu, SCo, LCu, LCo]\n  Cluster:r_p: [0.5, 1.0]\n  Cluster:v_t: table1\n");
   std::size_t expected = 0;
-  for (const auto& row : ic::table1_rows()) {
+  for (const auto& row : config::table1_rows()) {
     std::size_t n = 0;
-    for (const auto& l : row.launches) n += l.sense == ic::Sense::Both ? 2 : 1;
+    for (const auto& l : row.launches) n += l.sense == config::Sense::Both ? 2 : 1;
     const auto in_row = std::count_if(runs.begin(), runs.end(),
                                       [&](const PlannedRun& r) { return r.model == row.model && r.r_p == row.r_p; });
     CHECK(static_cast<std::size_t>(in_row) == n);

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "sim/force_solver.h"
-#include "sim/particles.h"
+#include "util/particles.h"
 
 namespace gcstream::test {
 

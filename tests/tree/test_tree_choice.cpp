@@ -1,7 +1,7 @@
 // The run configuration's solver choice: direct up to Gravity:direct_max_particles, the tree above.
 #include <catch2/catch.hpp>
 
-#include "io/config.h"
+#include "config/run_config.h"
 #include "sim/force_solver_choice.h"
 #include "support/test_runtime.h"
 
@@ -9,11 +9,11 @@ using namespace gcstream;
 
 TEST_CASE("auto picks the direct solver up to direct_max_particles and the tree above", "[tree]") {
   auto rt = test::runtime();
-  ForceSolverSettings s = ForceSolverSettings::from_config(io::RunConfig());
+  ForceSolverSettings s = ForceSolverSettings::from_config(config::RunConfig());
   REQUIRE(s.kind == SolverKind::automatic);
   CHECK(make_force_solver(rt, s, s.direct_max_particles)->name() == "direct");
   CHECK(make_force_solver(rt, s, s.direct_max_particles + 1)->name() == "tree");
-  s = ForceSolverSettings::from_config(io::RunConfig::from_yaml("Gravity:\n  direct_max_particles: 100\n", "t"));
+  s = ForceSolverSettings::from_config(config::RunConfig::from_yaml("Gravity:\n  direct_max_particles: 100\n", "t"));
   CHECK(s.choose(100) == SolverKind::direct);
   CHECK(s.choose(101) == SolverKind::tree);
   s.kind = parse_solver_kind("tree");

@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/particles.h"
 #include "support/force_check.h"
+#include "util/particles.h"
 
 namespace gcstream::test {
 

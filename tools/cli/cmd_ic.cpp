@@ -5,7 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/json_output.h"
-#include "io/config.h"
+#include "config/run_config.h"
 #include "run/scenario.h"
 
 namespace gcstream::cli {
@@ -18,7 +18,7 @@ struct IcOptions {
 };
 
 int run_ic(const IcOptions& o) {
-  const auto cfg = o.config.empty() ? io::RunConfig::quick_demo() : io::RunConfig::load(o.config, o.overrides);
+  const auto cfg = o.config.empty() ? config::RunConfig::quick_demo() : config::RunConfig::load(o.config, o.overrides);
   if (!o.force && std::filesystem::exists(o.out))
     throw std::runtime_error("'" + o.out + "' exists; pass --force to replace it");
   const auto sc = run::build_scenario(cfg);

@@ -1,5 +1,5 @@
 // gcstream run [CONFIG] [-P Section:key=value ...] [--device D] [--out DIR] [--restart DIR]
-// With no config: the built-in main job (io::RunConfig::quick_demo), which ends with the
+// With no config: the built-in main job (config::RunConfig::quick_demo), which ends with the
 // stream statistics, the figures of `gcstream plot` and what to run next.
 #include <algorithm>
 #include <cstdio>

@@ -8,8 +8,9 @@
 
 #include "cli/commands.h"
 #include "cli/json_output.h"
+#include "config/subhalo_presets.h"
 #include "ic/jeans.h"
-#include "ic/subhalo_presets.h"
+#include "potential/analytic.h"
 #include "units.h"
 
 namespace gcstream::cli {
@@ -19,7 +20,7 @@ struct Table1Options {
   std::string json;
 };
 
-const char* sign_of(ic::Sense s) { return s == ic::Sense::Both ? "+-" : s == ic::Sense::Prograde ? "+" : "-"; }
+const char* sign_of(config::Sense s) { return s == config::Sense::Both ? "+-" : s == config::Sense::Prograde ? "+" : "-"; }
 
 nlohmann::json run_table1(const Table1Options& o) {
   std::FILE* out = table_stream(o.json);
@@ -28,11 +29,11 @@ nlohmann::json run_table1(const Table1Options& o) {
                "r_p", "v_circ", "paper", "p/c-1", "sigma_r", "paper", "p/c-1");
   nlohmann::json records = nlohmann::json::array();
   double q_min = 1e9, q_max = 0, q_sum = 0;  // paper / computed over all 16 numbers
-  for (const auto& row : ic::table1_rows()) {
-    const auto& preset = ic::subhalo_preset(row.model);
-    const auto halo = preset.potential();
-    const double v_circ = std::sqrt(halo->enclosed_mass(row.r_p) * units::G / row.r_p);
-    const double sigma_r = ic::jeans_sigma_r(*halo, row.r_p);
+  for (const auto& row : config::table1_rows()) {
+    const auto& preset = config::subhalo_preset(row.model);
+    const potential::Dehnen halo(preset.M0, preset.r0, preset.gamma);  // isolated, untruncated
+    const double v_circ = std::sqrt(halo.enclosed_mass(row.r_p) * units::G / row.r_p);
+    const double sigma_r = ic::jeans_sigma_r(halo, row.r_p);
     for (double q : {row.v_circ / v_circ, row.sigma_r / sigma_r}) {
       q_min = std::min(q_min, q), q_max = std::max(q_max, q), q_sum += q;
     }

@@ -2,13 +2,10 @@
 // The paper's four subhalo models (docs/physics.md#subhalo-presets) and its Table 1 (#table1):
 // the GC launch radii r_p, the printed v_circ(r_p) and sigma_r(r_p), and the grid of
 // tangential launch speeds v_t with the printed L0/Lcirc.
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "potential/analytic.h"
-
-namespace gcstream::ic {
+namespace gcstream::config {
 
 struct SubhaloPreset {
   std::string name;         // "SCu", "SCo", "LCu", "LCo" (case-sensitive)
@@ -18,9 +15,6 @@ struct SubhaloPreset {
   double gamma = 0;         // inner slope: 1 cuspy (Hernquist), 0 cored
   double particle_mass = 750;  // Msun (paper Sec. 3.4)
   double softening = 0.02;     // kpc
-
-  // The isolated, untruncated Dehnen sphere.
-  std::shared_ptr<const potential::Dehnen> potential() const;
 };
 
 const std::vector<SubhaloPreset>& subhalo_presets();
@@ -54,4 +48,4 @@ struct Table1Row {
 // The eight rows in the paper's order (SCu, SCo, LCu, LCo; r_p = 0.5, 1.0).
 const std::vector<Table1Row>& table1_rows();
 
-}  // namespace gcstream::ic
+}  // namespace gcstream::config

@@ -1,8 +1,8 @@
-#include "io/restart_settings.h"
+#include "config/restart_settings.h"
 
 #include <cmath>
 
-namespace gcstream::io {
+namespace gcstream::config {
 namespace {
 
 std::string text_of(const std::vector<std::pair<std::string, std::string>>& flat, const std::string& name) {
@@ -41,4 +41,4 @@ RestartPlan plan_restart(const RunConfig& saved, const RunConfig& now, std::int6
   return plan;
 }
 
-}  // namespace gcstream::io
+}  // namespace gcstream::config

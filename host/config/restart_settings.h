@@ -1,6 +1,6 @@
 #pragma once
 // What `gcstream run --restart DIR -P ...` may change; each schema entry says it
-// (ParamSpec::on_restart in io/config.h). The checkpoint holds a system (particles,
+// (ParamSpec::on_restart in config/run_config.h). The checkpoint holds a system (particles,
 // host galaxy, set-up): keys that describe it are refused. Outputs, t_end, the wall-clock
 // limit and the force solver may change freely. The step hierarchy (Integration:dt_max,
 // levels, fixed_step, eta, host_orbit_criterion) may change because a checkpoint is a
@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "io/config.h"
+#include "config/run_config.h"
 
-namespace gcstream::io {
+namespace gcstream::config {
 
 struct RestartPlan {
   std::vector<std::string> changes;  // "Integration:levels 6 -> 1", one per changed key
@@ -26,4 +26,4 @@ struct RestartPlan {
 // before the checkpoint, or a dt_max that the checkpoint's time is not a multiple of.
 RestartPlan plan_restart(const RunConfig& saved, const RunConfig& now, std::int64_t checkpoint_step);
 
-}  // namespace gcstream::io
+}  // namespace gcstream::config

@@ -1,4 +1,4 @@
-#include "io/config.h"
+#include "config/run_config.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,9 +13,9 @@
 #include <set>
 #include <sstream>
 
-#include "ic/subhalo_presets.h"
+#include "config/subhalo_presets.h"
 
-namespace gcstream::io {
+namespace gcstream::config {
 
 namespace {
 
@@ -471,7 +471,7 @@ void RunConfig::apply_overrides(const std::vector<std::string>& texts) {
 // fall back to their defaults (so changing the model by -P re-resolves them).
 void RunConfig::resolve_presets() {
   const auto& model = values_[index_of("Subhalo", "model")].text;
-  const ic::SubhaloPreset* preset = is_preset(model) ? &ic::subhalo_preset(model) : nullptr;
+  const config::SubhaloPreset* preset = is_preset(model) ? &config::subhalo_preset(model) : nullptr;
   const std::pair<const char*, double> fields[] = {
       {"mass", preset ? preset->M0 : 0}, {"r0", preset ? preset->r0 : 0}, {"gamma", preset ? preset->gamma : 0}};
   for (const auto& [key, preset_value] : fields) {
@@ -605,4 +605,4 @@ bool RunConfig::operator==(const RunConfig& other) const {
   return true;
 }
 
-}  // namespace gcstream::io
+}  // namespace gcstream::config

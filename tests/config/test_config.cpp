@@ -11,11 +11,11 @@
 #include <tuple>
 #include <vector>
 
-#include "io/config.h"
+#include "config/run_config.h"
 
-using gcstream::io::ConfigError;
-using gcstream::io::Origin;
-using gcstream::io::RunConfig;
+using gcstream::config::ConfigError;
+using gcstream::config::Origin;
+using gcstream::config::RunConfig;
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
@@ -49,9 +49,9 @@ std::string load_error(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("defaults: every key present, valid and not set by the user", "[io][config]") {
+TEST_CASE("defaults: every key present, valid and not set by the user", "[config]") {
   const RunConfig c;
-  CHECK(c.flat().size() == gcstream::io::parameter_schema().size());
+  CHECK(c.flat().size() == gcstream::config::parameter_schema().size());
   CHECK(c.string("HostGalaxy", "model") == "DB98");
   CHECK(c.string("Subhalo", "model") == "none");
   CHECK(c.real("Subhalo", "mass") == 1e8);
@@ -70,7 +70,7 @@ TEST_CASE("defaults: every key present, valid and not set by the user", "[io][co
   CHECK(c.real("Output", "checkpoint_interval") == 30);
   CHECK(c.string("InitialConditions", "file").empty());
   CHECK(c.integer("Seed", "value") == 1);
-  for (const auto& spec : gcstream::io::parameter_schema()) {
+  for (const auto& spec : gcstream::config::parameter_schema()) {
     CHECK_FALSE(c.is_set_by_user(spec.section, spec.key));
     CHECK(!spec.doc.empty());
   }
@@ -83,9 +83,9 @@ TEST_CASE("defaults: every key present, valid and not set by the user", "[io][co
   CHECK_THROWS_AS(c.real("Cluster", "nope"), std::logic_error);
 }
 
-TEST_CASE("the section and key names are the documented contract", "[io][config]") {
-  using gcstream::io::schema_keys;
-  CHECK(gcstream::io::schema_sections() ==
+TEST_CASE("the section and key names are the documented contract", "[config]") {
+  using gcstream::config::schema_keys;
+  CHECK(gcstream::config::schema_sections() ==
         std::vector<std::string>{"HostGalaxy", "Subhalo", "Cluster", "StellarHalo", "Orbit", "Integration", "Gravity",
                                  "Output", "InitialConditions", "Seed"});
   CHECK(schema_keys("Subhalo") ==
@@ -97,7 +97,7 @@ TEST_CASE("the section and key names are the documented contract", "[io][config]
                                                           "checkpoint_interval", "max_run_time", "overwrite"});
 }
 
-TEST_CASE("every example loads, and quick-demo.yaml is the built-in demo", "[io][config]") {
+TEST_CASE("every example loads, and quick-demo.yaml is the built-in demo", "[config]") {
   const char* names[] = {"quick-demo",  "insitu-circular", "insitu-eccentric", "SCu",          "SCo",
                          "LCu",         "LCo",             "isolated-cusp",    "isolated-core"};
   for (const auto* name : names) {
@@ -153,7 +153,7 @@ TEST_CASE("every example loads, and quick-demo.yaml is the built-in demo", "[io]
   }
 }
 
-TEST_CASE("user values are parsed, typed and recorded", "[io][config]") {
+TEST_CASE("user values are parsed, typed and recorded", "[config]") {
   const auto c = RunConfig::from_yaml(
       "Cluster:\n  W0: 3\n  enabled: yes\nOrbit:\n  radius: 4.5e1\nSeed:\n  value: 7\n"
       "InitialConditions:\n  file: \"my ics.hdf5\"\n",
@@ -170,7 +170,7 @@ TEST_CASE("user values are parsed, typed and recorded", "[io][config]") {
   CHECK_FALSE(c.is_set_by_user("Cluster", "mass"));
 }
 
-TEST_CASE("overrides (-P): same checks, errors name the override", "[io][config]") {
+TEST_CASE("overrides (-P): same checks, errors name the override", "[config]") {
   auto c = RunConfig::load((kExamples / "SCu.yaml").string(),
                            {"Cluster:W0=3.5", "Output:directory=\"my run\"", "Integration:fixed_step=true",
                             "Seed:value = 42", "Cluster:v_t=-18.6"});
@@ -202,7 +202,7 @@ TEST_CASE("overrides (-P): same checks, errors name the override", "[io][config]
   CHECK(h.string("HostGalaxy", "galpot_file") == "mw.Tpot");
 }
 
-TEST_CASE("bad files: the message names the file, the line and the key", "[io][config]") {
+TEST_CASE("bad files: the message names the file, the line and the key", "[config]") {
   SECTION("unknown section") {
     const auto path = write_file("unknown-section.yaml", "Cluster:\n  W0: 3\nClustr:\n  W0: 3\n");
     const auto msg = error_of([&] { RunConfig::load(path); });
@@ -251,7 +251,7 @@ TEST_CASE("bad files: the message names the file, the line and the key", "[io][c
   }
 }
 
-TEST_CASE("used_parameters.yaml reloads to the identical configuration", "[io][config]") {
+TEST_CASE("used_parameters.yaml reloads to the identical configuration", "[config]") {
   std::vector<RunConfig> configs{RunConfig(), RunConfig::quick_demo()};
   for (const auto* name : {"SCu", "LCo", "isolated-core", "insitu-eccentric"})
     configs.push_back(RunConfig::load((kExamples / (std::string(name) + ".yaml")).string()));
@@ -277,7 +277,7 @@ TEST_CASE("used_parameters.yaml reloads to the identical configuration", "[io][c
   CHECK_THAT(yaml, Contains("mass: 1e8") && Contains("from preset SCu") && Contains("; default"));
 }
 
-TEST_CASE("flat() lists Section:key and value text for snapshot headers", "[io][config]") {
+TEST_CASE("flat() lists Section:key and value text for snapshot headers", "[config]") {
   const auto flat = RunConfig::quick_demo().flat();
   REQUIRE(flat.front().first == "HostGalaxy:model");
   CHECK(flat.front().second == "DB98");
@@ -287,7 +287,7 @@ TEST_CASE("flat() lists Section:key and value text for snapshot headers", "[io][
   CHECK(seen);
 }
 
-TEST_CASE("subhalo presets fill mass, r0 and gamma unless set", "[io][config]") {
+TEST_CASE("subhalo presets fill mass, r0 and gamma unless set", "[config]") {
   auto c = RunConfig::from_yaml("Subhalo:\n  model: LCo\n  mass: 2e9\n", "p.yaml");
   CHECK(c.real("Subhalo", "mass") == 2e9);
   CHECK(c.origin("Subhalo", "mass") == Origin::User);
@@ -312,7 +312,7 @@ TEST_CASE("subhalo presets fill mass, r0 and gamma unless set", "[io][config]") 
   CHECK(custom.real("Subhalo", "mass") == 1e8);
 }
 
-TEST_CASE("cross-field checks", "[io][config]") {
+TEST_CASE("cross-field checks", "[config]") {
   const auto galpot = write_file("galpot.yaml", "HostGalaxy:\n  model: galpot\n");
   CHECK_THAT(error_of([&] { RunConfig::load(galpot); }),
              Contains(galpot + ":2:") && Contains("HostGalaxy:model = galpot needs HostGalaxy:galpot_file"));

@@ -1,12 +1,8 @@
-#include "ic/subhalo_presets.h"
+#include "config/subhalo_presets.h"
 
 #include <stdexcept>
 
-namespace gcstream::ic {
-
-std::shared_ptr<const potential::Dehnen> SubhaloPreset::potential() const {
-  return std::make_shared<const potential::Dehnen>(M0, r0, gamma);
-}
+namespace gcstream::config {
 
 const std::vector<SubhaloPreset>& subhalo_presets() {
   static const std::vector<SubhaloPreset> presets{
@@ -69,4 +65,4 @@ const std::vector<Table1Row>& table1_rows() {
   return rows;
 }
 
-}  // namespace gcstream::ic
+}  // namespace gcstream::config

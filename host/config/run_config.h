@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-namespace gcstream::io {
+namespace gcstream::config {
 
 // Every configuration failure: one line that says where (file:line or the -P text),
 // which key ("Section:key") and why.
@@ -38,7 +38,7 @@ struct Range {
   std::string text() const;  // "> 0", ">= 0", "(0, 15]", "any"
 };
 
-// What `gcstream run --restart DIR -P ...` may do with a key (io/restart_settings.h):
+// What `gcstream run --restart DIR -P ...` may do with a key (config/restart_settings.h):
 // a key of the simulated system is fixed; outputs, t_end and the force solver are free;
 // a key of the step hierarchy may change, and the block levels are then chosen afresh.
 enum class OnRestart { fixed, free, relevel };
@@ -147,4 +147,4 @@ class RunConfig {
   std::string source_ = "<defaults>";
 };
 
-}  // namespace gcstream::io
+}  // namespace gcstream::config
