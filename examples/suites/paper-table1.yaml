@@ -3,7 +3,7 @@
 # examples/SCo.yaml's set-up (the paper's resolution: DM particles of 750 Msun, 1e4 GC
 # stars of 5 Msun; 8 Gyr with block steps and the tree code). Each run's Subhalo mass,
 # r0 and gamma come from its model's preset. Table 1's v_t lists are those of
-# ic/subhalo_presets (`gcstream table1` prints them), signed: v_t > 0 prograde.
+# config/subhalo_presets (`gcstream table1` prints them), signed: v_t > 0 prograde.
 Suite:
   name: paper-table1
   seed: 2021
