@@ -8,11 +8,15 @@
 #   io          -> util
 #   potential   -> config, util
 #   orbit       -> potential, util
-#   sim         -> cl, config, io, potential, util
+#   particles   -> cl, util
+#   gravity     -> cl, config, particles, util
+#   external    -> cl, particles, potential, util
+#   integrate   -> cl, config, external, gravity, io, particles, util
 #   ic          -> orbit, potential, util
 #   suite       -> config, io, potential, util
 #   (analysis   -> cl, io, potential, util)
-#   run         -> analysis, cl, config, ic, io, potential, sim, util
+#   run         -> analysis, cl, config, external, gravity, ic, integrate, io, particles,
+#                  potential, util
 #
 # Every .cpp of a folder belongs to its library (GLOB with CONFIGURE_DEPENDS: a file
 # added to a folder joins at the next build); a new folder needs its own
@@ -28,11 +32,12 @@ function(gcstream_folder_library name)
   target_link_libraries(gcstream_${name} PUBLIC ${arg_DEPENDS})
 endfunction()
 
-foreach(folder util cl config io potential orbit sim ic run suite)
+foreach(folder util cl config io potential orbit particles gravity external integrate ic run suite)
   add_subdirectory(${folder})
 endforeach()
 
 # The engine without the run driver, for tools and tests that build their own set-ups.
 add_library(gcstream_core INTERFACE)
 target_link_libraries(gcstream_core INTERFACE gcstream_util gcstream_cl gcstream_config gcstream_io gcstream_potential
-                                              gcstream_orbit gcstream_sim gcstream_ic)
+                                              gcstream_orbit gcstream_particles gcstream_gravity gcstream_external
+                                              gcstream_integrate gcstream_ic)

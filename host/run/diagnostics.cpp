@@ -8,7 +8,7 @@
 #include "analysis/centre.h"
 #include "analysis/energy.h"
 #include "analysis/remnant.h"
-#include "sim/force_solver_choice.h"
+#include "gravity/force_solver_choice.h"
 #include "units.h"
 
 namespace gcstream::run {

@@ -7,8 +7,8 @@
 #include "cl/runtime.h"
 #include "io/checkpoint.h"
 #include "io/snapshot.h"
-#include "sim/force_solver.h"
-#include "sim/force_solver_choice.h"
+#include "gravity/force_solver.h"
+#include "gravity/force_solver_choice.h"
 
 namespace gcstream::run {
 

@@ -21,9 +21,9 @@
 #include "run/run_clock.h"
 #include "run/run_status.h"
 #include "run/scenario.h"
-#include "sim/block_step.h"
-#include "sim/force_solver_choice.h"
-#include "sim/host_field.h"
+#include "integrate/block_step.h"
+#include "gravity/force_solver_choice.h"
+#include "external/host_field.h"
 #include "units.h"
 
 namespace gcstream::run {

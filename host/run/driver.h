@@ -4,8 +4,8 @@
 // (diagnostics rows and snapshots on their schedule), checkpoint (every
 // Output:checkpoint_interval, at a stop and at the end). Each module reads its own
 // parameters (from_config) and saves and restores its own checkpoint state:
-//   the clock (run_clock.h), the integrator (sim/block_step.h), the force solver
-//   (sim/force_solver_choice.h, no state), the reference anchor (force_reference.h),
+//   the clock (run_clock.h), the integrator (integrate/block_step.h), the force solver
+//   (gravity/force_solver_choice.h, no state), the reference anchor (force_reference.h),
 //   the diagnostics (diagnostics.h), the outputs (outputs.h) and the checkpoint policy
 //   and stop conditions (checkpoint_policy.h).
 // The run directory's status.json (run_status.h) says how far it is and how it ended.

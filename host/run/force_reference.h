@@ -4,7 +4,7 @@
 #include "cl/runtime.h"
 #include "io/checkpoint.h"
 #include "io/snapshot.h"
-#include "sim/device_particles.h"
+#include "particles/device_particles.h"
 #include "util/vec3.h"
 
 namespace gcstream::run {

@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include "cl/kernel_profile.h"
-#include "sim/direct_solver.h"
-#include "sim/tree_solver.h"
+#include "gravity/direct_solver.h"
+#include "gravity/tree_solver.h"
 #include "support/scoped_env.h"
 #include "support/test_runtime.h"
 

@@ -7,8 +7,8 @@
 #include "analysis/energy.h"
 #include "ic/dehnen_sphere.h"
 #include "ic/softened_king.h"
-#include "sim/direct_solver.h"
-#include "sim/fixed_step.h"
+#include "gravity/direct_solver.h"
+#include "integrate/fixed_step.h"
 #include "support/test_runtime.h"
 #include "units.h"
 

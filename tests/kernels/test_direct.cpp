@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <numeric>
 
-#include "sim/direct_reference.h"
-#include "sim/direct_solver.h"
+#include "gravity/direct_reference.h"
+#include "gravity/direct_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "units.h"

@@ -1,7 +1,7 @@
 // Kick and drift kernels against the same updates done on the host in double.
 #include <catch2/catch.hpp>
 
-#include "sim/leapfrog.h"
+#include "integrate/leapfrog.h"
 #include "support/test_runtime.h"
 #include "util/rng.h"
 

@@ -6,9 +6,9 @@
 
 #include "analysis/energy.h"
 #include "ic/king.h"
-#include "sim/block_step.h"
-#include "sim/direct_solver.h"
-#include "sim/fixed_step.h"
+#include "integrate/block_step.h"
+#include "gravity/direct_solver.h"
+#include "integrate/fixed_step.h"
 #include "support/test_runtime.h"
 #include "units.h"
 

@@ -9,9 +9,9 @@
 #include "potential/analytic.h"
 #include "potential/device_table.h"
 #include "potential/galpot.h"
-#include "sim/block_step.h"
-#include "sim/direct_solver.h"
-#include "sim/host_field.h"
+#include "integrate/block_step.h"
+#include "gravity/direct_solver.h"
+#include "external/host_field.h"
 #include "support/test_runtime.h"
 
 using namespace gcstream;

@@ -4,7 +4,7 @@
 
 #include "ic/king.h"
 #include "run/force_reference.h"
-#include "sim/direct_solver.h"
+#include "gravity/direct_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "units.h"

@@ -6,10 +6,10 @@
 
 #include "ic/king.h"
 #include "potential/device_table.h"
-#include "sim/block_step.h"
-#include "sim/direct_solver.h"
-#include "sim/fixed_step.h"
-#include "sim/host_field.h"
+#include "integrate/block_step.h"
+#include "gravity/direct_solver.h"
+#include "integrate/fixed_step.h"
+#include "external/host_field.h"
 #include "support/test_runtime.h"
 #include "util/rng.h"
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/direct_solver.h"
-#include "sim/fixed_step.h"
+#include "gravity/direct_solver.h"
+#include "integrate/fixed_step.h"
 #include "support/test_runtime.h"
 
 using namespace gcstream;

@@ -5,8 +5,8 @@
 
 #include "analysis/energy.h"
 #include "ic/plummer.h"
-#include "sim/direct_solver.h"
-#include "sim/fixed_step.h"
+#include "gravity/direct_solver.h"
+#include "integrate/fixed_step.h"
 #include "support/test_runtime.h"
 #include "units.h"
 

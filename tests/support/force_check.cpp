@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/direct_reference.h"
+#include "gravity/direct_reference.h"
 #include "support/test_runtime.h"
 #include "util/rng.h"
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/force_solver.h"
+#include "gravity/force_solver.h"
 #include "util/particles.h"
 
 namespace gcstream::test {

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "sim/fmm_solver.h"
+#include "gravity/fmm_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "tree_bodies.h"

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "sim/fmm_solver.h"
+#include "gravity/fmm_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "tree_bodies.h"

@@ -7,9 +7,9 @@
 #include <functional>
 #include <vector>
 
-#include "sim/direct_solver.h"
-#include "sim/fmm_solver.h"
-#include "sim/tree_solver.h"
+#include "gravity/direct_solver.h"
+#include "gravity/fmm_solver.h"
+#include "gravity/tree_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "tree_bodies.h"

@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "config/run_config.h"
-#include "sim/force_solver_choice.h"
+#include "gravity/force_solver_choice.h"
 #include "support/test_runtime.h"
 
 using namespace gcstream;

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/fmm_solver.h"
-#include "sim/tree_solver.h"
+#include "gravity/fmm_solver.h"
+#include "gravity/tree_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "units.h"

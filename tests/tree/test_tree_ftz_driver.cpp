@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/direct_solver.h"
-#include "sim/tree_solver.h"
+#include "gravity/direct_solver.h"
+#include "gravity/tree_solver.h"
 #include "support/ftz_driver.h"
 #include "support/scoped_env.h"
 #include "support/test_runtime.h"

@@ -5,9 +5,9 @@
 #include <cstdio>
 
 #include "analysis/energy.h"
-#include "sim/block_step.h"
-#include "sim/direct_solver.h"
-#include "sim/tree_solver.h"
+#include "integrate/block_step.h"
+#include "gravity/direct_solver.h"
+#include "gravity/tree_solver.h"
 #include "support/test_runtime.h"
 #include "tree_bodies.h"
 #include "units.h"

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 
-#include "sim/direct_solver.h"
-#include "sim/tree_solver.h"
+#include "gravity/direct_solver.h"
+#include "gravity/tree_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "tree_bodies.h"

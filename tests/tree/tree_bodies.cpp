@@ -7,7 +7,7 @@
 #include "ic/dehnen_sphere.h"
 #include "ic/king.h"
 #include "ic/plummer.h"
-#include "sim/direct_reference.h"
+#include "gravity/direct_reference.h"
 #include "units.h"
 #include "util/rng.h"
 

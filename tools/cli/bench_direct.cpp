@@ -8,7 +8,7 @@
 #include "cli/bench_direct.h"
 #include "cli/json_output.h"
 #include "run/progress.h"
-#include "sim/direct_solver.h"
+#include "gravity/direct_solver.h"
 #include "units.h"
 #include "util/median.h"
 #include "util/rng.h"

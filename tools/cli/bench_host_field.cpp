@@ -7,7 +7,7 @@
 #include "cli/json_output.h"
 #include "potential/device_table.h"
 #include "potential/factory.h"
-#include "sim/host_field.h"
+#include "external/host_field.h"
 #include "util/median.h"
 #include "util/rng.h"
 

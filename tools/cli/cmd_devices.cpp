@@ -6,8 +6,8 @@
 #include "cl/runtime.h"
 #include "cli/commands.h"
 #include "cli/json_output.h"
-#include "sim/direct_solver.h"
-#include "sim/tree_solver.h"
+#include "gravity/direct_solver.h"
+#include "gravity/tree_solver.h"
 
 namespace gcstream::cli {
 namespace {

@@ -1,0 +1,211 @@
+#include "gravity/fmm_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "cl/error.h"
+#include "cl/kernel_profile.h"
+
+namespace gcstream {
+namespace {
+
+// FMM_NL: the Taylor coefficients up to the expansion order.
+std::size_t local_coefficients(unsigned order) { return (order + 1) * (order + 2) * (order + 3) / 6; }
+
+std::size_t round_to(std::size_t n, std::size_t m) { return (n + m - 1) / m * m; }
+
+}  // namespace
+
+FmmConfig FmmConfig::resolved(const cl::DeviceInfo& device) const {
+  FmmConfig c = *this;
+  if (!(c.theta > 0.0 && c.theta <= 1.0))
+    throw std::invalid_argument("fmm theta must lie in (0, 1], not " + std::to_string(c.theta));
+  if (c.leaf_size < 1 || c.leaf_size > 256)
+    throw std::invalid_argument("fmm leaf size must lie in [1, 256], not " + std::to_string(c.leaf_size));
+  if (!(c.soft_open >= 0.0 && std::isfinite(c.soft_open)))
+    throw std::invalid_argument("fmm soft_open must be finite and >= 0");
+  if (c.order < 2 || c.order > 6)
+    throw std::invalid_argument("fmm order must lie in [2, 6], not " + std::to_string(c.order));
+  if (c.sort_chunks == 0) c.sort_chunks = cl::kernel_profile(device).sort_chunks;
+  return c;
+}
+
+std::string FmmConfig::describe() const {
+  char buf[120];
+  std::snprintf(buf, sizeof buf, "fmm(theta=%.3g, order=%u, leaf=%u, soft_open=%.3g)", theta, order, leaf_size, soft_open);
+  return buf;
+}
+
+FmmSolver::FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config)
+    : rt_(std::move(runtime)),
+      config_(config.resolved(rt_->info())),
+      builder_(rt_, config_.sort_chunks),
+      single_item_groups_(cl::kernel_profile(rt_->info()).single_item_groups) {
+  if (!rt_->info().fp64)
+    throw std::runtime_error("device " + rt_->info().name + " lacks cl_khr_fp64, which gcstream needs for particle state");
+  const std::string options =
+      "-DFMM_CHUNK=" + std::to_string(config_.leaf_size) + " -DFMM_ORDER=" + std::to_string(config_.order);
+  const auto& program = rt_->program({"common.cl", "tree_targets.cl", "fmm_expansion.cl", "fmm_walk.cl"}, options);
+  cl::checked("creating the fmm kernels", [&] {
+    cells_ = ::cl::Kernel(program, "fmm_cells");
+    mark_nodes_ = ::cl::Kernel(program, "fmm_mark_nodes");
+    level_ = ::cl::Kernel(program, "fmm_level");
+    mark_targets_ = ::cl::Kernel(program, "tree_mark_targets");
+  });
+  flag_total_ = cl::DeviceArray<cl_uint>(*rt_, 1, "fmm active count");
+  items_used_ = cl::DeviceArray<cl_uint>(*rt_, 1, "fmm pending list fill");
+  dummy_ = cl::DeviceArray<cl_uint>(*rt_, 1, "fmm unused");
+}
+
+void FmmSolver::compute(const DeviceParticles& p, const ActiveSet& active, const Vec3& reference, double G,
+                        cl::DeviceArray<cl_double4>& acc_pot) {
+  if (p.n == 0 || active.count == 0) return;
+  if (acc_pot.size() < p.n) throw std::logic_error("FmmSolver: acceleration buffer smaller than the particle set");
+  // The walk records of the tree (theta, b_max opening) are not read here.
+  if (config_.refit_subsets && !active.all && built_for_ == &p && tree_.n == p.n) {
+    builder_.refit(p, reference, G, 1.0, false, tree_);
+  } else {
+    built_for_ = nullptr;  // a failed build leaves no tree to refit
+    builder_.build(p, reference, G, config_.leaf_size, 1.0, false, tree_);
+    built_for_ = &p;
+  }
+  const std::size_t cap = tree_.node.size();
+  if (cell_.size() < tree_.n_nodes) {
+    cell_ = cl::DeviceArray<cl_double4>(*rt_, cap, "fmm cells");
+    size_ = cl::DeviceArray<cl_double4>(*rt_, cap, "fmm cell sizes");
+    quad_ = cl::DeviceArray<cl_double8>(*rt_, cap, "fmm cell quadrupoles");
+    parent_ = cl::DeviceArray<cl_uint>(*rt_, cap, "fmm parents");
+    node_active_ = cl::DeviceArray<cl_uint>(*rt_, cap, "fmm active nodes");
+    local_ = cl::DeviceArray<cl_double>(*rt_, cap * local_coefficients(config_.order), "fmm local expansions");
+    node_list_ = cl::DeviceArray<cl_uint2>(*rt_, cap, "fmm pending lists");
+    stats_ = cl::DeviceArray<cl_uint4>(*rt_, cap, "fmm statistics");
+  }
+  if (active.all) {
+    cl::checked("flagging the fmm nodes", [&] {
+      rt_->queue().enqueueFillBuffer(node_active_.buffer(), cl_uint(1), 0, tree_.n_nodes * sizeof(cl_uint));
+    });
+  } else {
+    mark_active(active);
+  }
+  walk_levels(!active.all, G, acc_pot);
+}
+
+void FmmSolver::mark_active(const ActiveSet& active) {
+  const std::size_t n = tree_.n, nodes = tree_.n_nodes;
+  if (active_flag_.size() < n) active_flag_ = cl::DeviceArray<cl_uint>(*rt_, n, "fmm active flags");
+  cl::DeviceArray<cl_uint>& prefix = prefix_;  // exclusive scan of the flags: O(1) node tests
+  if (prefix.size() < n) prefix = cl::DeviceArray<cl_uint>(*rt_, n, "fmm active prefix");
+  cl::checked("flagging the fmm targets", [&] {
+    auto& q = rt_->queue();
+    q.enqueueFillBuffer(active_flag_.buffer(), cl_uint(0), 0, n * sizeof(cl_uint));
+    mark_targets_.setArg(0, static_cast<cl_uint>(active.count));
+    mark_targets_.setArg(1, active.index.buffer());
+    mark_targets_.setArg(2, tree_.rank.buffer());
+    mark_targets_.setArg(3, cl_uint(1));
+    mark_targets_.setArg(4, active_flag_.buffer());
+    mark_targets_.setArg(5, active_flag_.buffer());
+    q.enqueueNDRangeKernel(mark_targets_, ::cl::NullRange, ::cl::NDRange(round_to(active.count, 64)), ::cl::NullRange);
+    q.enqueueCopyBuffer(active_flag_.buffer(), prefix.buffer(), 0, 0, n * sizeof(cl_uint));
+  });
+  builder_.primitives().exclusive_scan(prefix, n, flag_total_);
+  cl::checked("flagging the fmm nodes", [&] {
+    mark_nodes_.setArg(0, static_cast<cl_uint>(nodes));
+    mark_nodes_.setArg(1, static_cast<cl_uint>(n));
+    mark_nodes_.setArg(2, tree_.node.buffer());
+    mark_nodes_.setArg(3, prefix.buffer());
+    mark_nodes_.setArg(4, flag_total_.buffer());
+    mark_nodes_.setArg(5, node_active_.buffer());
+    rt_->queue().enqueueNDRangeKernel(mark_nodes_, ::cl::NullRange, ::cl::NDRange(round_to(nodes, 64)),
+                                      ::cl::NullRange);
+  });
+}
+
+void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double4>& acc_pot) {
+  const std::size_t nodes = tree_.n_nodes;
+  auto& q = rt_->queue();
+  cl::checked("preparing the fmm cells", [&] {
+    cells_.setArg(0, static_cast<cl_uint>(nodes));
+    cells_.setArg(1, G);
+    cells_.setArg(2, tree_.node.buffer());
+    cells_.setArg(3, tree_.com_m.buffer());
+    cells_.setArg(4, tree_.second.buffer());
+    cells_.setArg(5, tree_.b_max.buffer());
+    cells_.setArg(6, tree_.src_half_eps.buffer());
+    cells_.setArg(7, cell_.buffer());
+    cells_.setArg(8, quad_.buffer());
+    cells_.setArg(9, size_.buffer());
+    cells_.setArg(10, parent_.buffer());
+    q.enqueueNDRangeKernel(cells_, ::cl::NullRange, ::cl::NDRange(round_to(nodes, 64)), ::cl::NullRange);
+    q.enqueueFillBuffer(stats_.buffer(), cl_uint4{{0, 0, 0, 0}}, 0, nodes * sizeof(cl_uint4));
+  });
+  std::size_t widest = 1;
+  for (std::size_t c : tree_.level_count) widest = std::max(widest, c);
+  for (auto& items : items_)
+    if (items.size() < 1024) items = cl::DeviceArray<cl_uint>(*rt_, std::max<std::size_t>(1024, 32 * widest), "fmm pending sources");
+  const cl_uint root = 0;
+  items_[0].write(*rt_, &root, 1);
+  const ::cl::NDRange local = single_item_groups_ ? ::cl::NDRange(1) : ::cl::NullRange;
+  for (std::size_t l = 0; l < tree_.level_first.size(); ++l) {
+    const std::size_t count = tree_.level_count[l];
+    auto& in = items_[l % 2];
+    auto& out = items_[(l + 1) % 2];
+    for (;;) {
+      cl_uint used = 0;
+      cl::checked("running the fmm walk", [&] {
+        q.enqueueFillBuffer(items_used_.buffer(), cl_uint(0), 0, sizeof(cl_uint));
+        cl_uint a = 0;
+        level_.setArg(a++, static_cast<cl_uint>(l));
+        level_.setArg(a++, static_cast<cl_uint>(tree_.level_first[l]));
+        level_.setArg(a++, static_cast<cl_uint>(count));
+        level_.setArg(a++, tree_.node.buffer());
+        level_.setArg(a++, parent_.buffer());
+        level_.setArg(a++, cell_.buffer());
+        level_.setArg(a++, quad_.buffer());
+        level_.setArg(a++, size_.buffer());
+        level_.setArg(a++, node_active_.buffer());
+        level_.setArg(a++, local_.buffer());
+        level_.setArg(a++, node_list_.buffer());
+        level_.setArg(a++, in.buffer());
+        level_.setArg(a++, out.buffer());
+        level_.setArg(a++, static_cast<cl_uint>(out.size()));
+        level_.setArg(a++, items_used_.buffer());
+        level_.setArg(a++, 1.0 / config_.theta);
+        level_.setArg(a++, config_.soft_open);
+        level_.setArg(a++, G);
+        level_.setArg(a++, tree_.src_double.buffer());
+        level_.setArg(a++, tree_.src_half_eps.buffer());
+        level_.setArg(a++, tree_.order.buffer());
+        level_.setArg(a++, use_active ? active_flag_.buffer() : dummy_.buffer());
+        level_.setArg(a++, cl_int(use_active ? 1 : 0));
+        level_.setArg(a++, acc_pot.buffer());
+        level_.setArg(a++, stats_.buffer());
+        const std::size_t global = single_item_groups_ ? count : round_to(count, 64);
+        q.enqueueNDRangeKernel(level_, ::cl::NullRange, ::cl::NDRange(global), local);
+      });
+      items_used_.read(*rt_, &used, 1);
+      if (used <= out.size()) break;
+      // Deferred sources overflowed: grow the list and run the level again (its
+      // results are rewritten whole, from unchanged inputs).
+      out = cl::DeviceArray<cl_uint>(*rt_, used + used / 4, "fmm pending sources");
+    }
+  }
+}
+
+TreeStats FmmSolver::last_stats() {
+  if (tree_.n_nodes == 0) return TreeStats::from_totals(tree_, 0, 0, 0);
+  std::vector<cl_uint4> g(tree_.n_nodes);
+  stats_.read(*rt_, g.data(), g.size());
+  // Per node: particle pairs, M2L and M2P terms, and targets stored (fmm_level).
+  double pp = 0, cells = 0, targets = 0;
+  for (const auto& k : g) {
+    pp += k.s[0];
+    cells += double(k.s[1]) + k.s[2];
+    targets += k.s[3];
+  }
+  return TreeStats::from_totals(tree_, pp, cells, targets);
+}
+
+}  // namespace gcstream

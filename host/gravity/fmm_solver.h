@@ -1,0 +1,81 @@
+#pragma once
+#include <memory>
+#include <string>
+
+#include "cl/device_array.h"
+#include "cl/runtime.h"
+#include "gravity/force_solver.h"
+#include "gravity/tree_build.h"
+#include "gravity/tree_solver.h"
+
+namespace gcstream {
+
+// Accuracy and tuning of the cell-cell solver.
+struct FmmConfig {
+  // Cell-cell acceptance: |com_T - com_S| > (b_T + b_S) / theta, b the largest particle
+  // distance from a cell's centre of mass (falcON's criterion; its values compare with
+  // falcON's theta, not with the tree's cell-side theta). Must lie in (0, 1].
+  double theta = 0.5;  // with order 5: median ~2e-4, p99 ~7e-3 on the GC-in-subhalo body
+  // Cells nearer than soft_open * (h_T + h_S) to a target are not expanded (as the tree).
+  double soft_open = 2.0;
+  // Evaluations for an active subset refit the last tree built for the same particles.
+  bool refit_subsets = true;
+  // Order of the local Taylor expansions; sources are monopole + quadrupole. The force
+  // error from the targets' side falls as theta^order: falcON's order 3 gives a 99th
+  // percentile of 5e-2 at theta 0.5 on the GC-in-subhalo test body, order 5 6.5e-3.
+  unsigned order = 5;
+  unsigned leaf_size = 16;
+  unsigned sort_chunks = 0;  // radix sort work items (0: the device's kernel table)
+
+  // Validated, with device defaults filled in; throws std::invalid_argument.
+  FmmConfig resolved(const cl::DeviceInfo& device) const;
+  std::string describe() const;
+};
+
+// A dual tree walk with local Taylor expansions (order 5 by default) passed down the tree and
+// monopole + quadrupole sources (kernels/fmm_expansion.cl, fmm_walk.cl), in double,
+// on the tree of TreeBuilder. One launch per tree level; a target's force depends only
+// on the nodes above it, so an active subset runs only the nodes holding active
+// particles and gets bitwise the forces of a full evaluation.
+// Not yet fast: on the 1.43e5 bench body (gcstream bench tree, 2 loaded cores) it took
+// 51 CPU s per evaluation at median 1.0e-4 / p99 1.1e-3, the tree 0.61 CPU s at
+// 5.8e-4 / 3.6e-3. Scalar double M2L at order 5 and double P2P dominate; the next
+// steps are SIMD over interaction lists (float P2P as tree_walk.cl) and a lower order
+// with a larger theta where the errors allow.
+class FmmSolver final : public ForceSolver {
+ public:
+  explicit FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config = {});
+
+  std::string name() const override { return "fmm"; }
+  const FmmConfig& config() const { return config_; }
+
+  // Throws std::invalid_argument for degenerate input (see TreeBuilder::build).
+  void compute(const DeviceParticles& particles, const ActiveSet& active, const Vec3& reference, double G,
+               cl::DeviceArray<cl_double4>& acc_pot) override;
+
+  // particle_interactions: pairs per target; cell_interactions: M2L per target (leaf
+  // and ancestors' expansions counted once per node, divided by the targets) plus M2P.
+  TreeStats last_stats();
+  const DeviceTree& tree() const { return tree_; }
+
+ private:
+  void mark_active(const ActiveSet& active);
+  void walk_levels(bool use_active, double G, cl::DeviceArray<cl_double4>& acc_pot);
+
+  std::shared_ptr<cl::Runtime> rt_;
+  FmmConfig config_;
+  TreeBuilder builder_;
+  DeviceTree tree_;
+  bool single_item_groups_;
+  ::cl::Kernel cells_, mark_nodes_, level_, mark_targets_;
+  cl::DeviceArray<cl_double4> cell_, size_;
+  cl::DeviceArray<cl_double8> quad_;
+  cl::DeviceArray<cl_uint> parent_, node_active_, active_flag_, prefix_, flag_total_, items_used_, dummy_;
+  cl::DeviceArray<cl_uint> items_[2];
+  cl::DeviceArray<cl_double> local_;
+  cl::DeviceArray<cl_uint2> node_list_;
+  cl::DeviceArray<cl_uint4> stats_;
+  const DeviceParticles* built_for_ = nullptr;
+};
+
+}  // namespace gcstream

@@ -1,0 +1,22 @@
+#pragma once
+#include <string>
+
+#include "cl/device_array.h"
+#include "particles/device_particles.h"
+#include "util/vec3.h"
+
+namespace gcstream {
+
+// What every self-gravity solver (direct, tree) provides: accelerations and potentials
+// of the active particles due to all particles, written into acc_pot[i] = (ax, ay, az, Phi)
+// at each active particle's own index; other entries are left untouched.
+// `reference` is subtracted from positions before the float32 arithmetic.
+class ForceSolver {
+ public:
+  virtual ~ForceSolver() = default;
+  virtual std::string name() const = 0;
+  virtual void compute(const DeviceParticles& particles, const ActiveSet& active, const Vec3& reference, double G,
+                       cl::DeviceArray<cl_double4>& acc_pot) = 0;
+};
+
+}  // namespace gcstream

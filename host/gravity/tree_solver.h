@@ -1,0 +1,64 @@
+#pragma once
+#include <memory>
+#include <string>
+
+#include "cl/runtime.h"
+#include "gravity/force_solver.h"
+#include "gravity/tree_build.h"
+#include "gravity/tree_config.h"
+
+namespace gcstream {
+
+// What the last tree evaluation did (read from the device on request).
+struct TreeStats {
+  std::size_t targets = 0, nodes = 0, levels = 0;
+  double particle_interactions = 0;  // per target
+  double cell_interactions = 0;      // per target
+  double interactions() const { return particle_interactions + cell_interactions; }
+  // The tree's size and the walk's interaction totals over `targets` targets as
+  // per-target averages (what both tree solvers report).
+  static TreeStats from_totals(const DeviceTree& tree, double particle_total, double cell_total, double targets);
+};
+
+// Barnes-Hut octree with monopole + quadrupole cells, rebuilt on the device at every
+// full evaluation (~10 ms for 1.4e5 particles on the CPU) and refitted for active
+// subsets (block-step substeps, where a rebuild would cost as much as the walk; the
+// error bound does not depend on how far particles moved since a build), and a group walk:
+// chunks of group_vectors x vector_width particles adjacent in key order share one
+// traversal (kernels/tree_walk.cl). An active list walks only the chunks holding its
+// particles, so its forces are bitwise those of a full evaluation.
+class TreeSolver final : public ForceSolver {
+ public:
+  explicit TreeSolver(std::shared_ptr<cl::Runtime> runtime, TreeConfig config = {});
+
+  std::string name() const override { return "tree"; }
+  const TreeConfig& config() const { return config_; }
+
+  // Throws std::invalid_argument for degenerate input (see TreeBuilder::build).
+  void compute(const DeviceParticles& particles, const ActiveSet& active, const Vec3& reference, double G,
+               cl::DeviceArray<cl_double4>& acc_pot) override;
+
+  TreeStats last_stats();
+  const DeviceTree& tree() const { return tree_; }
+
+ private:
+  void build_walk_kernels();
+  std::size_t group_size() const;
+  // Flags the active particles and lists the groups that hold them; returns their number.
+  std::size_t select_groups(const ActiveSet& active);
+  void walk(std::size_t items, bool use_list, cl::DeviceArray<cl_double4>& acc_pot);
+
+  std::shared_ptr<cl::Runtime> rt_;
+  TreeConfig config_;
+  TreeBuilder builder_;
+  DeviceTree tree_;
+  ::cl::Kernel mark_, compact_, walk_;
+  cl::DeviceArray<cl_uint> active_flag_, group_flag_, group_list_, group_total_;
+  cl::DeviceArray<cl_uint4> stats_;
+  std::size_t last_items_ = 0;
+  // The particle set the tree was last built for: a subset evaluation refits it. Another
+  // set at the same address only costs walk efficiency, never accuracy.
+  const DeviceParticles* built_for_ = nullptr;
+};
+
+}  // namespace gcstream
