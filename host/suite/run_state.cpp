@@ -1,6 +1,8 @@
 #include "suite/run_state.h"
 
+#include <algorithm>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -32,6 +34,16 @@ std::string field(const std::string& line, const std::string& key) {
   const auto b = p + key.size() + 2;
   if (key == "log") return line.substr(b);
   return line.substr(b, line.find(' ', b) - b);
+}
+
+// The time of the last diagnostics row (its first column, Gyr); -1 without one. A run
+// writes status.json only at its checkpoints (every Output:checkpoint_interval), its
+// diagnostics every few Myr of simulated time.
+double last_diagnostics_time(const std::string& path) {
+  const std::string row = last_line(path);
+  char* end = nullptr;
+  const double t = std::strtod(row.c_str(), &end);
+  return end != row.c_str() && (*end == ',' || *end == '\0') ? t : -1;
 }
 
 }  // namespace
@@ -116,6 +128,7 @@ RunState read_run_state(const std::string& run_dir) {
     // gcstream stopped before it could write a final status (a bad config, a crash).
     s.state = s.state == "done" ? "done" : "failed";
   }
+  if (s.state == "running") s.t_gyr = std::max(s.t_gyr, last_diagnostics_time(rd.diagnostics()));
   if (s.state == "failed" && s.error.empty() && !s.last_log.empty()) s.error = last_line(s.last_log);
   if (s.state == "failed" && s.error.empty()) s.error = "exit status " + std::to_string(s.last_exit);
   return s;
