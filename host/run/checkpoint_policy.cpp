@@ -22,9 +22,7 @@ CheckpointPolicy CheckpointPolicy::from_config(const config::RunConfig& cfg) {
 }
 
 StopConditions::StopConditions(const io::RunDirectory& dir, const CheckpointPolicy& policy)
-    : dir_(dir), policy_(policy), start_(Clock::now()), last_checkpoint_(start_) {
-  install_stop_handlers();
-}
+    : dir_(dir), policy_(policy), start_(Clock::now()), last_checkpoint_(start_) {}
 
 StopReason StopConditions::check() {
   if (stop_requested()) return StopReason::signal;

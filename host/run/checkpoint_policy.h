@@ -24,7 +24,8 @@ struct CheckpointPolicy {
 
 class StopConditions {
  public:
-  // Installs the signal handlers; both clocks start here.
+  // Both clocks start here. The signal handlers are the process's: RunDriver::run installs
+  // them before the set-up, so that a stop during it is seen at the first check.
   StopConditions(const io::RunDirectory& dir, const CheckpointPolicy& policy);
 
   // The first reason to stop that holds now (a stop file found is removed, so that the

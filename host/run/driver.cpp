@@ -1,5 +1,4 @@
 #include "run/driver.h"
-#include "run/stop_signal.h"
 
 #include <chrono>
 #include <cmath>
@@ -9,6 +8,9 @@
 #include "cl/runtime.h"
 #include "config/restart_settings.h"
 #include "config/run_config.h"
+#include "external/host_field.h"
+#include "gravity/force_solver_choice.h"
+#include "integrate/block_step.h"
 #include "io/checkpoint.h"
 #include "io/run_directory.h"
 #include "potential/device_table.h"
@@ -21,9 +23,7 @@
 #include "run/run_clock.h"
 #include "run/run_status.h"
 #include "run/scenario.h"
-#include "integrate/block_step.h"
-#include "gravity/force_solver_choice.h"
-#include "external/host_field.h"
+#include "run/stop_signal.h"
 #include "units.h"
 
 namespace gcstream::run {

@@ -15,19 +15,15 @@
 #include "io/run_directory.h"
 #include "run/checkpoint_policy.h"
 #include "run/run_status.h"
+#include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 using namespace gcstream;
 
 namespace {
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("gcstream-rundir-" + std::to_string(::getpid()));
-  TempDir() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("rundir") {}
 };
 
 std::string read_text(const fs::path& p) {

@@ -7,19 +7,15 @@
 #include <unistd.h>
 
 #include "suite/run_state.h"
+#include "support/temp_dir.h"
 
 using namespace gcstream::suite;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct RunDir {
-  fs::path path = fs::temp_directory_path() / ("gcstream-run-state-" + std::to_string(::getpid()));
-  RunDir() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~RunDir() { fs::remove_all(path); }
+struct RunDir : gcstream::test::TempDir {
+  RunDir() : TempDir("run-state") {}
   void write(const std::string& name, const std::string& text) const { std::ofstream(path / name) << text; }
 };
 
