@@ -6,8 +6,10 @@
 // descendants as S is split, is either
 //  - accepted (|com_T - com_S| > (b_T + b_S) / theta, and the nearest target farther than
 //    soft_open (h_T + h_S) from com_S): its monopole + quadrupole go into T's expansion
-//    (M2L) when T's targets share one softening, or into each target (M2P) with its own
-//    pair softening where they do not and T is a leaf;
+//    (M2L). The pair softening enters the expansion, so T keeps one expansion per
+//    softening its targets have: two slots, for h_max and h_min (a GC's stars inside a
+//    subhalo's DM: every cell there holds both). A cell with a third softening (custom
+//    set-ups only) accepts nothing; its leaves sum accepted cells target by target (M2P);
 //  - deferred to T's children (T internal, S a leaf or not larger than T);
 //  - split (S larger than T, or T a leaf);
 //  - summed particle by particle with the exact pair softening (both leaves).
@@ -25,7 +27,8 @@
 #define FMM_CHUNK 16
 #endif
 
-// Per node: cell = (com, G M), quad = (G S, <h>, <h^2>), size = (b, h_max, h_min, 0).
+// Per node: cell = (com, G M), quad = (G S, <h>, <h^2>), size = (b, h_max, h_min, E), with
+// E = 1 when the node's softenings take at most two values (it can hold expansions).
 __kernel void fmm_cells(const uint n_nodes, const double G, __global const uint4* node, __global const double4* com_m,
                         __global const double8* second, __global const double* b_max,
                         __global const float* src_half_eps, __global double4* cell, __global double8* quad,
@@ -42,7 +45,9 @@ __kernel void fmm_cells(const uint n_nodes, const double G, __global const uint4
     lo = fmin(lo, src_half_eps[i]);
     hi = fmax(hi, src_half_eps[i]);
   }
-  size[k] = (double4)(b_max[k], hi, lo, 0.0);
+  bool two_valued = true;
+  for (uint i = nd.x; i < nd.x + nd.y && two_valued; ++i) two_valued = src_half_eps[i] == lo || src_half_eps[i] == hi;
+  size[k] = (double4)(b_max[k], hi, lo, two_valued ? 1.0 : 0.0);
   const uint nchild = nd.w >> 8;
   for (uint c = nd.z; c < nd.z + nchild; ++c) parent[c] = k;
   if (k == 0) parent[0] = 0;
@@ -87,6 +92,18 @@ inline void fmm_m2l_cell(const double3 X_rel, const double h, const double4 c, c
   fmm_m2l(X_rel, fmm_cell_e2(h, q), Q, order, L);
 }
 
+// Source cell (c, q) into target cell (ct, st)'s expansions: slot 0 for its targets of
+// half-softening h_max, slot 1 (L + FMM_NL) for those of h_min. Returns the M2L count.
+inline uint fmm_m2l_slots(const double4 ct, const double4 st, const double4 c, const double8 q, double* L) {
+  fmm_m2l_cell(ct.xyz - c.xyz, st.y, c, q, FMM_ORDER, L);
+  if (st.z == st.y) return 1;
+  fmm_m2l_cell(ct.xyz - c.xyz, st.z, c, q, FMM_ORDER, L + FMM_NL);
+  return 2;
+}
+
+// The slot of a node (size st) that serves targets of half-softening h.
+inline int fmm_slot(const double4 st, const double h) { return h == st.y ? 0 : 1; }
+
 // The depth-first walk over a target's pending sources and the descendants it splits,
 // shared by internal cells and leaves: each pending source in turn, its split children
 // before the next one.
@@ -118,24 +135,22 @@ inline void fmm_walk_split(fmm_source_walk* w, const uint4 nd) {
 }
 
 // An internal target cell: pass 0 counts the sources it defers; pass 1 sums the
-// accepted ones into L and writes the deferred ones to out; pass 2 (no room) only sums.
+// accepted ones into L (both slots) and writes the deferred ones to out; pass 2 (no
+// room) only sums.
 inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, const double4 st,
                               __global const uint* pending, const uint n_pending, __global const uint4* node,
                               __global const double4* cell, __global const double8* quad,
                               __global const double4* size, const double inv_theta, const double soft_open,
                               double* L, __global uint* out, uint* m2l) {
-  const bool uniform = st.y == st.z;
+  const bool expandable = st.w != 0.0;
   uint deferred = 0;
   fmm_source_walk walk = fmm_walk_begin();
   uint s;
   while (fmm_walk_next(&walk, pending, n_pending, &s)) {
     const double4 cs = cell[s], ss = size[s];
     const uint4 nd = node[s];
-    if (uniform && fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
-      if (pass > 0) {
-        fmm_m2l_cell(ct.xyz - cs.xyz, st.y, cs, quad[s], FMM_ORDER, L);
-        ++*m2l;
-      }
+    if (expandable && fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
+      if (pass > 0) *m2l += fmm_m2l_slots(ct, st, cs, quad[s], L);
     } else if ((nd.w >> 8) == 0 || ss.x <= st.x) {
       if (pass == 1) out[deferred] = s;
       ++deferred;
@@ -163,16 +178,22 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
   const double4 ct = cell[t], st = size[t];
   // The parent's expansion and pending sources; the root's pending list is the root
   // itself (items_in[0] = 0 at level 0).
-  double L[FMM_NL];
+  // Each slot of T continues the parent's slot of the same softening (a parent with a
+  // third softening holds zeros in both).
+  double L[2 * FMM_NL];
+  for (int k = 0; k < 2 * FMM_NL; ++k) L[k] = 0.0;
   __global const uint* pending = items_in;
   uint n_pending = 1;
-  if (level == 0) {
-    for (int k = 0; k < FMM_NL; ++k) L[k] = 0.0;
-  } else {
+  if (level > 0) {
     const uint up = parent[t];
-    double Lp[FMM_NL];
-    for (int k = 0; k < FMM_NL; ++k) Lp[k] = expansion[(size_t)up * FMM_NL + k];
-    fmm_l2l(Lp, ct.xyz - cell[up].xyz, L);
+    const double4 sp = size[up];
+    const int slots = st.w == 0.0 ? 0 : st.y == st.z ? 1 : 2;
+    for (int slot = 0; slot < slots && sp.w != 0.0; ++slot) {
+      double Lp[FMM_NL];
+      const size_t from = ((size_t)up * 2 + fmm_slot(sp, slot == 0 ? st.y : st.z)) * FMM_NL;
+      for (int k = 0; k < FMM_NL; ++k) Lp[k] = expansion[from + k];
+      fmm_l2l(Lp, ct.xyz - cell[up].xyz, L + slot * FMM_NL);
+    }
     const uint2 pl = node_list[up];
     pending = items_in + pl.x;
     n_pending = pl.y;
@@ -190,13 +211,13 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     fmm_internal_pass(fits ? 1 : 2, t, ct, st, pending, n_pending, node, cell, quad, size, inv_theta, soft_open, L,
                       items_out + (fits ? offset : 0), &m2l);
     node_list[t] = (uint2)(offset, n_def);
-    for (int k = 0; k < FMM_NL; ++k) expansion[(size_t)t * FMM_NL + k] = L[k];
+    for (int k = 0; k < 2 * FMM_NL; ++k) expansion[(size_t)t * 2 * FMM_NL + k] = L[k];
     stats[t] = (uint4)(0, m2l, 0, 0);
     return;
   }
 
   // A leaf: its active targets in chunks; the first chunk's walk also builds L.
-  const bool uniform = st.y == st.z;
+  const bool expandable = st.w != 0.0;
   uint next = nd.x;
   const uint end = nd.x + nd.y;
   for (int chunk = 0; next < end; ++chunk) {
@@ -222,13 +243,10 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       const uint4 ns = node[s];
       if (fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
         const double8 q = quad[s];
-        if (uniform) {
-          if (chunk == 0) {
-            fmm_m2l_cell(ct.xyz - cs.xyz, st.y, cs, q, FMM_ORDER, L);
-            ++m2l;
-          }
+        if (expandable) {
+          if (chunk == 0) m2l += fmm_m2l_slots(ct, st, cs, q, L);
         } else {
-          // Mixed softening: each target with its own pair softening (Lt = Phi, grad Phi).
+          // A third softening: each target with its own pair softening (Lt = Phi, grad Phi).
           for (uint l = 0; l < nt; ++l) {
             double Lt[4] = {0.0, 0.0, 0.0, 0.0};
             fmm_m2l_cell(xt[l] - cs.xyz, ht[l], cs, q, 1, Lt);
@@ -256,7 +274,8 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
         p2p += ns.y * nt;
       }
     }
-    for (uint l = 0; l < nt; ++l) acc_pot[order[tg[l]]] = acc[l] + fmm_l2p(L, xt[l] - ct.xyz);
+    for (uint l = 0; l < nt; ++l)
+      acc_pot[order[tg[l]]] = acc[l] + fmm_l2p(L + fmm_slot(st, ht[l]) * FMM_NL, xt[l] - ct.xyz);
     stored += nt;
   }
   stats[t] = (uint4)(p2p, m2l, m2p, stored);

@@ -3,10 +3,13 @@
 # can be read against the spread between realisations (~50 min each on 2 idle CPU cores).
 #   gcstream suite plan examples/suites/SCo-seeds.yaml --out suite-SCo-seeds
 #   gcstream suite run suite-SCo-seeds --jobs 1 && gcstream suite collect suite-SCo-seeds
-# Seed:value in the grid replaces the seed a suite derives from its name.
+# Seed:value in the grid replaces the seed a suite derives from its name. The third
+# seed is the one SCo-rp1.yaml derives for its run SCo_rp1.0_vt4.9, which is the same
+# config: that finished run directory can be copied in as runs/seed92224491 (its
+# config.yaml kept from this plan), and the suite skips it.
 Suite:
   name: SCo-seeds
   seed: 2021
 Base: ../SCo.yaml
 Grid:
-  Seed:value: [1, 2, 3]
+  Seed:value: [1, 2, 92224491]

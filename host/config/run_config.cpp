@@ -91,8 +91,8 @@ std::vector<ParamSpec> make_schema() {
 
       on_restart(free_key, word_param("Gravity", "solver", "auto", {"auto", "direct", "tree", "fmm"},
                  "auto: direct up to direct_max_particles, else tree; fmm: cell-cell interactions")),
-      on_restart(free_key, real_param("Gravity", "fmm_theta", "0.5", Range::between(0, false, 1, true), "",
-                 "fmm opening angle on the cells' extents ((b_T + b_S)/theta; 0.5: median force error ~2e-4)")),
+      on_restart(free_key, real_param("Gravity", "fmm_theta", "0.45", Range::between(0, false, 1, true), "",
+                 "fmm opening angle on the cells' extents ((b_T + b_S)/theta; 0.45: median force error ~1e-4)")),
       on_restart(free_key, real_param("Gravity", "theta", "0.9", Range::between(0, true, 1, true), "",
                  "tree opening angle on the cell side (l/theta; 0.9: median force error ~5e-4)")),
       on_restart(free_key, int_param("Gravity", "direct_max_particles", "20000", Range::ge(1), "largest N for the direct solver under auto")),

@@ -79,7 +79,7 @@ void FmmSolver::compute(const DeviceParticles& p, const ActiveSet& active, const
     quad_ = cl::DeviceArray<cl_double8>(*rt_, cap, "fmm cell quadrupoles");
     parent_ = cl::DeviceArray<cl_uint>(*rt_, cap, "fmm parents");
     node_active_ = cl::DeviceArray<cl_uint>(*rt_, cap, "fmm active nodes");
-    local_ = cl::DeviceArray<cl_double>(*rt_, cap * local_coefficients(config_.order), "fmm local expansions");
+    local_ = cl::DeviceArray<cl_double>(*rt_, cap * 2 * local_coefficients(config_.order), "fmm local expansions");  // two softening slots
     node_list_ = cl::DeviceArray<cl_uint2>(*rt_, cap, "fmm pending lists");
     stats_ = cl::DeviceArray<cl_uint4>(*rt_, cap, "fmm statistics");
   }
@@ -192,6 +192,15 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
       out = cl::DeviceArray<cl_uint>(*rt_, used + used / 4, "fmm pending sources");
     }
   }
+}
+
+double FmmSolver::last_target_expansions() {
+  if (tree_.n_nodes == 0) return 0;
+  std::vector<cl_uint4> g(tree_.n_nodes);
+  stats_.read(*rt_, g.data(), g.size());
+  double m2p = 0, targets = 0;
+  for (const auto& k : g) m2p += k.s[2], targets += k.s[3];
+  return targets > 0 ? m2p / targets : 0;
 }
 
 TreeStats FmmSolver::last_stats() {

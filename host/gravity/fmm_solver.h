@@ -15,7 +15,7 @@ struct FmmConfig {
   // Cell-cell acceptance: |com_T - com_S| > (b_T + b_S) / theta, b the largest particle
   // distance from a cell's centre of mass (falcON's criterion; its values compare with
   // falcON's theta, not with the tree's cell-side theta). Must lie in (0, 1].
-  double theta = 0.5;  // with order 5: median ~2e-4, p99 ~7e-3 on the GC-in-subhalo body
+  double theta = 0.45;  // with order 5: median ~1e-4, p99 ~7e-3 on the mixed-softening test bodies
   // Cells nearer than soft_open * (h_T + h_S) to a target are not expanded (as the tree).
   double soft_open = 2.0;
   // Evaluations for an active subset refit the last tree built for the same particles.
@@ -56,6 +56,9 @@ class FmmSolver final : public ForceSolver {
   // particle_interactions: pairs per target; cell_interactions: M2L per target (leaf
   // and ancestors' expansions counted once per node, divided by the targets) plus M2P.
   TreeStats last_stats();
+  // Cells summed into single targets (M2P) per target in the last evaluation: zero unless
+  // a cell holds three or more softenings (two get one expansion each).
+  double last_target_expansions();
   const DeviceTree& tree() const { return tree_; }
 
  private:

@@ -52,3 +52,27 @@ TEST_CASE("fmm error falls with the expansion order", "[tree][fmm]") {
     last_p99 = e.p99_acc;
   }
 }
+
+TEST_CASE("fmm cells of two softenings take expansions; a third is summed target by target", "[tree][fmm]") {
+  // A GC's 2 pc stars among 20 pc DM particles fill every cell near the GC with both
+  // softenings: each softening gets an expansion of its own (before, those cells were
+  // summed target by target all the way down, 51 s per evaluation of the 1.43e5 body).
+  // A third softening has no slot: its cells' leaves fall back to M2P, still accurate.
+  auto rt = test::runtime();
+  Particles p = test::mixed_particles(20000, 31);
+  const auto sample = test::sample_indices(p.size(), 1000, 5);
+  FmmSolver solver(rt);
+  const auto two = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
+  const double two_m2p = solver.last_target_expansions();
+  for (std::size_t i = 0; i < p.size(); i += 7) p.softening[i] = 0.006;
+  const auto three = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
+  const double three_m2p = solver.last_target_expansions();
+  std::printf("fmm two softenings %s, %.1f M2P per target; three: %s, %.1f M2P per target\n", two.summary().c_str(),
+              two_m2p, three.summary().c_str(), three_m2p);
+  CHECK(two_m2p == 0.0);
+  CHECK(three_m2p > 1.0);
+  for (const auto& e : {two, three}) {
+    CHECK(e.median_acc <= 1e-3);
+    CHECK(e.p99_acc <= 1e-2);
+  }
+}
