@@ -90,7 +90,7 @@ inline uint tree_compact_bits(ulong x) {
 // filled to its corners, smaller for sparse cells): ~20% faster at equal theta on the
 // GC-in-subhalo body, but 15x larger 99th-percentile errors on a thin disk.
 //
-// The walk's records: walk = (com, G M, opening radius, max h | start, count << 4 | nchild),
+// The walk's records: walk = (com, G M, opening radius, max h or -1 | start, count << 4 | nchild),
 // six floats held as their bits and two integers in one uint8,
 // with start the first child (internal node) or first particle (leaf), one 32-byte
 // record per node so that a visit touches one cache line; quad = (G S, <h>, <h^2>),
@@ -101,7 +101,8 @@ __kernel void tree_pack(const uint n_nodes, __global const uint4* node, __global
                         __global const double4* com_m, __global const double8* second, __global const float* h_max,
                         __global const double* b_max, const int use_bmax,
                         const double4 box_lo, const double box_side, const double inv_theta, const double G,
-                        __global uint8* walk, __global float8* quad) {
+                        const int refit, __global double* centre_offset, __global uint8* walk,
+                        __global float8* quad) {
   const uint k = get_global_id(0);
   if (k >= n_nodes) return;
   const uint4 nd = node[k];
@@ -117,12 +118,19 @@ __kernel void tree_pack(const uint n_nodes, __global const uint4* node, __global
   // The b_max bound also holds the default radius up where particles have drifted out
   // of their cell since the keys were made (a refit tree, see TreeBuilder::refit).
   const double r_bmax = 1.1547005383792515 * b_max[k] * inv_theta;
-  const double r_open = use_bmax ? r_bmax : fmax(side * inv_theta + length(cm.xyz - centre), r_bmax);
+  // A refit keeps the build's offset: the cell's particles have moved on with their
+  // centre of mass (a GC crosses 100 pc in a 0.5 Myr substep), away from the keys' cells,
+  // and the distance from those would open every cell near the GC.
+  if (!refit) centre_offset[k] = length(cm.xyz - centre);
+  const double r_open = use_bmax ? r_bmax : fmax(side * inv_theta + centre_offset[k], r_bmax);
   const uint nchild = nd.w >> 8;
   // Floats go into the uint record by their bits; the integers are never floats (a
   // small integer's bits are a denormal, which GPU drivers may flush or canonicalise).
   const float4 f4 = (float4)((float)cm.x, (float)cm.y, (float)cm.z, (float)(G * cm.w));
-  const float2 f2 = (float2)((float)r_open, h_max[k]);
+  // The softening radius is needed only where the cell's softenings differ (the mean
+  // e^2 above is exact for one softening, at any distance): -1 marks a single one.
+  const bool one_softening = s.s7 - s.s6 * s.s6 <= 1e-9 * s.s7;
+  const float2 f2 = (float2)((float)r_open, one_softening ? -1.0f : h_max[k]);
   walk[k] = (uint8)(as_uint4(f4), as_uint2(f2), nchild ? nd.z : nd.x, nd.y << 4 | nchild);
   quad[k] = (float8)((float)(G * s.s0), (float)(G * s.s1), (float)(G * s.s2), (float)(G * s.s3), (float)(G * s.s4),
                      (float)(G * s.s5), (float)s.s6, (float)s.s7);

@@ -4,8 +4,9 @@
 // space; an active list walks the chunks holding its particles (tree_targets.cl) and
 // keeps only their results. One work item walks the tree for its group with the
 // group's bounding box: a cell is accepted when the box is farther from the cell's
-// centre of mass than its opening radius (tree_pack in tree_moments.cl) and than
-// soft_open times the largest pair softening (h_group + h_cell); accepted cells act as
+// centre of mass than its opening radius (tree_pack in tree_moments.cl) and, for a cell
+// whose particles' softenings differ, than soft_open times the largest pair softening
+// (h_group + h_cell): its mean e^2 is exact only for one softening. Accepted cells act as
 // softened monopole + quadrupole, opened leaves particle by particle with the exact
 // pair softening and the self-pair excluded by index. The targets live in NV explicit
 // VW-wide vectors (PoCL turns these into full-width SIMD, see direct_vector.cl), so
@@ -130,7 +131,7 @@ __kernel void tree_walk(const uint n, __global const uint* group_list, const int
       const uint nchild = info & 15u, n_in = info >> 4;
       const float3 gap = fmax(fabs(m.s012 - box_centre) - box_half, 0.0f);
       const float d2 = dot(gap, gap);
-      const float r_open = fmax(m.s4, soft_open * (h_group + m.s5));
+      const float r_open = m.s5 < 0.0f ? m.s4 : fmax(m.s4, soft_open * (h_group + m.s5));
       const bool far = d2 > r_open * r_open;
       if (far && (nchild > 0 || n_in > TREE_DIRECT_MAX)) {
         // Softened monopole + quadrupole (x = com - target), in the 2/r units:

@@ -62,14 +62,14 @@ void TreeBuilder::build(const DeviceParticles& p, const Vec3& reference, double 
   bounding_box(p, tree);
   sort_particles(p, reference, G, tree);
   build_nodes(leaf_size, tree);
-  compute_moments(reference, G, theta, bmax_opening, tree);
+  compute_moments(reference, G, theta, bmax_opening, false, tree);
 }
 
 void TreeBuilder::refit(const DeviceParticles& p, const Vec3& reference, double G, double theta, bool bmax_opening,
                         DeviceTree& tree) {
   if (tree.n != p.n || tree.n_nodes == 0) throw std::logic_error("tree refit: no tree built for these particles");
   gather(p, reference, G, tree);
-  compute_moments(reference, G, theta, bmax_opening, tree);
+  compute_moments(reference, G, theta, bmax_opening, true, tree);
 }
 
 void TreeBuilder::bounding_box(const DeviceParticles& p, DeviceTree& tree) {
@@ -185,7 +185,7 @@ void TreeBuilder::build_nodes(unsigned leaf_size, DeviceTree& tree) {
   }
 }
 
-void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta, bool bmax_opening,
+void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta, bool bmax_opening, bool refit,
                                   DeviceTree& tree) {
   const std::size_t cap = tree.node.size();
   if (tree.com_m.size() < tree.n_nodes) {
@@ -193,6 +193,7 @@ void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta,
     tree.second = cl::DeviceArray<cl_double8>(*rt_, cap, "tree node second moments");
     tree.h_max = cl::DeviceArray<cl_float>(*rt_, cap, "tree node softening");
     tree.b_max = cl::DeviceArray<cl_double>(*rt_, cap, "tree node sizes");
+    tree.centre_offset = cl::DeviceArray<cl_double>(*rt_, cap, "tree node centre offsets");
     tree.cell_walk = cl::DeviceArray<cl_uint8>(*rt_, cap, "tree cells (walk records)");
     tree.cell_quad = cl::DeviceArray<cl_float8>(*rt_, cap, "tree cells (quadrupole)");
   }
@@ -213,8 +214,8 @@ void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta,
     const double inv_theta = theta > 0 ? 1.0 / theta : std::numeric_limits<double>::infinity();
     cl::set_args(pack_, static_cast<cl_uint>(tree.n_nodes), tree.node.buffer(), tree.keys.buffer(), tree.com_m.buffer(),
                  tree.second.buffer(), tree.h_max.buffer(), tree.b_max.buffer(), cl_int(bmax_opening ? 1 : 0),
-                 to_cl(tree.box_lo - reference), tree.box_side, inv_theta, G, tree.cell_walk.buffer(),
-                 tree.cell_quad.buffer());
+                 to_cl(tree.box_lo - reference), tree.box_side, inv_theta, G, cl_int(refit ? 1 : 0),
+                 tree.centre_offset.buffer(), tree.cell_walk.buffer(), tree.cell_quad.buffer());
     rt_->queue().enqueueNDRangeKernel(pack_, ::cl::NullRange, ::cl::NDRange(groups_of(tree.n_nodes, 64)),
                                       ::cl::NullRange);
   });

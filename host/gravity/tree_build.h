@@ -35,6 +35,9 @@ struct DeviceTree {
   cl::DeviceArray<cl_double8> second;
   cl::DeviceArray<cl_float> h_max;
   cl::DeviceArray<cl_double> b_max;
+  // |com - geometric centre| of each cell when it was built; a refit keeps it, because
+  // the particles, and their centre of mass, move away from the cells the keys made.
+  cl::DeviceArray<cl_double> centre_offset;
   // (com, G M, opening radius, max h as float bits | start, count << 4 | nchild)
   cl::DeviceArray<cl_uint8> cell_walk;
   cl::DeviceArray<cl_float8> cell_quad;  // (G S, <h>, <h^2>)
@@ -67,7 +70,8 @@ class TreeBuilder {
   void sort_particles(const DeviceParticles& p, const Vec3& reference, double G, DeviceTree& tree);
   void gather(const DeviceParticles& p, const Vec3& reference, double G, DeviceTree& tree);
   void build_nodes(unsigned leaf_size, DeviceTree& tree);
-  void compute_moments(const Vec3& reference, double G, double theta, bool bmax_opening, DeviceTree& tree);
+  void compute_moments(const Vec3& reference, double G, double theta, bool bmax_opening, bool refit,
+                       DeviceTree& tree);
   void reserve_nodes(DeviceTree& tree, std::size_t needed);
 
   std::shared_ptr<cl::Runtime> rt_;

@@ -25,8 +25,9 @@ struct TreeConfig {
   // (moments from the current positions, order and nodes kept) instead of rebuilding it.
   bool refit_subsets = true;
   unsigned leaf_size = 16;  // a node with more particles is split (unless at the deepest level)
-  // Cells nearer than soft_open * (h_group + h_cell), h = eps/2 the largest half-softening
-  // of the targets and of the cell, are opened and summed with the exact pair softening.
+  // Cells of more than one softening nearer than soft_open * (h_group + h_cell), h = eps/2
+  // the largest half-softening of the targets and of the cell, are opened and summed with
+  // the exact pair softening (a cell of one softening has an exact mean e^2).
   double soft_open = 2.0;
   // Launch shapes; 0 / "auto": the device's entry in the kernel table (cl/kernel_profile.h).
   unsigned vector_width = 0;  // SIMD lanes (4, 8, 16): the CPU's native float width, 8 on GPUs

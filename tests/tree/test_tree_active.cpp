@@ -95,3 +95,39 @@ TEST_CASE("a refitted tree keeps its accuracy after the particles drift", "[tree
   CHECK(e.p99_acc <= 1.5 * f.p99_acc);
   CHECK(e.max_acc <= 1.5 * f.max_acc);
 }
+
+TEST_CASE("a refitted tree that moved with its GC opens no more cells than a rebuilt one", "[tree]") {
+  // Between two rebuilds of a run the GC and its subhalo move on together (200 km/s:
+  // 100 pc in a 0.5 Myr substep), so every cell's centre of mass leaves the cell its keys
+  // made. The opening radius must follow the particles: measured from the old cells, it
+  // opened every cell near the GC, and each GC star summed the whole cluster directly.
+  auto rt = test::runtime();
+  Particles p = test::king_in_subhalo(8000, 20000, 53);
+  std::vector<std::uint32_t> gc(8000), checked;
+  for (std::uint32_t i = 0; i < 8000; ++i) gc[i] = i;
+  for (std::uint32_t i = 0; i < 8000; i += 8) checked.push_back(i);
+  TreeSolver tree(rt);
+  DeviceParticles dp(*rt, p);
+  gcstream::cl::DeviceArray<cl_double4> acc(*rt, p.size(), "test accelerations");
+  tree.compute(dp, ActiveSet::everyone(*rt, p.size()), {}, units::G, acc);
+  const Vec3 bulk{0.1, -0.05, 0.02};  // kpc
+  for (std::size_t i = 0; i < p.size(); ++i) p.pos[i] += bulk + 0.0005 * p.vel[i];
+  dp.upload(*rt, p);
+  const ActiveSet subset = ActiveSet::subset(*rt, gc);
+  tree.compute(dp, subset, {}, units::G, acc);
+  const TreeStats refit = tree.last_stats();
+  const auto e = test::errors_on_sample(acc.read(*rt), p, units::G, checked);
+  TreeConfig rebuild;
+  rebuild.refit_subsets = false;
+  TreeSolver fresh(rt, rebuild);
+  fresh.compute(dp, subset, {}, units::G, acc);
+  const TreeStats rebuilt = fresh.last_stats();
+  const auto f = test::errors_on_sample(acc.read(*rt), p, units::G, checked);
+  std::printf("tree   GC moved 0.11 kpc with its subhalo: refitted %.0f pairs + %.0f cells per star, %s; rebuilt %.0f + %.0f, %s\n",
+              refit.particle_interactions, refit.cell_interactions, e.summary().c_str(), rebuilt.particle_interactions,
+              rebuilt.cell_interactions, f.summary().c_str());
+  CHECK(refit.interactions() <= 1.5 * rebuilt.interactions());
+  CHECK(refit.particle_interactions <= 1.5 * rebuilt.particle_interactions);
+  CHECK(e.median_acc <= 1.5 * f.median_acc);
+  CHECK(e.p99_acc <= 1.5 * f.p99_acc);
+}
