@@ -53,7 +53,7 @@ TEST_CASE("fmm error falls with the expansion order", "[tree][fmm]") {
   }
 }
 
-TEST_CASE("fmm cells of two softenings take expansions; a third is summed target by target", "[tree][fmm]") {
+TEST_CASE("fmm cells of two softenings take expansions, a third is summed target by target", "[tree][fmm]") {
   // A GC's 2 pc stars among 20 pc DM particles fill every cell near the GC with both
   // softenings: each softening gets an expansion of its own (before, those cells were
   // summed target by target all the way down, 51 s per evaluation of the 1.43e5 body).
