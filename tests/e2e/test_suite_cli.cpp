@@ -31,6 +31,20 @@ void expect_refused(const Result& r, const std::string& text) {
 
 }  // namespace
 
+TEST_CASE("every suite shipped in examples/suites plans, each run config valid") {
+  std::size_t suites = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(GCSTREAM_SOURCE_DIR) / "examples" / "suites")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const fs::path dir = fresh_dir("shipped-" + entry.path().stem().string());
+    const auto r = run_gcstream("suite plan " + entry.path().string() + " --out " + dir.string());
+    INFO(entry.path().filename().string() << ": " << r.err);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("planned"));
+    ++suites;
+  }
+  CHECK(suites >= 5);
+}
+
 TEST_CASE("suite plan of paper-table1.yaml: Table 1's 104 runs, every config valid, listed by suite status") {
   const fs::path dir = fresh_dir("table1");
   const auto r = run_gcstream("suite plan " + std::string(GCSTREAM_SOURCE_DIR) + "/examples/suites/paper-table1.yaml --out " + dir.string());
