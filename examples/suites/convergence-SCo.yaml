@@ -2,7 +2,7 @@
 # initial conditions (seed 1) at theta 0.5 (the tight reference), 0.7, 0.9 (the
 # default; the same run as SCo-seeds.yaml's seed1) and 1.0. The differences between
 # them at 8 Gyr (f_GC, the subhalo's bound mass, r_COM, the stream statistics) are read
-# against the scatter between seeds that SCo-seeds.yaml measures. ~50 min per run at
+# against the scatter between seeds that SCo-seeds.yaml measures. ~40 min per run at
 # theta 0.9 on the 2 idle CPU cores here, ~2x that at 0.5.
 #   gcstream suite plan examples/suites/convergence-SCo.yaml --out suite-convergence-SCo
 #   gcstream suite run suite-convergence-SCo --jobs 1 && gcstream suite collect suite-convergence-SCo
