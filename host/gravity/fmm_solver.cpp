@@ -194,27 +194,21 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
   }
 }
 
-double FmmSolver::last_target_expansions() {
-  if (tree_.n_nodes == 0) return 0;
-  std::vector<cl_uint4> g(tree_.n_nodes);
-  stats_.read(*rt_, g.data(), g.size());
-  double m2p = 0, targets = 0;
-  for (const auto& k : g) m2p += k.s[2], targets += k.s[3];
-  return targets > 0 ? m2p / targets : 0;
-}
-
 TreeStats FmmSolver::last_stats() {
   if (tree_.n_nodes == 0) return TreeStats::from_totals(tree_, 0, 0, 0);
   std::vector<cl_uint4> g(tree_.n_nodes);
   stats_.read(*rt_, g.data(), g.size());
   // Per node: particle pairs, M2L and M2P terms, and targets stored (fmm_level).
-  double pp = 0, cells = 0, targets = 0;
+  double pp = 0, cells = 0, m2p = 0, targets = 0;
   for (const auto& k : g) {
     pp += k.s[0];
     cells += double(k.s[1]) + k.s[2];
+    m2p += k.s[2];
     targets += k.s[3];
   }
-  return TreeStats::from_totals(tree_, pp, cells, targets);
+  TreeStats stats = TreeStats::from_totals(tree_, pp, cells, targets);
+  stats.target_expansions = targets > 0 ? m2p / targets : 0;
+  return stats;
 }
 
 }  // namespace gcstream

@@ -37,11 +37,11 @@ struct FmmConfig {
 // on the tree of TreeBuilder. One launch per tree level; a target's force depends only
 // on the nodes above it, so an active subset runs only the nodes holding active
 // particles and gets bitwise the forces of a full evaluation.
-// Not yet fast: on the 1.43e5 bench body (gcstream bench tree, 2 loaded cores) it took
-// 51 CPU s per evaluation at median 1.0e-4 / p99 1.1e-3, the tree 0.61 CPU s at
-// 5.8e-4 / 3.6e-3. Scalar double M2L at order 5 and double P2P dominate; the next
-// steps are SIMD over interaction lists (float P2P as tree_walk.cl) and a lower order
-// with a larger theta where the errors allow.
+// Not yet fast on a CPU: on the 1.43e5 bench body (gcstream bench tree, 2 loaded cores)
+// it takes 14 s per evaluation at theta 0.5 (median 1.0e-4, p99 1.1e-3), the tree 0.47 s
+// at theta 0.9 (5.8e-4 / 3.6e-3): ~1.7e7 scalar double M2L of order 5 (~1 us each on
+// PoCL) and double P2P dominate. Quadrupole sources limit theta; octupole sources,
+// mutual M2L and float SIMD P2P (as tree_walk.cl) are the next steps.
 class FmmSolver final : public ForceSolver {
  public:
   explicit FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config = {});
@@ -54,11 +54,9 @@ class FmmSolver final : public ForceSolver {
                cl::DeviceArray<cl_double4>& acc_pot) override;
 
   // particle_interactions: pairs per target; cell_interactions: M2L per target (leaf
-  // and ancestors' expansions counted once per node, divided by the targets) plus M2P.
+  // and ancestors' expansions counted once per node, divided by the targets) plus M2P,
+  // target_expansions the M2P alone.
   TreeStats last_stats();
-  // Cells summed into single targets (M2P) per target in the last evaluation: zero unless
-  // a cell holds three or more softenings (two get one expansion each).
-  double last_target_expansions();
   const DeviceTree& tree() const { return tree_; }
 
  private:

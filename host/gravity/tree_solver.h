@@ -14,6 +14,9 @@ struct TreeStats {
   std::size_t targets = 0, nodes = 0, levels = 0;
   double particle_interactions = 0;  // per target
   double cell_interactions = 0;      // per target
+  // Of cell_interactions, cells summed into single targets (fmm M2P): zero unless a cell
+  // holds three or more softenings (two get one expansion each); the tree reports 0.
+  double target_expansions = 0;
   double interactions() const { return particle_interactions + cell_interactions; }
   // The tree's size and the walk's interaction totals over `targets` targets as
   // per-target averages (what both tree solvers report).

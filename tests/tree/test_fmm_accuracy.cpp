@@ -63,10 +63,10 @@ TEST_CASE("fmm cells of two softenings take expansions, a third is summed target
   const auto sample = test::sample_indices(p.size(), 1000, 5);
   FmmSolver solver(rt);
   const auto two = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
-  const double two_m2p = solver.last_target_expansions();
+  const double two_m2p = solver.last_stats().target_expansions;
   for (std::size_t i = 0; i < p.size(); i += 7) p.softening[i] = 0.006;
   const auto three = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
-  const double three_m2p = solver.last_target_expansions();
+  const double three_m2p = solver.last_stats().target_expansions;
   std::printf("fmm two softenings %s, %.1f M2P per target; three: %s, %.1f M2P per target\n", two.summary().c_str(),
               two_m2p, three.summary().c_str(), three_m2p);
   CHECK(two_m2p == 0.0);

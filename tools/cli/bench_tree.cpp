@@ -233,6 +233,7 @@ int run_bench_tree(const BenchTreeOptions& o) {
                          {"interactions_per_particle", r.stats.interactions()},
                          {"particle_interactions_per_particle", r.stats.particle_interactions},
                          {"cell_interactions_per_particle", r.stats.cell_interactions},
+                         {"target_expansions_per_particle", r.stats.target_expansions},
                          {"nodes", r.stats.nodes},
                          {"levels", r.stats.levels},
                          {"median_error", r.err.median},
