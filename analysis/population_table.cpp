@@ -95,24 +95,77 @@ double cell_number(const CsvTable& t, std::size_t row, int column) {
   return v;
 }
 
-std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column) {
-  // The uncertainty of w_pc_10deg is w_pc_10deg_err, or w_pc_err_10deg.
-  std::string err_column = value_column + "_err";
-  if (const auto at = value_column.rfind('_'); t.column(err_column) < 0 && at != std::string::npos &&
-                                               value_column.size() > 3 && value_column.compare(value_column.size() - 3, 3, "deg") == 0)
-    if (t.column(value_column.substr(0, at) + "_err" + value_column.substr(at)) >= 0)
-      err_column = value_column.substr(0, at) + "_err" + value_column.substr(at);
+std::string error_column(const CsvTable& t, const std::string& value_column) {
+  const std::string plain = value_column + "_err";
+  const auto at = value_column.rfind('_');
+  const bool suffixed = at != std::string::npos && value_column.size() > 3 &&
+                        value_column.compare(value_column.size() - 3, 3, "deg") == 0;
+  if (t.column(plain) >= 0 || !suffixed) return plain;
+  const std::string inner = value_column.substr(0, at) + "_err" + value_column.substr(at);
+  return t.column(inner) >= 0 ? inner : plain;
+}
+
+const char* seed_handling_name(SeedHandling h) { return h == SeedHandling::separate ? "separate" : "intrinsic"; }
+
+SeedHandling parse_seed_handling(const std::string& name) {
+  if (name == "intrinsic") return SeedHandling::intrinsic;
+  if (name == "separate") return SeedHandling::separate;
+  throw std::invalid_argument("unknown seed handling '" + name + "' (intrinsic or separate)");
+}
+
+namespace {
+
+// The group's rows by grid point: their seed points, and with `merge` one stream per point.
+void gather_seeds(const CsvTable& t, const std::vector<std::size_t>& rows, bool merge, Group& g) {
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::size_t>> members;  // indices into g's streams
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string key = grid_point(t, rows[i]);
+    const auto it = std::find(keys.begin(), keys.end(), key);
+    if (it == keys.end()) keys.push_back(key), members.push_back({i});
+    else members[it - keys.begin()].push_back(i);
+  }
+  Group merged{g.name, {}, {}, g.without_value, {}};
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    std::vector<double> x, err;
+    std::string names;
+    for (std::size_t i : members[k]) {
+      x.push_back(g.m.x[i]), err.push_back(g.m.err[i]);
+      names += (names.empty() ? "" : "+") + g.stream_names[i];
+    }
+    const SeedSummary s = summarize_seeds(x, err);
+    if (members[k].size() >= 2) {
+      SeedPoint p{keys[k], {}, s};
+      for (std::size_t i : members[k]) p.runs.push_back(g.stream_names[i]);
+      g.seeds.push_back(p);
+    }
+    merged.stream_names.push_back(names);
+    merged.m.x.push_back(s.mean);
+    merged.m.err.push_back(s.mean_err);
+  }
+  if (merge) {
+    merged.seeds = g.seeds;
+    g = merged;
+  }
+}
+
+}  // namespace
+
+std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column,
+                                      SeedHandling seeds) {
+  const std::string err_column = error_column(t, value_column);
   const int g = t.column(group_column), v = t.column(value_column), e = t.column(err_column);
   const int name = t.column("name");
   if (g < 0) throw std::runtime_error(t.source + ": no group column '" + group_column + "'");
   if (v < 0) throw std::runtime_error(t.source + ": no column '" + value_column + "'");
   if (e < 0) throw std::runtime_error(t.source + ": no column '" + err_column + "' (the uncertainties of " + value_column + ")");
   std::vector<Group> groups;
+  std::vector<std::vector<std::size_t>> rows;  // per group, the rows of its streams
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string& key = t.rows[r][g];
     if (key.empty()) throw std::runtime_error(t.source + " line " + std::to_string(t.line[r]) + ": empty " + group_column);
     auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& gr) { return gr.name == key; });
-    if (it == groups.end()) it = groups.insert(groups.end(), Group{key, {}, {}, {}});
+    if (it == groups.end()) it = groups.insert(groups.end(), Group{key, {}, {}, {}, {}}), rows.emplace_back();
     const std::string row_name = name >= 0 && !t.rows[r][name].empty() ? t.rows[r][name] : "row " + std::to_string(t.line[r]);
     if (trim(t.rows[r][v]).empty() && trim(t.rows[r][e]).empty()) {
       it->without_value.push_back(row_name);
@@ -125,12 +178,16 @@ std::vector<Group> group_measurements(const CsvTable& t, const std::string& grou
     it->stream_names.push_back(row_name);
     it->m.x.push_back(x);
     it->m.err.push_back(err);
+    rows[it - groups.begin()].push_back(r);
   }
   if (groups.empty()) throw std::runtime_error(t.source + ": no rows");
+  if (has_seed_column(t))
+    for (std::size_t k = 0; k < groups.size(); ++k) gather_seeds(t, rows[k], seeds == SeedHandling::separate, groups[k]);
   for (const auto& gr : groups)
     if (gr.m.size() < 3)
       throw std::runtime_error(t.source + ": group '" + gr.name + "' has " + std::to_string(gr.m.size()) + " stream" +
                                (gr.m.size() == 1 ? "" : "s") + " with " + value_column +
+                               (seeds == SeedHandling::separate ? " (seeds merged)" : "") +
                                "; eq. 1 needs at least 3 per group");
   return groups;
 }

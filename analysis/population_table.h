@@ -3,12 +3,14 @@
 // a CSV with a header row. Its column names are a contract shared with `suite collect`:
 // the group column (`model` by default), `name`, and per statistic `w_pc`, `w_pc_err`,
 // `sigma_lz`, `sigma_lz_err`, `sigma_vlos`, `sigma_vlos_err` for the default 5-degree
-// segments, `w_pc_10deg`, `w_pc_10deg_err`, ... for other segment lengths.
+// segments, `w_pc_10deg`, `w_pc_10deg_err` (or `w_pc_err_10deg`), ... for other segment
+// lengths; grid columns `Section:key`, `Seed:value` among them (seed_scatter.h).
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include "analysis/population.h"
+#include "analysis/seed_scatter.h"
 
 namespace gcstream::analysis {
 
@@ -32,20 +34,36 @@ std::string statistic_column(const CsvTable& t, const std::string& statistic, do
 // A cell as a number: throws "FILE line N: COLUMN = 'cell' is not a finite number".
 double cell_number(const CsvTable& t, std::size_t row, int column);
 
+// The uncertainty column of `value_column`: value_column + "_err", or for a suffixed
+// column such as w_pc_10deg also w_pc_err_10deg (as suite collect writes it) when the
+// table has that one instead.
+std::string error_column(const CsvTable& t, const std::string& value_column);
+
+// Runs of one grid point that differ only in Seed:value (seed_scatter.h), in a fit:
+enum class SeedHandling {
+  intrinsic,  // each run is a stream: the scatter between seeds is part of sigma_x
+  separate,   // a grid point's runs become one stream, their mean +- its uncertainty
+};
+const char* seed_handling_name(SeedHandling h);
+SeedHandling parse_seed_handling(const std::string& name);  // "intrinsic" | "separate"
+
 struct Group {
   std::string name;
-  std::vector<std::string> stream_names;  // the `name` column, or "row N"
+  std::vector<std::string> stream_names;  // the `name` column, or "row N" (runs joined by '+' when merged)
   Measurements m;
   // Rows whose value and uncertainty cells are both empty: runs without a stream, as
   // `gcstream suite collect` lists them; left out of the fit, and named.
   std::vector<std::string> without_value;
+  // The group's grid points with two or more seeds: their mean and scatter (either handling).
+  std::vector<SeedPoint> seeds;
 };
 
 // The rows grouped by `group_column` (in order of first appearance), each with the values
 // of `value_column` and their uncertainties `value_column`_err (> 0; for a suffixed column
 // such as w_pc_10deg also w_pc_err_10deg). Throws on a missing
 // column, a value that is not a finite number (an empty cell pair is a run without a stream, left out), an uncertainty <= 0, or a group of fewer
-// than 3 streams.
-std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column);
+// than 3 streams (after merging seeds).
+std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column,
+                                      SeedHandling seeds = SeedHandling::intrinsic);
 
 }  // namespace gcstream::analysis

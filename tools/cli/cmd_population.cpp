@@ -29,6 +29,7 @@ struct PopulationCommand {
   double segment_deg = 5;
   std::vector<std::string> statistics = population_statistics();
   std::string prior = "flat";
+  std::string seeds = "intrinsic";
   SamplerOptions sampler;
   std::size_t grid_cells = 200;
   std::string json, plot, python, scripts;
@@ -75,6 +76,12 @@ nlohmann::json fit_group(const Group& g, const std::string& statistic, const std
   r.update(interval_json(s.summary));
   r["prior"] = c.prior;
   r["segment_deg"] = c.segment_deg;
+  r["seed_handling"] = c.seeds;
+  r["seed_points"] = nlohmann::json::array();
+  for (const auto& p : g.seeds)
+    r["seed_points"].push_back({{"point", p.point}, {"runs", p.runs}, {"n", p.summary.n}, {"mean", p.summary.mean},
+                                {"scatter", p.summary.scatter}, {"mean_err", p.summary.mean_err}});
+  r["seed_scatter"] = g.seeds.empty() ? nlohmann::json(nullptr) : nlohmann::json(pooled_seed_scatter(g.seeds));
   r["grid"] = interval_json(grid.summary);
   r["grid"]["cells"] = grid.cells;
   r["sampler"] = {{"walkers", so.walkers},
@@ -118,14 +125,18 @@ nlohmann::json run_population(const PopulationCommand& c) {
     if (std::find(known.begin(), known.end(), statistic) == known.end())
       throw std::runtime_error("unknown statistic '" + statistic + "' (w_pc, sigma_lz or sigma_vlos)");
     const std::string column = statistic_column(table_file, statistic, c.segment_deg);
-    for (const auto& g : group_measurements(table_file, c.group_by, column)) {
+    for (const auto& g : group_measurements(table_file, c.group_by, column, parse_seed_handling(c.seeds))) {
       if (!g.without_value.empty()) {
         std::string names;
         for (const auto& n : g.without_value) names += (names.empty() ? "" : ", ") + n;
-        std::fprintf(table, "%s: %zu without %s (no stream) left out: %s\n", g.name.c_str(), g.without_value.size(),
-                     column.c_str(), names.c_str());
+        std::fprintf(table, "%s: %zu without %s (no stream, or not finished) left out: %s\n", g.name.c_str(),
+                     g.without_value.size(), column.c_str(), names.c_str());
       }
       records.push_back(fit_group(g, statistic, column, c, table));
+      for (const auto& p : g.seeds)
+        std::fprintf(table, "%s %s: %zu seeds of %s: mean %.4g +- %.3g, scatter between seeds %.3g\n", g.name.c_str(),
+                     column.c_str(), p.summary.n, p.point.empty() ? "one grid point" : p.point.c_str(), p.summary.mean,
+                     p.summary.mean_err, p.summary.scatter);
       points.push_back({{"group", g.name}, {"statistic", statistic}, {"name", g.stream_names}, {"value", g.m.x}, {"err", g.m.err}});
     }
   }
@@ -148,6 +159,10 @@ Action add_population_command(CLI::App& app) {
   sub->add_option("--statistics", c->statistics, "Statistics to fit (default w_pc,sigma_lz,sigma_vlos)")->delimiter(',');
   sub->add_option("--prior", c->prior, "Prior of sigma_x > 0: flat (default) or jeffreys (sigma_x sqrt(2 sum 1/s_i^4))")
       ->check(CLI::IsMember({"flat", "jeffreys"}));
+  sub->add_option("--seed-scatter", c->seeds,
+                  "Runs that differ only in Seed:value: intrinsic (default; each run is a stream, the scatter between "
+                  "seeds part of sigma_x) or separate (each grid point's mean is one stream; the scatter reported apart)")
+      ->check(CLI::IsMember({"intrinsic", "separate"}));
   sub->add_option("--walkers", c->sampler.walkers, "Ensemble sampler walkers (default 32)")->check(CLI::Range(4, 100000));
   sub->add_option("--steps", c->sampler.steps, "Steps per walker, the first quarter burn-in (default 3000)")->check(CLI::Range(100, 100000000));
   sub->add_option("--seed", c->sampler.seed, "Sampler seed (default 1)");
@@ -156,7 +171,8 @@ Action add_population_command(CLI::App& app) {
   sub->add_option("--grid-cells", c->grid_cells, "Cells per axis of the reference grid (default 200)")->check(CLI::Range(20, 4000));
   add_json_option(sub, c->json,
                   "one record per group and statistic (group, statistic, n, mean_median, mean_p16, mean_p84, "
-                  "dispersion_median, dispersion_p16, dispersion_p84, grid, sampler, samples)");
+                  "dispersion_median, dispersion_p16, dispersion_p84, grid, sampler, samples, seed_handling, "
+                  "seed_points, seed_scatter)");
   sub->add_option("--plot", c->plot, "Write the comparison figure population_comparison.png (and its data) to DIR");
   sub->add_option("--python", c->python, "Python 3 with matplotlib and numpy (default /usr/bin/python3)");
   sub->add_option("--scripts", c->scripts, "Folder of plot_population.py (default: this source tree's tools/)");

@@ -1,13 +1,18 @@
 // gcstream suite collect DIR: every finished run's final snapshot through the code of
 // `gcstream analyze` (cli/analyze_report), cached in RUN_DIR/analysis.json under the
 // snapshot's size and time stamp and the options, into DIR/results.csv and
-// DIR/results.json. Runs without a stream are listed with the reason.
+// DIR/results.json. Runs without a stream are listed with the reason. Grid points run
+// with several seeds (Seed:value in the grid) get the mean and the scatter between
+// seeds, printed and in DIR/seed_scatter.json.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "analysis/population_table.h"
+#include "analysis/seed_scatter.h"
 #include "io/run_directory.h"
 #include "cli/analyze_report.h"
 #include "cli/json_output.h"
@@ -90,6 +95,41 @@ std::string csv_cell(const json& v) {
     return buf;
   }
   return v.dump();
+}
+
+// Per grid point with several finished seeds: mean and scatter of f_GC, the subhalo's
+// bound fraction and each segmentation's statistics, printed and as JSON.
+json seed_scatter(const std::string& csv_path, const std::vector<double>& segment_deg, std::FILE* out) {
+  const analysis::CsvTable t = analysis::read_csv(csv_path);
+  json points = json::array();
+  if (!analysis::has_seed_column(t)) return points;
+  std::vector<std::pair<std::string, std::string>> columns{{"f_gc", ""}, {"subhalo_bound_fraction", ""}};
+  for (std::size_t k = 0; k < segment_deg.size(); ++k)
+    for (const char* s : {"w_pc", "sigma_lz", "sigma_vlos"}) {
+      const std::string col = std::string(s) + (k ? suffix(segment_deg[k]) : "");
+      columns.push_back({col, analysis::error_column(t, col)});
+    }
+  for (const auto& [col, err] : columns)
+    for (const auto& p : analysis::seed_points(t, col, err)) {
+      auto it = std::find_if(points.begin(), points.end(), [&](const json& j) { return j["point"] == p.point; });
+      if (it == points.end()) {
+        points.push_back({{"point", p.point}, {"statistics", json::object()}});
+        it = points.end() - 1;
+      }
+      (*it)["statistics"][col] = {{"n", p.summary.n}, {"runs", p.runs}, {"mean", p.summary.mean},
+                                  {"scatter", p.summary.scatter}, {"mean_err", p.summary.mean_err}};
+    }
+  for (const auto& p : points) {
+    std::fprintf(out, "between seeds, %s:\n", p["point"] == "" ? "every run (one grid point)" : p["point"].get<std::string>().c_str());
+    for (const auto& c : columns) {
+      if (!p["statistics"].contains(c.first)) continue;
+      const json& st = p["statistics"][c.first];
+      std::fprintf(out, "  %-24s %zu runs  mean %.4g +- %.3g  scatter %.3g\n", c.first.c_str(),
+                   st["n"].get<std::size_t>(), st["mean"].get<double>(), st["mean_err"].get<double>(),
+                   st["scatter"].get<double>());
+    }
+  }
+  return points;
 }
 
 }  // namespace
@@ -179,6 +219,10 @@ int run_suite_collect(const SuiteCollectOptions& o) {
   }
   io::write_text_file((fs::path(o.dir) / "results.csv").string(), csv);
   io::write_text_file((fs::path(o.dir) / "results.json").string(), json(results).dump(2) + "\n");
+  const json seeds = seed_scatter((fs::path(o.dir) / "results.csv").string(), o.segment_deg, out);
+  const fs::path seeds_path = fs::path(o.dir) / "seed_scatter.json";
+  if (!seeds.empty()) io::write_text_file(seeds_path.string(), seeds.dump(2) + "\n");
+  else fs::remove(seeds_path);  // (a suite re-planned without seeds)
   std::fprintf(out, "collected %zu runs (%zu with a stream; %zu analyzed, %zu from the cache) into %s/results.csv and results.json\n",
                results.size(), streams, analyzed, cached, o.dir.c_str());
   write_json(o.json, results);
