@@ -105,8 +105,6 @@ std::string error_column(const CsvTable& t, const std::string& value_column) {
   return t.column(inner) >= 0 ? inner : plain;
 }
 
-const char* seed_handling_name(SeedHandling h) { return h == SeedHandling::separate ? "separate" : "intrinsic"; }
-
 SeedHandling parse_seed_handling(const std::string& name) {
   if (name == "intrinsic") return SeedHandling::intrinsic;
   if (name == "separate") return SeedHandling::separate;

@@ -44,7 +44,6 @@ enum class SeedHandling {
   intrinsic,  // each run is a stream: the scatter between seeds is part of sigma_x
   separate,   // a grid point's runs become one stream, their mean +- its uncertainty
 };
-const char* seed_handling_name(SeedHandling h);
 SeedHandling parse_seed_handling(const std::string& name);  // "intrinsic" | "separate"
 
 struct Group {
