@@ -3,7 +3,8 @@
 # default; the same run as SCo-seeds.yaml's seed1) and 1.0. The differences between
 # them at 8 Gyr (f_GC, the subhalo's bound mass, r_COM, the stream statistics) are read
 # against the scatter between seeds that SCo-seeds.yaml measures. ~40 min per run at
-# theta 0.9 on the 2 idle CPU cores here, ~2x that at 0.5.
+# theta 0.9 on the 2 idle CPU cores here, ~2.9x that at 0.5 (bench tree: 0.65 s against
+# 0.22 s per evaluation of the 1.43e5 body).
 #   gcstream suite plan examples/suites/convergence-SCo.yaml --out suite-convergence-SCo
 #   gcstream suite run suite-convergence-SCo --jobs 1 && gcstream suite collect suite-convergence-SCo
 Suite:
@@ -11,5 +12,6 @@ Suite:
   seed: 2021
 Base: ../SCo.yaml
 Grid:
-  Gravity:theta: [0.5, 0.7, 0.9, 1.0]
+  # The reference and the loosest first: a suite stopped early already brackets the default.
+  Gravity:theta: [0.5, 1.0, 0.9, 0.7]
   Seed:value: [1]
