@@ -13,6 +13,13 @@
 // each scalar opening decision is shared by NV x VW targets; interactions are
 // evaluated as the walk meets them, so no list is stored. Accepted cells of at most
 // TREE_DIRECT_MAX particles are summed particle by particle (exact, and cheaper).
+// With the relative criterion (GADGET's, rel_scale > 0) a cell that passes the
+// geometric test is accepted only if its leading error term is small against the
+// group's smallest previous acceleration a_min (open_acc: |a| of each particle's last
+// evaluation, 0 where there is none yet): G M l^2 / d^4 <= alpha a_min, with
+// l = theta r_open (the side plus theta times the centre-of-mass offset) and d the
+// distance from the group's box; rel_scale = alpha / theta^2. A group with a lane
+// lacking |a| (the first evaluation) takes the geometric test alone.
 
 #ifndef NV
 #define NV 2
@@ -68,6 +75,7 @@ __kernel void tree_walk(const uint n, __global const uint* group_list, const int
                         __global const uint* active_flag,
                         __global const float4* src, __global const float* src_half_eps, __global const uint* order,
                         __global const uint8* cell_walk, __global const float8* cell_quad, const float soft_open,
+                        __global const float* open_acc, const float rel_scale,
                         __global double4* acc_pot, __global uint4* stats, const uint n_items) {
   const uint item = get_global_id(0);
   if (item >= n_items) return;
@@ -80,6 +88,7 @@ __kernel void tree_walk(const uint n, __global const uint* group_list, const int
   float3 lo = (float3)(INFINITY), hi3 = (float3)(-INFINITY);
   float h_group = 0.0f;
   uint s_min = UINT_MAX, s_max = 0;
+  float a_min = INFINITY;
   for (uint l = 0; l < GROUP; ++l) {
     // Lanes past the end repeat the last target; their results are not stored.
     const uint s = first + min(l, count - 1);
@@ -89,7 +98,10 @@ __kernel void tree_walk(const uint n, __global const uint* group_list, const int
     h_group = fmax(h_group, th[l]);
     s_min = min(s_min, s);
     s_max = max(s_max, s);
+    if (rel_scale > 0.0f) a_min = fmin(a_min, open_acc[order[s]]);
   }
+  // G M l^2 <= rel_bound d^4 accepts a cell; <= 0: the geometric test alone.
+  const float rel_bound = rel_scale > 0.0f && a_min > 0.0f ? rel_scale * a_min : 0.0f;
   floatv xi[NV], yi[NV], zi[NV], hi[NV];
   uintv ti[NV];
   floatv bx[NV], by[NV], bz[NV], bp[NV];
@@ -132,7 +144,7 @@ __kernel void tree_walk(const uint n, __global const uint* group_list, const int
       const float3 gap = fmax(fabs(m.s012 - box_centre) - box_half, 0.0f);
       const float d2 = dot(gap, gap);
       const float r_open = m.s5 < 0.0f ? m.s4 : fmax(m.s4, soft_open * (h_group + m.s5));
-      const bool far = d2 > r_open * r_open;
+      const bool far = d2 > r_open * r_open && (rel_bound <= 0.0f || m.s3 * (m.s4 * m.s4) <= rel_bound * (d2 * d2));
       if (far && (nchild > 0 || n_in > TREE_DIRECT_MAX)) {
         // Softened monopole + quadrupole (x = com - target), in the 2/r units:
         // 8a = [M w^3 - 3/8 tr(S) w^5 + 15/32 q w^7] x - 3/4 w^5 S x,

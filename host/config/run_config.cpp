@@ -95,6 +95,10 @@ std::vector<ParamSpec> make_schema() {
                  "fmm opening angle on the cells' extents ((b_T + b_S)/theta; 0.45: median force error ~1e-4)")),
       on_restart(free_key, real_param("Gravity", "theta", "0.9", Range::between(0, true, 1, true), "",
                  "tree opening angle on the cell side (l/theta; 0.9: median force error ~5e-4)")),
+      on_restart(free_key, word_param("Gravity", "opening", "geometric", {"geometric", "relative"},
+                 "tree: theta alone, or relative: also G M l^2 / d^4 <= alpha |a_old| (GADGET; theta the guard)")),
+      on_restart(free_key, real_param("Gravity", "alpha", "0.005", pos, "",
+                 "relative opening tolerance on the previous acceleration (GADGET's ErrTolForceAcc)")),
       on_restart(free_key, int_param("Gravity", "direct_max_particles", "20000", Range::ge(1), "largest N for the direct solver under auto")),
 
       text_param("Output", "directory", "gcstream-run", "run directory (snapshots, diagnostics, checkpoints, logs)"),

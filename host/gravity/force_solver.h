@@ -6,6 +6,9 @@
 #include "util/vec3.h"
 
 namespace gcstream {
+namespace io {
+struct Checkpoint;
+}
 
 // What every self-gravity solver (direct, tree) provides: accelerations and potentials
 // of the active particles due to all particles, written into acc_pot[i] = (ax, ay, az, Phi)
@@ -17,6 +20,12 @@ class ForceSolver {
   virtual std::string name() const = 0;
   virtual void compute(const DeviceParticles& particles, const ActiveSet& active, const Vec3& reference, double G,
                        cl::DeviceArray<cl_double4>& acc_pot) = 0;
+  // What the next evaluation depends on besides the particles (a solver that keeps the
+  // previous accelerations), so that a restart continues bitwise; none by default.
+  virtual void dump(io::Checkpoint&) const {}
+  // Takes back what dump wrote, before the restart's first evaluation; a checkpoint
+  // without it (another solver, another opening criterion) starts the state afresh.
+  virtual void restore(const io::Checkpoint&) {}
 };
 
 }  // namespace gcstream

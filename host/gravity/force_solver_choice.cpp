@@ -19,6 +19,8 @@ ForceSolverSettings ForceSolverSettings::from_config(const config::RunConfig& cf
   ForceSolverSettings s;
   s.kind = parse_solver_kind(cfg.string("Gravity", "solver"));
   s.tree.theta = cfg.real("Gravity", "theta");
+  s.tree.opening = cfg.string("Gravity", "opening");
+  s.tree.alpha = cfg.real("Gravity", "alpha");
   s.fmm.theta = cfg.real("Gravity", "fmm_theta");
   s.direct_max_particles = static_cast<std::size_t>(cfg.integer("Gravity", "direct_max_particles"));
   return s;

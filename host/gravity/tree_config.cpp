@@ -16,6 +16,11 @@ TreeConfig TreeConfig::resolved(const cl::DeviceInfo& device) const {
     throw std::invalid_argument("tree leaf size must lie in [1, 256], not " + std::to_string(c.leaf_size));
   if (!(c.soft_open >= 0.0 && std::isfinite(c.soft_open)))
     throw std::invalid_argument("tree soft_open must be finite and >= 0");
+  if (c.opening != "geometric" && c.opening != "relative")
+    throw std::invalid_argument("tree opening must be geometric or relative, not '" + c.opening + "'");
+  if (!(c.alpha > 0.0 && std::isfinite(c.alpha)))
+    throw std::invalid_argument("tree alpha (the relative opening tolerance) must be finite and > 0, not " +
+                                std::to_string(c.alpha));
   const auto table = cl::kernel_profile(device);
   if (c.vector_width == 0) c.vector_width = table.tree_vector_width;
   if (c.group_vectors == 0) c.group_vectors = table.tree_group_vectors;
@@ -32,9 +37,11 @@ TreeConfig TreeConfig::resolved(const cl::DeviceInfo& device) const {
 }
 
 std::string TreeConfig::describe() const {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "tree(theta=%.3g%s, leaf=%u, soft_open=%.3g, group=%ux%u, wg=%u, %s)", theta,
-                bmax_opening ? " b_max" : "", leaf_size, soft_open, group_vectors, vector_width, walk_group,
+  char relative[48] = "";
+  if (opening == "relative") std::snprintf(relative, sizeof relative, ", relative alpha=%.3g", alpha);
+  char buf[240];
+  std::snprintf(buf, sizeof buf, "tree(theta=%.3g%s%s, leaf=%u, soft_open=%.3g, group=%ux%u, wg=%u, %s)", theta,
+                bmax_opening ? " b_max" : "", relative, leaf_size, soft_open, group_vectors, vector_width, walk_group,
                 rsqrt.c_str());
   return buf;
 }

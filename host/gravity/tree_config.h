@@ -21,6 +21,13 @@ struct TreeConfig {
   // largest particle distance from the centre of mass): ~20% faster at equal theta on
   // the GC-in-subhalo body, but a thin disk's 99th-percentile error grows 15x.
   bool bmax_opening = false;
+  // "geometric" (theta alone) or "relative" (GADGET's criterion on top of it): a cell
+  // that passes the geometric test is accepted only if G M l^2 / d^4 <= alpha |a_old|,
+  // l ~ theta x the opening radius (the cell's size), d the distance from the target
+  // group's box and |a_old| the group's smallest self-gravity acceleration at its last
+  // evaluation. The first evaluation (no |a_old|) is geometric; theta is the guard.
+  std::string opening = "geometric";
+  double alpha = 0.005;  // relative only: GADGET's ErrTolForceAcc
   // Evaluations for an active subset refit the last tree built for the same particles
   // (moments from the current positions, order and nodes kept) instead of rebuilding it.
   bool refit_subsets = true;

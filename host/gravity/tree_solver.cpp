@@ -5,6 +5,7 @@
 
 #include "cl/error.h"
 #include "cl/kernel_profile.h"
+#include "io/checkpoint.h"
 
 namespace gcstream {
 namespace {
@@ -26,11 +27,13 @@ void TreeSolver::build_walk_kernels() {
   const bool request_x86 = config_.rsqrt == "auto" || config_.rsqrt == "x86";
   std::string options = cl::rsqrt_options(config_.rsqrt, request_x86);
   options += " -DVW=" + std::to_string(config_.vector_width) + " -DNV=" + std::to_string(config_.group_vectors);
-  const auto& program = rt_->program({"common.cl", "vector_math.cl", "tree_targets.cl", "tree_walk.cl"}, options);
+  const auto& program =
+      rt_->program({"common.cl", "vector_math.cl", "tree_targets.cl", "tree_open_acc.cl", "tree_walk.cl"}, options);
   cl::checked("creating the tree walk kernels", [&] {
     mark_ = ::cl::Kernel(program, "tree_mark_targets");
     compact_ = ::cl::Kernel(program, "tree_compact_groups");
     walk_ = ::cl::Kernel(program, "tree_walk");
+    store_open_acc_ = ::cl::Kernel(program, "tree_store_open_acc");
   });
   if (request_x86) {
     const bool x86 = cl::compiled_x86_rsqrt(*rt_, program);
@@ -42,6 +45,10 @@ void TreeSolver::build_walk_kernels() {
   // The walk's private arrays grow with the group: fit the work group to the kernel.
   config_.walk_group = static_cast<unsigned>(cl::fit_work_group(walk_, rt_->info(), config_.walk_group));
   if (group_total_.size() == 0) group_total_ = cl::DeviceArray<cl_uint>(*rt_, 1, "tree active group count");
+  if (no_open_acc_.size() == 0) {
+    no_open_acc_ = cl::DeviceArray<cl_float>(*rt_, 1, "tree opening accelerations (unused)");
+    no_open_acc_.write(*rt_, std::vector<cl_float>{0.0f});
+  }
 }
 
 std::size_t TreeSolver::group_size() const {
@@ -59,8 +66,51 @@ void TreeSolver::compute(const DeviceParticles& p, const ActiveSet& active, cons
     builder_.build(p, reference, G, config_.leaf_size, config_.theta, config_.bmax_opening, tree_);
     built_for_ = &p;
   }
+  if (relative()) {
+    size_open_acc(p.n);
+    if (active.all)
+      cl::checked("keeping the tree's opening state", [&] {
+        rt_->queue().enqueueCopyBuffer(open_acc_.buffer(), open_acc_at_full_.buffer(), 0, 0, p.n * sizeof(cl_float));
+      });
+  }
   const std::size_t n_groups = (p.n + group_size() - 1) / group_size();
   walk(active.all ? n_groups : select_groups(active), !active.all, acc_pot);
+  if (relative()) store_open_acc(active, acc_pot);
+}
+
+void TreeSolver::size_open_acc(std::size_t n) {
+  if (open_acc_.size() == n) return;
+  open_acc_ = cl::DeviceArray<cl_float>(*rt_, n, "tree opening accelerations");
+  open_acc_at_full_ = cl::DeviceArray<cl_float>(*rt_, n, "tree opening accelerations of the last full evaluation");
+  cl::checked("clearing the tree's opening state", [&] {
+    rt_->queue().enqueueFillBuffer(open_acc_.buffer(), cl_float(0), 0, n * sizeof(cl_float));
+    rt_->queue().enqueueFillBuffer(open_acc_at_full_.buffer(), cl_float(0), 0, n * sizeof(cl_float));
+  });
+}
+
+void TreeSolver::store_open_acc(const ActiveSet& active, const cl::DeviceArray<cl_double4>& acc_pot) {
+  cl::checked("storing the tree's opening accelerations", [&] {
+    store_open_acc_.setArg(0, static_cast<cl_uint>(active.count));
+    store_open_acc_.setArg(1, active.all ? open_acc_.buffer() : active.index.buffer());
+    store_open_acc_.setArg(2, cl_int(active.all ? 1 : 0));
+    store_open_acc_.setArg(3, acc_pot.buffer());
+    store_open_acc_.setArg(4, open_acc_.buffer());
+    rt_->queue().enqueueNDRangeKernel(store_open_acc_, ::cl::NullRange, ::cl::NDRange(round_to(active.count, 64)),
+                                      ::cl::NullRange);
+  });
+}
+
+void TreeSolver::dump(io::Checkpoint& cp) const {
+  if (!relative() || open_acc_at_full_.size() == 0) return;
+  cp.per_particle_floats["TreeOpenAcc"] = open_acc_at_full_.read(*rt_);
+}
+
+void TreeSolver::restore(const io::Checkpoint& cp) {
+  if (!relative() || !cp.per_particle_floats.count("TreeOpenAcc")) return;
+  const std::vector<float>& a = cp.floats("TreeOpenAcc");
+  size_open_acc(a.size());
+  open_acc_.write(*rt_, a);
+  open_acc_at_full_.write(*rt_, a);
 }
 
 std::size_t TreeSolver::select_groups(const ActiveSet& active) {
@@ -112,9 +162,14 @@ void TreeSolver::walk(std::size_t items, bool use_list, cl::DeviceArray<cl_doubl
     walk_.setArg(7, tree_.cell_walk.buffer());
     walk_.setArg(8, tree_.cell_quad.buffer());
     walk_.setArg(9, static_cast<cl_float>(config_.soft_open));
-    walk_.setArg(10, acc_pot.buffer());
-    walk_.setArg(11, stats_.buffer());
-    walk_.setArg(12, static_cast<cl_uint>(items));
+    // Unread by the geometric walk (rel_scale 0), which still gets a float buffer: a
+    // driver may treat a float* argument's contents as floats.
+    walk_.setArg(10, relative() ? open_acc_.buffer() : no_open_acc_.buffer());
+    const double rel_scale = relative() && config_.theta > 0 ? config_.alpha / (config_.theta * config_.theta) : 0.0;
+    walk_.setArg(11, static_cast<cl_float>(rel_scale));
+    walk_.setArg(12, acc_pot.buffer());
+    walk_.setArg(13, stats_.buffer());
+    walk_.setArg(14, static_cast<cl_uint>(items));
     // Items are independent (no barriers); on CPUs one item per group is one pool task.
     const std::size_t wg = config_.walk_group;
     rt_->queue().enqueueNDRangeKernel(walk_, ::cl::NullRange, ::cl::NDRange(round_to(items, wg)), ::cl::NDRange(wg));

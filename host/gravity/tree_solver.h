@@ -29,7 +29,10 @@ struct TreeStats {
 // error bound does not depend on how far particles moved since a build), and a group walk:
 // chunks of group_vectors x vector_width particles adjacent in key order share one
 // traversal (kernels/tree_walk.cl). An active list walks only the chunks holding its
-// particles, so its forces are bitwise those of a full evaluation.
+// particles, so its forces are bitwise those of a full evaluation with the same
+// opening state. Under the relative criterion that state is each particle's |a| from
+// its last evaluation, kept on the device between calls: one solver serves one
+// particle set, and a checkpoint holds the state its last full evaluation used.
 class TreeSolver final : public ForceSolver {
  public:
   explicit TreeSolver(std::shared_ptr<cl::Runtime> runtime, TreeConfig config = {});
@@ -42,6 +45,8 @@ class TreeSolver final : public ForceSolver {
                cl::DeviceArray<cl_double4>& acc_pot) override;
 
   TreeStats last_stats();
+  void dump(io::Checkpoint& cp) const override;
+  void restore(const io::Checkpoint& cp) override;
   const DeviceTree& tree() const { return tree_; }
 
  private:
@@ -50,12 +55,19 @@ class TreeSolver final : public ForceSolver {
   // Flags the active particles and lists the groups that hold them; returns their number.
   std::size_t select_groups(const ActiveSet& active);
   void walk(std::size_t items, bool use_list, cl::DeviceArray<cl_double4>& acc_pot);
+  bool relative() const { return config_.opening == "relative"; }
+  // Sizes the opening state for n particles; a new size starts it afresh (no |a_old|).
+  void size_open_acc(std::size_t n);
+  void store_open_acc(const ActiveSet& active, const cl::DeviceArray<cl_double4>& acc_pot);
 
   std::shared_ptr<cl::Runtime> rt_;
   TreeConfig config_;
   TreeBuilder builder_;
   DeviceTree tree_;
-  ::cl::Kernel mark_, compact_, walk_;
+  ::cl::Kernel mark_, compact_, walk_, store_open_acc_;
+  // The relative criterion's |a_old| by particle index (0: none yet), and the values the
+  // last full evaluation read (what a checkpoint taken after it must hold).
+  cl::DeviceArray<cl_float> open_acc_, open_acc_at_full_, no_open_acc_;
   cl::DeviceArray<cl_uint> active_flag_, group_flag_, group_list_, group_total_;
   cl::DeviceArray<cl_uint4> stats_;
   std::size_t last_items_ = 0;

@@ -18,7 +18,8 @@ namespace {
 //   Checkpoint/  one attribute per module value (double or int64 scalars: Step,
 //                Energy0, ReferenceX, ...); datasets Order (uint64: the run index of
 //                each particle in PartType order), ConfigYAML (scalar variable-length
-//                string) and one uint8 dataset per per-particle array (Levels).
+//                string) and one uint8 or float32 dataset per per-particle array
+//                (Levels, TreeOpenAcc).
 const char* const group_name = "Checkpoint";
 
 using h5::Ctx;
@@ -57,6 +58,11 @@ void add_checkpoint_group(const Ctx& c, hid_t file, const Checkpoint& cp, const 
   for (const auto& [name, v] : cp.per_particle) {
     if (name == "Order" || name == "ConfigYAML") c.fail("'" + name + "' is a reserved checkpoint name");
     write_dataset(c, g, name.c_str(), H5T_NATIVE_UINT8, v.data(), v.size(), 1);
+  }
+  for (const auto& [name, v] : cp.per_particle_floats) {
+    if (name == "Order" || name == "ConfigYAML" || cp.per_particle.count(name))
+      c.fail("'" + name + "' is a reserved or repeated checkpoint name");
+    write_dataset(c, g, name.c_str(), H5T_NATIVE_FLOAT, v.data(), v.size(), 1);
   }
   Id str = string_type(c);
   const char* yaml = cp.config_yaml.c_str();
@@ -112,9 +118,15 @@ void read_module_values(const Ctx& c, hid_t g, Checkpoint& cp) {
     else if (k == H5T_INTEGER) read_attr(c, g, name.c_str(), H5T_NATIVE_INT64, &cp.integers[name]);
     else c.fail("Checkpoint/" + name + " is neither a real nor an integer");
   }
-  for (const auto& name : links)
-    if (name != "Order" && name != "ConfigYAML")
+  for (const auto& name : links) {
+    if (name == "Order" || name == "ConfigYAML") continue;
+    Id d(c.id(H5Dopen2(g, name.c_str(), H5P_DEFAULT), "cannot open Checkpoint/" + name), H5Dclose);
+    Id type(c.id(H5Dget_type(d), "cannot get the type of Checkpoint/" + name), H5Tclose);
+    if (H5Tget_class(type) == H5T_FLOAT)
+      cp.per_particle_floats[name] = read_vector<float>(c, g, name.c_str(), H5T_NATIVE_FLOAT);
+    else
       cp.per_particle[name] = read_vector<std::uint8_t>(c, g, name.c_str(), H5T_NATIVE_UINT8);
+  }
 }
 
 // Puts row j of `from` at position order[j] of `to` (file order -> run order).
@@ -134,8 +146,11 @@ void write_checkpoint(const std::string& dir, const Checkpoint& cp) {
   const Ctx c{"cannot write checkpoint '" + path + "'"};
   const Snapshot& s = cp.state;
   const std::size_t n = s.components.size();
-  for (const auto& [name, v] : cp.per_particle)
-    if (v.size() != n) c.fail(name + " has " + std::to_string(v.size()) + " entries for " + std::to_string(n) + " particles");
+  auto check_length = [&](const std::string& name, std::size_t size) {
+    if (size != n) c.fail(name + " has " + std::to_string(size) + " entries for " + std::to_string(n) + " particles");
+  };
+  for (const auto& [name, v] : cp.per_particle) check_length(name, v.size());
+  for (const auto& [name, v] : cp.per_particle_floats) check_length(name, v.size());
 
   // The snapshot layout groups particles by type; Order lets the reader restore the
   // run's own order, which the force sums (and so bitwise restarts) depend on.
@@ -190,8 +205,15 @@ const std::vector<std::uint8_t>& Checkpoint::bytes(const std::string& name) cons
   return it->second;
 }
 
+const std::vector<float>& Checkpoint::floats(const std::string& name) const {
+  const auto it = per_particle_floats.find(name);
+  if (it == per_particle_floats.end())
+    throw std::runtime_error("checkpoint '" + source + "' has no float dataset Checkpoint/" + name);
+  return it->second;
+}
+
 bool Checkpoint::has(const std::string& name) const {
-  return reals.count(name) || integers.count(name) || per_particle.count(name);
+  return reals.count(name) || integers.count(name) || per_particle.count(name) || per_particle_floats.count(name);
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
@@ -215,9 +237,12 @@ Checkpoint read_checkpoint(const std::string& path) {
 
   Snapshot& s = cp.state;
   const std::size_t n = s.components.size();
-  for (const auto& [name, v] : cp.per_particle)
-    if (v.size() != n)
-      c.fail("Checkpoint/" + name + " has " + std::to_string(v.size()) + " entries for " + std::to_string(n) + " particles");
+  auto check_length = [&](const std::string& name, std::size_t size) {
+    if (size != n)
+      c.fail("Checkpoint/" + name + " has " + std::to_string(size) + " entries for " + std::to_string(n) + " particles");
+  };
+  for (const auto& [name, v] : cp.per_particle) check_length(name, v.size());
+  for (const auto& [name, v] : cp.per_particle_floats) check_length(name, v.size());
   if (order.size() != n) c.fail("Checkpoint/Order has " + std::to_string(order.size()) + " entries for " + std::to_string(n) + " particles");
   std::vector<bool> seen(n, false);
   bool identity = true;

@@ -2,7 +2,8 @@
 // Restart files: a snapshot in the GADGET-4 layout (full double precision, so a
 // restart continues bitwise) plus a `Checkpoint` group that holds each run module's
 // state under names the module chooses (SWIFT's per-module dump and restore): scalar
-// attributes (real or integer) and per-particle byte arrays in the run's own order.
+// attributes (real or integer) and per-particle byte or float arrays in the run's own
+// order.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -18,6 +19,7 @@ struct Checkpoint {
   std::map<std::string, double> reals;
   std::map<std::string, std::int64_t> integers;
   std::map<std::string, std::vector<std::uint8_t>> per_particle;  // one entry per particle
+  std::map<std::string, std::vector<float>> per_particle_floats;   // one entry per particle
   // Set by read_latest_checkpoint when it fell back to checkpoint.prev.h5 (says why).
   std::string note;
   std::string source;  // the file read, for messages
@@ -26,6 +28,7 @@ struct Checkpoint {
   double real(const std::string& name) const;
   std::int64_t integer(const std::string& name) const;
   const std::vector<std::uint8_t>& bytes(const std::string& name) const;
+  const std::vector<float>& floats(const std::string& name) const;
   bool has(const std::string& name) const;
 };
 

@@ -176,6 +176,7 @@ void RunDriver::State::set_up_restart() {
     anchor.restore(cp);
     const std::uint64_t tick = static_cast<std::uint64_t>(clock.step) << integrator->config().max_level;
     integrator->restore(cp, tick, plan.relevel);
+    solver->restore(cp);
     diagnostics->restore(cp);
     outputs->restore(cp);
   } catch (const std::exception& e) {
@@ -235,6 +236,7 @@ void RunDriver::State::checkpoint() {
   c.config_yaml = used_yaml;
   clock.dump(c);
   integrator->dump(c);
+  solver->dump(c);
   anchor.dump(c);
   diagnostics->dump(c);
   outputs->dump(c);

@@ -256,8 +256,11 @@ TEST_CASE("a corrupted checkpoint is refused with one line and leaves the run di
 
 TEST_CASE("a tree-gravity block-step run stopped at t_end and extended ends bitwise as the run done at once",
           "[e2e][restart]") {
-  const RunDirs d("tree");
-  const std::string args = " -P Gravity:solver=tree -P Integration:fixed_step=false -P Integration:levels=3"
+  // The relative opening criterion also restores its previous accelerations.
+  const std::string opening = GENERATE(as<std::string>{}, "geometric", "relative");
+  const RunDirs d("tree-" + opening);
+  const std::string args = " -P Gravity:solver=tree -P Gravity:opening=" + opening +
+                           " -P Integration:fixed_step=false -P Integration:levels=3"
                            " -P Integration:eta=0.05 -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.02"
                            " -P Output:diagnostics_interval=5 --no-plot";
   const fs::path whole = d.base / "whole", cut = d.base / "cut";
@@ -275,6 +278,7 @@ TEST_CASE("a tree-gravity block-step run stopped at t_end and extended ends bitw
   std::size_t differ = 0;
   for (std::size_t i = 0; i < a.particles.size(); ++i)
     differ += !same(a.particles.pos[i], b.particles.pos[i]) || !same(a.particles.vel[i], b.particles.vel[i]);
-  std::printf("tree restart: %zu of %zu particles differ from the uninterrupted run\n", differ, a.particles.size());
+  std::printf("tree restart (%s opening): %zu of %zu particles differ from the uninterrupted run\n", opening.c_str(),
+              differ, a.particles.size());
   CHECK(differ == 0);
 }

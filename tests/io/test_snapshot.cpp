@@ -541,6 +541,8 @@ TEST_CASE("checkpoint round trip keeps the run's order and falls back to the pre
   cp.integers["Step"] = 123456789012LL;
   cp.integers["SnapshotCount"] = 17;
   for (std::size_t i = 0; i < s.ids.size(); ++i) cp.per_particle["Levels"].push_back(static_cast<std::uint8_t>(i % 7));
+  // Floats whose bits must survive (a subnormal, a value a uint8 would round away).
+  for (std::size_t i = 0; i < s.ids.size(); ++i) cp.per_particle_floats["TreeOpenAcc"].push_back(1e-40f + 0.1f * i);
   cp.reals["Energy0"] = 1.0 / 3.0;
   cp.reals["ReferenceX"] = -2.0 / 7.0;
   cp.config_yaml = "Orbit:\n  r_p: 0.5\n  v_t: -19.6\n";
@@ -550,6 +552,9 @@ TEST_CASE("checkpoint round trip keeps the run's order and falls back to the pre
   require_identical(cp.state, r.state);
   CHECK(r.integers == cp.integers);
   CHECK(r.per_particle == cp.per_particle);
+  REQUIRE(r.per_particle_floats.size() == 1);
+  CHECK(std::memcmp(r.floats("TreeOpenAcc").data(), cp.floats("TreeOpenAcc").data(), s.ids.size() * sizeof(float)) == 0);
+  CHECK_THAT(error_of([&] { r.floats("Levels"); }), Catch::Contains("Levels"));
   CHECK(std::memcmp(&r.reals.at("Energy0"), &cp.reals.at("Energy0"), sizeof(double)) == 0);
   CHECK(r.reals == cp.reals);
   CHECK(r.integer("Step") == 123456789012LL);

@@ -2,7 +2,9 @@
 // tree solver side by side (the particle-cell walk "tree", the cell-cell "fmm"),
 // interactions per particle and relative acceleration errors against a double
 // direct sum on a random sample, per opening angle, on the standard test bodies;
-// plus the cost of forces on the GC's 1e4 particles alone.
+// plus the cost of forces on the GC's 1e4 particles alone. With --alphas, the tree also
+// under the relative opening criterion: its |a_old| comes from the untimed first
+// (geometric) evaluation and then from each previous one, of the same positions.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <type_traits>
 
 #include <sys/resource.h>
 
@@ -111,8 +114,8 @@ Percentiles acc_errors(const std::vector<cl_double4>& got, const std::vector<std
 
 // One solver at one accuracy setting, as the table and JSON report it.
 struct Row {
-  std::string solver, config;
-  double theta = 0, full = 0, full_cpu = 0, build = 0, active = 0, active_rebuilt = 0;
+  std::string solver, config, opening = "geometric";
+  double theta = 0, alpha = 0, full = 0, full_cpu = 0, build = 0, active = 0, active_rebuilt = 0;
   TreeStats stats;
   Percentiles err, gc_err;
 };
@@ -136,6 +139,13 @@ Row measure(cl::Runtime& rt, const BenchCommon& common, Solver& solver, Solver& 
   r.config = solver.config().describe();
   r.theta = theta;
   const Vec3 origin{};
+  if constexpr (std::is_same_v<Solver, TreeSolver>) {
+    if (solver.config().opening == "relative") {
+      r.opening = "relative";
+      r.alpha = solver.config().alpha;
+      solver.compute(b.dp, b.all, origin, units::G, b.acc);  // |a_old| for the timed ones
+    }
+  }
   r.full = median_seconds(rt, common, [&] { solver.compute(b.dp, b.all, origin, units::G, b.acc); }, &r.full_cpu);
   r.stats = solver.last_stats();
   const auto full_acc = b.acc.read(rt);
@@ -162,8 +172,9 @@ int run_bench_tree(const BenchTreeOptions& o) {
     if (o.soft_open >= 0) c.soft_open = o.soft_open;
     return c;
   };
-  auto tree_config = [&](double theta) {
+  auto tree_config = [&](double theta, double alpha) {
     TreeConfig c = with_shared_options(TreeConfig{}, theta);
+    if (alpha > 0) c.opening = "relative", c.alpha = alpha;
     if (o.group_vectors > 0) c.group_vectors = o.group_vectors;
     c.vector_width = o.vector_width;
     c.bmax_opening = o.bmax_opening;
@@ -176,12 +187,15 @@ int run_bench_tree(const BenchTreeOptions& o) {
   };
   auto runs = [&](const std::string& s) { return std::count(o.solvers.begin(), o.solvers.end(), s) > 0; };
   if (runs("tree"))
-    std::fprintf(out, "solver: %s, theta per row\n", TreeSolver(rt, tree_config(0.9)).config().describe().c_str());
+    std::fprintf(out, "solver: %s, theta per row\n", TreeSolver(rt, tree_config(0.9, 0)).config().describe().c_str());
   if (runs("fmm"))
     std::fprintf(out, "solver: %s, theta per row\n", FmmSolver(rt, fmm_config(0.5)).config().describe().c_str());
   nlohmann::json records = nlohmann::json::array();
   // Progress in cases (subhalo mass x theta) weighted by particle number.
-  const double per_body = static_cast<double>((runs("tree") ? o.thetas.size() : 0) + (runs("fmm") ? o.fmm_thetas.size() : 0));
+  std::vector<double> tree_alphas{0};  // 0: geometric
+  tree_alphas.insert(tree_alphas.end(), o.alphas.begin(), o.alphas.end());
+  const double per_body = static_cast<double>((runs("tree") ? o.thetas.size() * tree_alphas.size() : 0) +
+                                              (runs("fmm") ? o.fmm_thetas.size() : 0));
   double work = 0, done = 0;
   for (double m0 : o.sizes) work += m0 * per_body;
   run::Progress progress(work);
@@ -203,8 +217,8 @@ int run_bench_tree(const BenchTreeOptions& o) {
     std::fprintf(out, "\nbody: King GC 1e4 x 5 Msun at 0.5 kpc in a Dehnen gamma=1 subhalo M0=%.3g, r0=%.3g kpc: N=%zu "
                       "(reference on %zu particles: %.1f s)\n",
                  m0, scale_radius(m0), n, sample.size(), ref_s);
-    std::fprintf(out, "%6s %6s %10s %10s %10s %12s %8s %8s %10s %10s %10s %11s %8s %11s %10s\n", "solver", "theta",
-                 "s/eval", "cpu s/eval", "build [s]", "interact/p", "(pp", "pc)", "median", "p99", "max", "GC 1e4 [s]",
+    std::fprintf(out, "%6s %6s %6s %10s %10s %10s %12s %8s %8s %10s %10s %10s %11s %8s %11s %10s\n", "solver",
+                 "theta", "alpha", "s/eval", "cpu s/eval", "build [s]", "interact/p", "(pp", "pc)", "median", "p99", "max", "GC 1e4 [s]",
                  "GC/full", "GC rebuilt", "GC median");
     DeviceParticles dp(*rt, p);
     const ActiveSet all = ActiveSet::everyone(*rt, n);
@@ -216,8 +230,10 @@ int run_bench_tree(const BenchTreeOptions& o) {
     auto report = [&](const Row& r) {
       progress.clear();
       done += m0;
-      std::fprintf(out, "%6s %6.2f %10.4f %10.4f %10.4f %12.0f %8.0f %8.0f %10.2e %10.2e %10.2e %11.4f %8.2f %11.4f %10.2e\n",
-                   r.solver.c_str(), r.theta, r.full, r.full_cpu, r.build, r.stats.interactions(),
+      char alpha[16] = "-";
+      if (r.opening == "relative") std::snprintf(alpha, sizeof alpha, "%.4g", r.alpha);
+      std::fprintf(out, "%6s %6.2f %6s %10.4f %10.4f %10.4f %12.0f %8.0f %8.0f %10.2e %10.2e %10.2e %11.4f %8.2f %11.4f %10.2e\n",
+                   r.solver.c_str(), r.theta, alpha, r.full, r.full_cpu, r.build, r.stats.interactions(),
                    r.stats.particle_interactions, r.stats.cell_interactions, r.err.median, r.err.p99, r.err.max,
                    r.active, r.active / r.full, r.active_rebuilt, r.gc_err.median);
       std::fflush(out);
@@ -227,6 +243,8 @@ int run_bench_tree(const BenchTreeOptions& o) {
                          {"subhalo_mass", m0},
                          {"n", n},
                          {"theta", r.theta},
+                         {"opening", r.opening},
+                         {"alpha", r.alpha},
                          {"seconds_per_evaluation", r.full},
                          {"cpu_seconds_per_evaluation", r.full_cpu},
                          {"build_seconds", r.build},
@@ -257,10 +275,12 @@ int run_bench_tree(const BenchTreeOptions& o) {
         std::snprintf(what, sizeof what, "M0 = %.3g, %s theta = %.2f", m0, name.c_str(), theta);
         progress.update(done, what);
         if (name == "tree") {
-          TreeConfig c = tree_config(theta), rebuild = c;
-          rebuild.refit_subsets = false;
-          TreeSolver solver(rt, c), rebuilding(rt, rebuild);
-          report(measure(*rt, o.common, solver, rebuilding, body, theta));
+          for (double alpha : tree_alphas) {
+            TreeConfig c = tree_config(theta, alpha), rebuild = c;
+            rebuild.refit_subsets = false;
+            TreeSolver solver(rt, c), rebuilding(rt, rebuild);
+            report(measure(*rt, o.common, solver, rebuilding, body, theta));
+          }
         } else {
           FmmConfig c = fmm_config(theta), rebuild = c;
           rebuild.refit_subsets = false;

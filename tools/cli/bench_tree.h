@@ -22,6 +22,9 @@ struct BenchTreeOptions {
   unsigned group_vectors = 0; // 0: TreeConfig default
   unsigned vector_width = 0;  // 0: TreeConfig default
   bool bmax_opening = false;
+  // Tree only: after each theta's geometric row, one row per alpha with the relative
+  // criterion (theta its guard), timed after a first, geometric evaluation.
+  std::vector<double> alphas;
 };
 
 int run_bench_tree(const BenchTreeOptions& o);

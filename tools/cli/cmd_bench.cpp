@@ -64,6 +64,9 @@ Action add_bench_command(CLI::App& app) {
   t->add_option("--group-vectors", tree->group_vectors, "Target vectors sharing one walk (default: the solver's)");
   t->add_option("--vector-width", tree->vector_width, "SIMD lanes per target vector: 4, 8 or 16 (default: the device's)");
   t->add_flag("--bmax-opening", tree->bmax_opening, "Opening radius from the cells' particle extent (faster, less robust)");
+  t->add_option("--alphas", tree->alphas,
+                "Also the tree with the relative opening criterion at these tolerances, theta its guard (comma-separated)")
+      ->delimiter(',')->check(CLI::PositiveNumber);
   t->add_option("--soft-open", tree->soft_open, "Open cells within this many pair softenings (default: the solver's)");
 
   return [d, direct, h, field, s, sample, t, tree] {
