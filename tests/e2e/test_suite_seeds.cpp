@@ -102,5 +102,40 @@ TEST_CASE("suite collect gives the mean and the scatter between the seeds of a g
   CHECK(merged.status == 1);
   CHECK_THAT(merged.err, Catch::Contains("has 1 stream") && Catch::Contains("seeds merged"));
   CHECK(lines(merged.err) == 1);
+
+  // compare: the other seeds against the first, in units of the seeds' own scatter.
+  const std::string first = runs[0]["name"];
+  const auto compare = run_gcstream("suite compare " + dir.string() + " --reference " + first + " --scatter " +
+                                    dir.string() + " --json -");
+  INFO(compare.err);
+  REQUIRE(compare.status == 0);
+  const auto table = nlohmann::json::parse(compare.out);
+  REQUIRE(table["runs"].size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& r = table["runs"][k];
+    CHECK(r["run"] == runs[k + 1]["name"]);
+    bool saw_w = false, saw_history = false;
+    for (const auto& q : r["quantities"]) {
+      saw_history = saw_history || q["quantity"] == "r_com_kpc";
+      if (q["quantity"] != "w_pc") continue;
+      saw_w = true;
+      CHECK(q["difference"].get<double>() == Approx(w[k + 1] - w[0]));
+      CHECK(q["seed_scatter"].get<double>() == Approx(scatter));
+      CHECK(q["within"].get<bool>() == (std::abs(w[k + 1] - w[0]) <= scatter));
+    }
+    CHECK(saw_w);
+    CHECK(saw_history);  // r_com from each run's diagnostics.csv
+  }
+  CHECK_THAT(compare.err, Catch::Contains("differences within the seed scatter"));
+  // Bad input: one line each, naming the problem.
+  const auto no_run = run_gcstream("suite compare " + dir.string() + " --reference no_such_run");
+  CHECK(no_run.status != 0);
+  CHECK_THAT(no_run.err, Catch::Contains("no_such_run"));
+  CHECK(lines(no_run.err) == 1);
+  const auto no_scatter = run_gcstream("suite compare " + dir.string() + " --reference " + first + " --scatter " +
+                                       (root / "missing").string());
+  CHECK(no_scatter.status != 0);
+  CHECK_THAT(no_scatter.err, Catch::Contains("seed_scatter") || Catch::Contains("missing"));
+  CHECK(lines(no_scatter.err) == 1);
   fs::remove_all(root);
 }

@@ -1,4 +1,4 @@
-// gcstream suite plan|run|submit|status|collect: a grid of runs (examples/suites/) on
+// gcstream suite plan|run|submit|status|collect|compare: a grid of runs (examples/suites/) on
 // this machine or a Slurm cluster.
 #include <cstdio>
 #include <memory>
@@ -22,6 +22,7 @@ struct SuiteOptions {
   bool dry_run = false;
   SuiteStatusOptions status;
   SuiteCollectOptions collect;
+  SuiteCompareOptions compare;
 };
 
 int plan(const SuiteOptions& o) {
@@ -66,7 +67,7 @@ int submit(const SuiteOptions& o) {
 
 Action add_suite_command(CLI::App& app) {
   auto o = std::make_shared<SuiteOptions>();
-  auto* sub = app.add_subcommand("suite", "Suites of runs over a grid (the paper's Table 1): plan, run, submit, status, collect");
+  auto* sub = app.add_subcommand("suite", "Suites of runs over a grid (the paper's Table 1): plan, run, submit, status, collect, compare");
   sub->require_subcommand(1);
 
   auto* p = sub->add_subcommand("plan", "Resolve a suite file into DIR: suite.yaml, runs/NAME/config.yaml, manifest.json");
@@ -106,12 +107,21 @@ Action add_suite_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   c->add_option("--json", o->collect.json, "Also write the results as JSON to FILE ('-' for stdout)");
 
-  return [o, p, r, s, st, c] {
+  auto* cmp = sub->add_subcommand("compare",
+                                  "Each collected run against a reference run, differences read against the seed scatter");
+  cmp->add_option("dir", o->compare.dir, "Suite directory (collected: results.csv)")->required();
+  cmp->add_option("--reference", o->compare.reference, "The reference run's name (e.g. the tightest setting)")->required();
+  cmp->add_option("--scatter", o->compare.scatter,
+                  "A collected suite of seeds of one grid point (its directory or seed_scatter.json)");
+  cmp->add_option("--json", o->compare.json, "Also write the comparison as JSON to FILE ('-' for stdout)");
+
+  return [o, p, r, s, st, c, cmp] {
     if (p->parsed()) return plan(*o);
     if (r->parsed()) return run_here(*o);
     if (s->parsed()) return submit(*o);
     if (st->parsed()) return run_suite_status(o->status);
     if (c->parsed()) return run_suite_collect(o->collect);
+    if (cmp->parsed()) return run_suite_compare(o->compare);
     return 2;
   };
 }

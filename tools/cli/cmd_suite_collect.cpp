@@ -3,7 +3,8 @@
 // snapshot's size and time stamp and the options, into DIR/results.csv and
 // DIR/results.json. Runs without a stream are listed with the reason. Grid points run
 // with several seeds (Seed:value in the grid) get the mean and the scatter between
-// seeds, printed and in DIR/seed_scatter.json.
+// seeds, printed and in DIR/seed_scatter.json. Each run's end (r_com) and its
+// subhalo's life (mass within 3 kpc, disruption time) come from its diagnostics.csv.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <sstream>
 
 #include "analysis/population_table.h"
+#include "analysis/run_history.h"
 #include "analysis/seed_scatter.h"
 #include "io/run_directory.h"
 #include "cli/analyze_report.h"
@@ -40,6 +42,20 @@ json cache_key(const std::string& snapshot, const AnalyzeOptions& a) {
   const auto mtime = fs::last_write_time(snapshot, ec).time_since_epoch().count();
   return {{"snapshot", fs::path(snapshot).filename().string()}, {"size", fs::file_size(snapshot, ec)},
           {"mtime", static_cast<long long>(mtime)}, {"segment_deg", a.segment_deg}};
+}
+
+json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+// The run's end and its subhalo's life from diagnostics.csv (read afresh: it is small).
+void add_history(json& rec, const std::string& run_dir, std::FILE* out) {
+  try {
+    const analysis::RunHistory h = analysis::read_run_history(io::RunDirectory(run_dir).diagnostics());
+    rec["r_com_kpc"] = finite_or_null(h.r_com_kpc);
+    rec["subhalo_mass_3kpc_msun"] = finite_or_null(h.subhalo_mass_3kpc_msun);
+    rec["subhalo_disruption_gyr"] = finite_or_null(h.subhalo_disruption_gyr);
+  } catch (const std::exception& e) {
+    std::fprintf(out, "%s: no history columns (%s)\n", rec["name"].get<std::string>().c_str(), e.what());
+  }
 }
 
 double bound_mass(const json& clump) { return clump.is_object() ? clump.value("bound_mass_msun", 0.0) : 0.0; }
@@ -98,12 +114,17 @@ std::string csv_cell(const json& v) {
 }
 
 // Per grid point with several finished seeds: mean and scatter of f_GC, the subhalo's
-// bound fraction and each segmentation's statistics, printed and as JSON.
+// bound fraction, the history columns and each segmentation's statistics, printed and
+// as JSON.
 json seed_scatter(const std::string& csv_path, const std::vector<double>& segment_deg, std::FILE* out) {
   const analysis::CsvTable t = analysis::read_csv(csv_path);
   json points = json::array();
   if (!analysis::has_seed_column(t)) return points;
-  std::vector<std::pair<std::string, std::string>> columns{{"f_gc", ""}, {"subhalo_bound_fraction", ""}};
+  std::vector<std::pair<std::string, std::string>> columns{{"f_gc", ""},
+                                                           {"subhalo_bound_fraction", ""},
+                                                           {"r_com_kpc", ""},
+                                                           {"subhalo_mass_3kpc_msun", ""},
+                                                           {"subhalo_disruption_gyr", ""}};
   for (std::size_t k = 0; k < segment_deg.size(); ++k)
     for (const char* s : {"w_pc", "sigma_lz", "sigma_vlos"}) {
       const std::string col = std::string(s) + (k ? suffix(segment_deg[k]) : "");
@@ -173,6 +194,7 @@ int run_suite_collect(const SuiteCollectOptions& o) {
       ++analyzed;
     }
     rec.update(m);
+    add_history(rec, rd, out);
     streams += m["status"] == "ok";
     results.push_back(rec);
     const json& st = m["statistics"][0];
@@ -191,7 +213,8 @@ int run_suite_collect(const SuiteCollectOptions& o) {
   for (std::size_t k = 0; k < o.segment_deg.size(); ++k)
     for (const char* s : stats) header.push_back(std::string(s) + (k ? suffix(o.segment_deg[k]) : ""));
   for (const char* s : {"L0_over_Lcirc", "state", "status", "reason", "time_gyr", "subhalo_bound_fraction",
-                        "remnant_mass_msun", "micro_galaxy_mass_msun"})
+                        "remnant_mass_msun", "micro_galaxy_mass_msun", "r_com_kpc", "subhalo_mass_3kpc_msun",
+                        "subhalo_disruption_gyr"})
     header.push_back(s);
   const std::vector<std::string> grid_keys = manifest.value("grid_keys", std::vector<std::string>{});
   for (const auto& k : grid_keys) header.push_back(k);

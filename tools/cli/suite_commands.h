@@ -1,5 +1,6 @@
 #pragma once
-// The parts of `gcstream suite` that have more than a few lines: status and collect.
+// The parts of `gcstream suite` that have more than a few lines: status, collect and
+// compare.
 #include <string>
 #include <vector>
 
@@ -15,5 +16,10 @@ struct SuiteCollectOptions {
   std::vector<double> segment_deg{5.0};
 };
 int run_suite_collect(const SuiteCollectOptions& o);
+
+struct SuiteCompareOptions {
+  std::string dir, reference, scatter, json;
+};
+int run_suite_compare(const SuiteCompareOptions& o);
 
 }  // namespace gcstream::cli
