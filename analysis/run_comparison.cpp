@@ -49,26 +49,28 @@ std::vector<std::string> compared_columns(const CsvTable& t) {
   return out;
 }
 
-std::vector<RunDifferences> compare_with_reference(const CsvTable& t, const std::string& reference,
+std::vector<RunDifferences> compare_with_reference(const CsvTable& t, const CsvTable& rt, const std::string& reference,
                                                    const std::map<std::string, double>& seed_scatter) {
-  const int name = t.column("name");
+  const int name = t.column("name"), ref_name = rt.column("name");
   if (name < 0) throw std::runtime_error(t.source + ": no 'name' column (not a suite collect table?)");
-  std::size_t ref = t.rows.size();
-  for (std::size_t r = 0; r < t.rows.size(); ++r)
-    if (t.rows[r][name] == reference) ref = r;
-  if (ref == t.rows.size()) throw std::runtime_error(t.source + ": no run named '" + reference + "'");
-  if (!finished(t, ref)) throw std::runtime_error(t.source + ": the reference run '" + reference + "' is not finished");
-  const auto columns = compared_columns(t);
+  if (ref_name < 0) throw std::runtime_error(rt.source + ": no 'name' column (not a suite collect table?)");
+  std::size_t ref = rt.rows.size();
+  for (std::size_t r = 0; r < rt.rows.size(); ++r)
+    if (rt.rows[r][ref_name] == reference) ref = r;
+  if (ref == rt.rows.size()) throw std::runtime_error(rt.source + ": no run named '" + reference + "'");
+  if (!finished(rt, ref)) throw std::runtime_error(rt.source + ": the reference run '" + reference + "' is not finished");
+  const bool same_table = &t == &rt;
   std::vector<RunDifferences> out;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    if (r == ref || !finished(t, r)) continue;
+    if ((same_table && r == ref) || !finished(t, r)) continue;
     RunDifferences d;
     d.run = t.rows[r][name];
-    for (const auto& c : columns) {
+    for (const auto& c : compared_columns(t)) {
+      if (rt.column(c) < 0) continue;
       QuantityDifference q;
       q.quantity = c;
       q.value = value_or_nan(t, r, t.column(c));
-      q.reference = value_or_nan(t, ref, t.column(c));
+      q.reference = value_or_nan(rt, ref, rt.column(c));
       if (!std::isfinite(q.value) || !std::isfinite(q.reference)) continue;
       q.difference = q.value - q.reference;
       if (auto it = seed_scatter.find(c); it != seed_scatter.end() && std::isfinite(it->second)) q.seed_scatter = it->second;

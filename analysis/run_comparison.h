@@ -36,9 +36,16 @@ struct RunDifferences {
 // sigma_lz, sigma_vlos (w_pc, w_pc_10deg, ...).
 std::vector<std::string> compared_columns(const CsvTable& t);
 
-// Every finished run of `t` (state done) but the reference, in table order. Throws
-// std::runtime_error when `reference` is not a finished run of the table.
-std::vector<RunDifferences> compare_with_reference(const CsvTable& t, const std::string& reference,
+// Every finished run of `t` (state done) but the reference, in table order, against
+// the run `reference` of `reference_table` (t itself, or another suite's table: candidate
+// settings run apart from the reference). Throws std::runtime_error when `reference` is
+// not a finished run of reference_table.
+std::vector<RunDifferences> compare_with_reference(const CsvTable& t, const CsvTable& reference_table,
+                                                   const std::string& reference,
                                                    const std::map<std::string, double>& seed_scatter);
+inline std::vector<RunDifferences> compare_with_reference(const CsvTable& t, const std::string& reference,
+                                                          const std::map<std::string, double>& seed_scatter) {
+  return compare_with_reference(t, t, reference, seed_scatter);
+}
 
 }  // namespace gcstream::analysis

@@ -89,3 +89,22 @@ TEST_CASE("runs against a reference: differences, and within or outside the seed
   CHECK_THROWS_WITH(compare_with_reference(t, "theta0.3", scatter), Catch::Contains("theta0.3"));
   CHECK_THROWS_WITH(compare_with_reference(t, "theta1.2", scatter), Catch::Contains("not finished"));
 }
+
+TEST_CASE("runs of one suite against the reference run of another", "[analysis][comparison]") {
+  const CsvTable reference = read_csv(write_file("reference.csv",
+      "name,f_gc,w_pc,w_pc_err,state\n"
+      "theta0.5,0.95,120,10,done\n"
+      "theta0.9,0.93,118,10,done\n"));
+  // Candidate settings in a suite of their own, one of them named like the reference.
+  const CsvTable candidates = read_csv(write_file("candidates.csv",
+      "name,f_gc,w_pc,w_pc_err,sigma_lz,state\n"
+      "relative,0.96,125,10,20,done\n"
+      "theta0.5,0.95,121,10,20,done\n"));
+  const auto runs = compare_with_reference(candidates, reference, "theta0.5", {{"w_pc", 10}});
+  REQUIRE(runs.size() == 2);  // the candidates' own theta0.5 is a run like the others
+  CHECK(runs[0].run == "relative");
+  CHECK(runs[0].quantities.size() == 2);  // sigma_lz: the reference has none
+  CHECK(runs[0].quantities[1].difference == Approx(5));
+  CHECK(runs[1].quantities[1].difference == Approx(1));
+  CHECK_THROWS_WITH(compare_with_reference(candidates, reference, "relative", {}), Catch::Contains("reference.csv"));
+}

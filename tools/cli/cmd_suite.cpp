@@ -111,6 +111,8 @@ Action add_suite_command(CLI::App& app) {
                                   "Each collected run against a reference run, differences read against the seed scatter");
   cmp->add_option("dir", o->compare.dir, "Suite directory (collected: results.csv)")->required();
   cmp->add_option("--reference", o->compare.reference, "The reference run's name (e.g. the tightest setting)")->required();
+  cmp->add_option("--reference-suite", o->compare.reference_suite,
+                  "The collected suite that holds the reference run (default: DIR itself)");
   cmp->add_option("--scatter", o->compare.scatter,
                   "A collected suite of seeds of one grid point (its directory or seed_scatter.json)");
   cmp->add_option("--json", o->compare.json, "Also write the comparison as JSON to FILE ('-' for stdout)");

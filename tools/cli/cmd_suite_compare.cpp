@@ -1,7 +1,8 @@
-// gcstream suite compare DIR --reference RUN [--scatter SEEDS]: a convergence table.
-// Every finished run of a collected suite against the reference run (same initial
-// conditions, the tightest setting), each difference read against the scatter between
-// seeds that another collected suite measured (analysis/run_comparison.h).
+// gcstream suite compare DIR --reference RUN [--reference-suite DIR2] [--scatter SEEDS]:
+// a convergence table. Every finished run of a collected suite against the reference
+// run (same initial conditions, the tightest setting; in DIR or in DIR2), each
+// difference read against the scatter between seeds that another collected suite
+// measured (analysis/run_comparison.h).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -47,18 +48,27 @@ std::map<std::string, double> read_seed_scatter(const std::string& where, std::s
   return scatter;
 }
 
+analysis::CsvTable collected_table(const std::string& dir) {
+  const std::string csv = (fs::path(dir) / "results.csv").string();
+  if (!fs::exists(csv)) throw std::runtime_error(dir + " has no results.csv: run gcstream suite collect " + dir + " first");
+  return analysis::read_csv(csv);
+}
+
 }  // namespace
 
 int run_suite_compare(const SuiteCompareOptions& o) {
-  const std::string csv = (fs::path(o.dir) / "results.csv").string();
-  if (!fs::exists(csv)) throw std::runtime_error(o.dir + " has no results.csv: run gcstream suite collect " + o.dir + " first");
-  const analysis::CsvTable t = analysis::read_csv(csv);
+  const analysis::CsvTable t = collected_table(o.dir);
+  const bool apart =
+      !o.reference_suite.empty() && fs::weakly_canonical(o.reference_suite) != fs::weakly_canonical(o.dir);
+  const analysis::CsvTable reference_table = apart ? collected_table(o.reference_suite) : analysis::CsvTable{};
   std::string scatter_runs;
   const auto scatter = o.scatter.empty() ? std::map<std::string, double>{} : read_seed_scatter(o.scatter, &scatter_runs);
-  const auto runs = analysis::compare_with_reference(t, o.reference, scatter);
+  const auto runs = apart ? analysis::compare_with_reference(t, reference_table, o.reference, scatter)
+                          : analysis::compare_with_reference(t, o.reference, scatter);
+  const std::string reference = apart ? o.reference_suite + "/" + o.reference : o.reference;
   std::FILE* out = table_stream(o.json);
 
-  std::fprintf(out, "suite %s: each run against %s", o.dir.c_str(), o.reference.c_str());
+  std::fprintf(out, "suite %s: each run against %s", o.dir.c_str(), reference.c_str());
   if (!o.scatter.empty()) std::fprintf(out, "; differences in units of the seed scatter of %s (%s)", o.scatter.c_str(), scatter_runs.c_str());
   std::fprintf(out, "\n%-26s %12s", "quantity", o.reference.c_str());
   for (const auto& r : runs) std::fprintf(out, " %24s", r.run.c_str());
@@ -102,12 +112,12 @@ int run_suite_compare(const SuiteCompareOptions& o) {
                    {"seed_scatter", finite_or_null(d.seed_scatter)},
                    {"within", d.has_scatter() ? json(d.within()) : json(nullptr)}});
     records.push_back({{"run", r.run},
-                       {"reference", o.reference},
+                       {"reference", reference},
                        {"compared_with_scatter", compared},
                        {"outside_scatter", outside},
                        {"quantities", q}});
   }
-  write_json(o.json, json{{"suite", o.dir}, {"reference", o.reference}, {"scatter", o.scatter}, {"runs", records}});
+  write_json(o.json, json{{"suite", o.dir}, {"reference", reference}, {"scatter", o.scatter}, {"runs", records}});
   return 0;
 }
 

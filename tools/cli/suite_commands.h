@@ -18,7 +18,7 @@ struct SuiteCollectOptions {
 int run_suite_collect(const SuiteCollectOptions& o);
 
 struct SuiteCompareOptions {
-  std::string dir, reference, scatter, json;
+  std::string dir, reference, reference_suite, scatter, json;  // reference_suite "": dir
 };
 int run_suite_compare(const SuiteCompareOptions& o);
 
