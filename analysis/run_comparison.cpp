@@ -35,6 +35,14 @@ std::size_t RunDifferences::with_scatter() const {
   return n;
 }
 
+double RunDifferences::rms_scaled_difference() const {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& q : quantities)
+    if (q.has_scatter() && q.seed_scatter > 0) sum += std::pow(q.difference / q.seed_scatter, 2), ++n;
+  return n ? std::sqrt(sum / n) : std::numeric_limits<double>::quiet_NaN();
+}
+
 std::vector<std::string> compared_columns(const CsvTable& t) {
   std::vector<std::string> out;
   for (const char* c : {"f_gc", "subhalo_bound_fraction", "r_com_kpc", "subhalo_mass_3kpc_msun", "subhalo_disruption_gyr"})

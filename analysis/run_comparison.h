@@ -29,6 +29,10 @@ struct RunDifferences {
   std::vector<QuantityDifference> quantities;  // those both runs have a value of
   std::size_t outside() const;                 // differences larger than their scatter
   std::size_t with_scatter() const;            // differences that have a scatter to compare with
+  // sqrt(mean (difference / scatter)^2) over the quantities with a scatter > 0: ~0 for
+  // runs that agree, ~sqrt(2) for two independent realisations (of a chaotic system,
+  // runs of the same initial conditions whose forces differ end up as such); NaN for none.
+  double rms_scaled_difference() const;
 };
 
 // The columns compared, those of `t` among: f_gc, subhalo_bound_fraction, r_com_kpc,

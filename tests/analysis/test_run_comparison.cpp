@@ -85,6 +85,9 @@ TEST_CASE("runs against a reference: differences, and within or outside the seed
   CHECK(runs[1].quantities.size() == 4);
   CHECK(runs[1].outside() == 3);
   CHECK(runs[1].quantities[0].difference == Approx(-0.05));
+  // rms of (-0.05/0.02, 30/10, 30/13) = (2.5, 3, 2.31).
+  CHECK(runs[1].rms_scaled_difference() == Approx(std::sqrt((6.25 + 9 + 30.0 * 30 / 169) / 3)));
+  CHECK(std::isnan(RunDifferences{}.rms_scaled_difference()));
 
   CHECK_THROWS_WITH(compare_with_reference(t, "theta0.3", scatter), Catch::Contains("theta0.3"));
   CHECK_THROWS_WITH(compare_with_reference(t, "theta1.2", scatter), Catch::Contains("not finished"));

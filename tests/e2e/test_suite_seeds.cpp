@@ -124,6 +124,7 @@ TEST_CASE("suite collect gives the mean and the scatter between the seeds of a g
       CHECK(q["within"].get<bool>() == (std::abs(w[k + 1] - w[0]) <= scatter));
     }
     CHECK(saw_w);
+    CHECK(r["rms_scaled_difference"].is_number());
     CHECK(saw_history);  // r_com from each run's diagnostics.csv
   }
   CHECK_THAT(compare.err, Catch::Contains("differences within the seed scatter"));

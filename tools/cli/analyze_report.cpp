@@ -1,4 +1,5 @@
 #include "cli/analyze_report.h"
+#include "cli/json_output.h"
 
 #include <cmath>
 #include <filesystem>
@@ -19,7 +20,6 @@ using nlohmann::json;
 using namespace analysis;
 
 json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
-json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 json histogram_json(const Histogram& h) {
   return {{"edges_deg", h.edges}, {"counts", h.counts}, {"errors", h.errors}, {"total", h.total}};
@@ -39,20 +39,20 @@ json decomposition_json(const Decomposition& d) {
   if (!d.valid()) return {{"n", d.n}, {"n_components", 0}};
   return {{"n", d.n}, {"n_used", d.n_used}, {"n_components", d.n_components},
           {"definition", "two-Gaussian maximum likelihood, BIC"},
-          {"w_narrow_pc", num(d.narrow.width)}, {"w_cocoon_pc", num(d.cocoon.width)}, {"f_cocoon", d.cocoon.fraction},
-          {"sigma_lz_narrow", num(d.narrow.sigma_lz)}, {"sigma_lz_cocoon", num(d.cocoon.sigma_lz)},
-          {"sigma_vlos_narrow", num(d.narrow.sigma_vlos)}, {"sigma_vlos_cocoon", num(d.cocoon.sigma_vlos)},
-          {"delta_bic", num(d.delta_bic)}, {"ln_l_single", num(d.ln_l_single)}, {"ln_l_double", num(d.ln_l_double)},
-          {"fit", {{"w_narrow_pc", num(d.fit_narrow_width)}, {"w_cocoon_pc", num(d.fit_cocoon_width)},
-                   {"f_cocoon", num(d.fit_cocoon_fraction)}}}};
+          {"w_narrow_pc", finite_or_null(d.narrow.width)}, {"w_cocoon_pc", finite_or_null(d.cocoon.width)}, {"f_cocoon", d.cocoon.fraction},
+          {"sigma_lz_narrow", finite_or_null(d.narrow.sigma_lz)}, {"sigma_lz_cocoon", finite_or_null(d.cocoon.sigma_lz)},
+          {"sigma_vlos_narrow", finite_or_null(d.narrow.sigma_vlos)}, {"sigma_vlos_cocoon", finite_or_null(d.cocoon.sigma_vlos)},
+          {"delta_bic", finite_or_null(d.delta_bic)}, {"ln_l_single", finite_or_null(d.ln_l_single)}, {"ln_l_double", finite_or_null(d.ln_l_double)},
+          {"fit", {{"w_narrow_pc", finite_or_null(d.fit_narrow_width)}, {"w_cocoon_pc", finite_or_null(d.fit_cocoon_width)},
+                   {"f_cocoon", finite_or_null(d.fit_cocoon_fraction)}}}};
 }
 
 json statistics_json(const StreamStatistics& st) {
   json segments = json::array();
   for (const auto& s : st.segments) {
     json seg{{"phi1_lo_deg", s.phi1_lo}, {"phi1_hi_deg", s.phi1_hi}, {"n", s.n},
-             {"distance_kpc", s.distance_kpc}, {"w_pc", num(s.w_pc)}, {"sigma_lz", num(s.sigma_lz)},
-             {"sigma_vlos", num(s.sigma_vlos)}, {"decomposition", decomposition_json(s.profile)}};
+             {"distance_kpc", s.distance_kpc}, {"w_pc", finite_or_null(s.w_pc)}, {"sigma_lz", finite_or_null(s.sigma_lz)},
+             {"sigma_vlos", finite_or_null(s.sigma_vlos)}, {"decomposition", decomposition_json(s.profile)}};
     if (st.segment_kpc > 0) seg["along_lo_kpc"] = s.along_lo_kpc, seg["along_hi_kpc"] = s.along_hi_kpc;
     segments.push_back(seg);
   }
@@ -60,11 +60,11 @@ json statistics_json(const StreamStatistics& st) {
   return {{"segmentation", st.segmentation}, {"definition", st.definition}, {"segment_deg", st.segment_deg},
           {"segment_kpc", st.segment_kpc}, {"stars_per_segment", st.stars_per_segment},
           {"n_segments", st.segments.size()},
-          {"w_pc", num(st.w_pc.value)}, {"w_pc_err", num(st.w_pc.err)},
-          {"sigma_lz", num(st.sigma_lz.value)}, {"sigma_lz_err", num(st.sigma_lz.err)},
-          {"sigma_vlos", num(st.sigma_vlos.value)}, {"sigma_vlos_err", num(st.sigma_vlos.err)},
-          {"w_narrow_pc", d.valid() ? num(d.narrow.width) : json(nullptr)},
-          {"w_cocoon_pc", d.valid() ? num(d.cocoon.width) : json(nullptr)},
+          {"w_pc", finite_or_null(st.w_pc.value)}, {"w_pc_err", finite_or_null(st.w_pc.err)},
+          {"sigma_lz", finite_or_null(st.sigma_lz.value)}, {"sigma_lz_err", finite_or_null(st.sigma_lz.err)},
+          {"sigma_vlos", finite_or_null(st.sigma_vlos.value)}, {"sigma_vlos_err", finite_or_null(st.sigma_vlos.err)},
+          {"w_narrow_pc", d.valid() ? finite_or_null(d.narrow.width) : json(nullptr)},
+          {"w_cocoon_pc", d.valid() ? finite_or_null(d.cocoon.width) : json(nullptr)},
           {"f_cocoon", d.valid() ? json(d.cocoon.fraction) : json(nullptr)},
           {"decomposition", decomposition_json(d)}, {"n_segments_fitted", st.n_segments_fitted},
           {"n_segments_two_components", st.n_segments_two_components}, {"segments", segments}};
@@ -190,8 +190,8 @@ std::string percent(double x) {
 }
 
 json fit_json(const LinearFit& f) {
-  return {{"slope_per_gyr", num(f.slope)}, {"slope_err", num(f.slope_err)}, {"intercept", num(f.intercept)},
-          {"mean", num(f.mean)}, {"percent_per_gyr", num(f.percent_per_gyr)}, {"n", f.n}};
+  return {{"slope_per_gyr", finite_or_null(f.slope)}, {"slope_err", finite_or_null(f.slope_err)}, {"intercept", finite_or_null(f.intercept)},
+          {"mean", finite_or_null(f.mean)}, {"percent_per_gyr", finite_or_null(f.percent_per_gyr)}, {"n", f.n}};
 }
 
 std::unique_ptr<Linalg> make_linalg(const AnalyzeOptions& o, std::shared_ptr<cl::Runtime>& rt) {
@@ -319,7 +319,7 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
       for (const auto& [key, series] : {std::pair{"w_pc", &ts.w_pc}, std::pair{"sigma_lz", &ts.sigma_lz},
                                         std::pair{"sigma_vlos", &ts.sigma_vlos}}) {
         json v = json::array(), e = json::array();
-        for (const auto& est : *series) v.push_back(num(est.value)), e.push_back(num(est.err));
+        for (const auto& est : *series) v.push_back(finite_or_null(est.value)), e.push_back(finite_or_null(est.err));
         j[key] = v;
         j[std::string(key) + "_err"] = e;
       }

@@ -44,8 +44,6 @@ json cache_key(const std::string& snapshot, const AnalyzeOptions& a) {
           {"mtime", static_cast<long long>(mtime)}, {"segment_deg", a.segment_deg}};
 }
 
-json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
 // The run's end and its subhalo's life from diagnostics.csv (read afresh: it is small).
 void add_history(json& rec, const std::string& run_dir, std::FILE* out) {
   try {

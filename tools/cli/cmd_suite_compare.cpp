@@ -21,8 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
 // The scatter of each statistic from seed_scatter.json (a suite directory or the
 // file), which must hold one grid point: the seeds of one model.
 std::map<std::string, double> read_seed_scatter(const std::string& where, std::string* runs) {
@@ -100,9 +98,12 @@ int run_suite_compare(const SuiteCompareOptions& o) {
   json records = json::array();
   for (const auto& r : runs) {
     const std::size_t compared = r.with_scatter(), outside = r.outside();
+    const double rms = r.rms_scaled_difference();
     if (!o.scatter.empty())
-      std::fprintf(out, "%s: %zu of %zu differences within the seed scatter%s\n", r.run.c_str(), compared - outside,
-                   compared, outside == 0 ? "" : " (not converged)");
+      std::fprintf(out,
+                   "%s: %zu of %zu differences within the seed scatter; rms difference %.2f seed scatters "
+                   "(independent realisations: ~1.41)\n",
+                   r.run.c_str(), compared - outside, compared, rms);
     json q = json::array();
     for (const auto& d : r.quantities)
       q.push_back({{"quantity", d.quantity},
@@ -115,6 +116,7 @@ int run_suite_compare(const SuiteCompareOptions& o) {
                        {"reference", reference},
                        {"compared_with_scatter", compared},
                        {"outside_scatter", outside},
+                       {"rms_scaled_difference", finite_or_null(rms)},
                        {"quantities", q}});
   }
   write_json(o.json, json{{"suite", o.dir}, {"reference", reference}, {"scatter", o.scatter}, {"runs", records}});

@@ -1,5 +1,6 @@
 #include "cli/json_output.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,8 @@
 #include <unistd.h>
 
 namespace gcstream::cli {
+
+nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 void write_json(const std::string& path, const nlohmann::json& doc) {
   if (path.empty()) return;

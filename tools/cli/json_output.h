@@ -9,6 +9,9 @@ namespace gcstream::cli {
 // temporary name and renamed, so an existing output is never left half-written.
 void write_json(const std::string& path, const nlohmann::json& doc);
 
+// A number, or null where it is NaN or infinite (JSON has no NaN).
+nlohmann::json finite_or_null(double x);
+
 // Where human-readable tables go: stderr when the JSON goes to stdout, else stdout.
 std::FILE* table_stream(const std::string& json_path);
 
