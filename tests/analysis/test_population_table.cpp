@@ -2,25 +2,15 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <unistd.h>
 
+#include "support/temp_dir.h"
 #include "analysis/population_table.h"
 
 using namespace gcstream::analysis;
 
-namespace {
-
-std::string write_table(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("gcstream-table-" + std::to_string(::getpid()) + "-" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
-
-}  // namespace
-
 TEST_CASE("results tables: columns per segment length, quoted cells, groups in order", "[population]") {
-  const auto path = write_table("ok.csv",
+  const gcstream::test::TempDir dir("population-table");
+  const auto path = dir.write("ok.csv",
                                 "# a comment\n"
                                 "name,model,w_pc,w_pc_err,w_pc_10deg,w_pc_err_10deg\n"
                                 "\"run, 1\",SCo,100,10,150,15\n"
@@ -45,13 +35,15 @@ TEST_CASE("results tables: columns per segment length, quoted cells, groups in o
 }
 
 TEST_CASE("results tables: a row with the wrong number of cells names its line", "[population]") {
-  const auto path = write_table("bad.csv", "name,model,w_pc,w_pc_err\nr1,SCo,100\n");
+  const gcstream::test::TempDir dir("population-table");
+  const auto path = dir.write("bad.csv", "name,model,w_pc,w_pc_err\nr1,SCo,100\n");
   CHECK_THROWS_WITH(read_csv(path), Catch::Contains("line 2: 3 cells where the header has 4"));
   std::filesystem::remove(path);
 }
 
 TEST_CASE("results tables: a run without a stream (empty cells, as suite collect lists it) is left out and named", "[population]") {
-  const auto path = write_table("nostream.csv",
+  const gcstream::test::TempDir dir("population-table");
+  const auto path = dir.write("nostream.csv",
                                 "name,model,w_pc,w_pc_err\n"
                                 "a,SCo,100,10\n"
                                 "b,SCo,,\n"
@@ -61,13 +53,13 @@ TEST_CASE("results tables: a run without a stream (empty cells, as suite collect
   const auto t = read_csv(path);
   // NaN is still an error; an empty pair is not.
   CHECK_THROWS_WITH(group_measurements(t, "model", "w_pc"), Catch::Contains("not a finite number"));
-  const auto ok = write_table("nostream-ok.csv", "name,model,w_pc,w_pc_err\na,SCo,100,10\nb,SCo,,\nc,SCo,110,11\nd,SCo,120,12\n");
+  const auto ok = dir.write("nostream-ok.csv", "name,model,w_pc,w_pc_err\na,SCo,100,10\nb,SCo,,\nc,SCo,110,11\nd,SCo,120,12\n");
   const auto groups = group_measurements(read_csv(ok), "model", "w_pc");
   REQUIRE(groups.size() == 1);
   CHECK(groups[0].m.size() == 3);
   CHECK(groups[0].without_value == std::vector<std::string>{"b"});
   // Left out, a group may fall below 3 streams: still refused.
-  const auto few = write_table("nostream-few.csv", "name,model,w_pc,w_pc_err\na,SCo,100,10\nb,SCo,,\nc,SCo,110,11\n");
+  const auto few = dir.write("nostream-few.csv", "name,model,w_pc,w_pc_err\na,SCo,100,10\nb,SCo,,\nc,SCo,110,11\n");
   CHECK_THROWS_WITH(group_measurements(read_csv(few), "model", "w_pc"), Catch::Contains("has 2 streams"));
   std::filesystem::remove(path), std::filesystem::remove(ok), std::filesystem::remove(few);
 }

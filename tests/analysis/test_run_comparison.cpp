@@ -3,24 +3,16 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
+#include "support/temp_dir.h"
 #include "analysis/population_table.h"
 #include "analysis/run_comparison.h"
 #include "analysis/run_history.h"
 
 using namespace gcstream::analysis;
-namespace fs = std::filesystem;
 
 namespace {
-
-std::string write_file(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("gcstream-test-comparison-" + name);
-  std::ofstream(p) << text;
-  return p.string();
-}
 
 const char* kDiagnosticsHeader =
     "time_gyr,energy,energy_drift,gc_x,gc_y,gc_z,gc_bound_fraction,subhalo_x,subhalo_y,subhalo_z,"
@@ -30,8 +22,9 @@ const char* kDiagnosticsHeader =
 
 TEST_CASE("a run's history: r_com and the mass within 3 kpc at the end, the subhalo's disruption time",
           "[analysis][comparison]") {
+  const gcstream::test::TempDir dir("run-comparison");
   // Bound mass measured every other row (nan between), falling below 1% of 4e7 at 3 Gyr.
-  const std::string path = write_file("diagnostics.csv", std::string(kDiagnosticsHeader) +
+  const std::string path = dir.write("diagnostics.csv", std::string(kDiagnosticsHeader) +
       "0,-1,0,0,0,0,1,0,0,0,5e7,4e7,nan,0.5,0\n"
       "1,-1,0,0,0,0,1,0,0,0,3e7,nan,nan,0.6,10\n"
       "2,-1,0,0,0,0,1,0,0,0,2e7,1e6,nan,0.7,20\n"
@@ -44,22 +37,23 @@ TEST_CASE("a run's history: r_com and the mass within 3 kpc at the end, the subh
   CHECK(h.subhalo_disruption_gyr == 3);
 
   // A surviving subhalo has no disruption time.
-  const std::string alive = write_file("alive.csv", std::string(kDiagnosticsHeader) +
+  const std::string alive = dir.write("alive.csv", std::string(kDiagnosticsHeader) +
       "0,-1,0,0,0,0,1,0,0,0,5e7,4e7,nan,0.5,0\n"
       "1,-1,0,0,0,0,1,0,0,0,4e7,3e7,nan,0.6,10\n");
   CHECK(std::isnan(read_run_history(alive).subhalo_disruption_gyr));
 
   // Not a diagnostics file, a bad cell, no rows: one line naming the file.
-  const std::string other = write_file("other.csv", "time_gyr,x\n0,1\n");
+  const std::string other = dir.write("other.csv", "time_gyr,x\n0,1\n");
   CHECK_THROWS_WITH(read_run_history(other), Catch::Contains("r_com_kpc") && Catch::Contains(other));
-  const std::string bad = write_file("bad.csv", std::string(kDiagnosticsHeader) + "0,-1,0,0,0,0,1,0,0,0,5e7,oops,nan,0.5,0\n");
+  const std::string bad = dir.write("bad.csv", std::string(kDiagnosticsHeader) + "0,-1,0,0,0,0,1,0,0,0,5e7,oops,nan,0.5,0\n");
   CHECK_THROWS_WITH(read_run_history(bad), Catch::Contains("oops"));
-  const std::string empty = write_file("empty.csv", kDiagnosticsHeader);
+  const std::string empty = dir.write("empty.csv", kDiagnosticsHeader);
   CHECK_THROWS_WITH(read_run_history(empty), Catch::Contains("no diagnostics rows"));
 }
 
 TEST_CASE("runs against a reference: differences, and within or outside the seed scatter", "[analysis][comparison]") {
-  const std::string path = write_file("results.csv",
+  const gcstream::test::TempDir dir("run-comparison");
+  const std::string path = dir.write("results.csv",
       "name,f_gc,w_pc,w_pc_err,sigma_lz,sigma_lz_err,w_pc_10deg,w_pc_err_10deg,state,r_com_kpc,Gravity:theta\n"
       "theta0.5,0.95,120,10,25,5,130,12,done,20,0.5\n"
       "theta0.7,0.94,126,10,25.5,5,129,12,done,22,0.7\n"
@@ -94,12 +88,13 @@ TEST_CASE("runs against a reference: differences, and within or outside the seed
 }
 
 TEST_CASE("runs of one suite against the reference run of another", "[analysis][comparison]") {
-  const CsvTable reference = read_csv(write_file("reference.csv",
+  const gcstream::test::TempDir dir("run-comparison");
+  const CsvTable reference = read_csv(dir.write("reference.csv",
       "name,f_gc,w_pc,w_pc_err,state\n"
       "theta0.5,0.95,120,10,done\n"
       "theta0.9,0.93,118,10,done\n"));
   // Candidate settings in a suite of their own, one of them named like the reference.
-  const CsvTable candidates = read_csv(write_file("candidates.csv",
+  const CsvTable candidates = read_csv(dir.write("candidates.csv",
       "name,f_gc,w_pc,w_pc_err,sigma_lz,state\n"
       "relative,0.96,125,10,20,done\n"
       "theta0.5,0.95,121,10,20,done\n"));

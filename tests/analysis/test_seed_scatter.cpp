@@ -3,24 +3,16 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 
+#include "support/temp_dir.h"
 #include "analysis/population_table.h"
 #include "analysis/seed_scatter.h"
 
 using namespace gcstream::analysis;
 
 namespace {
-
-std::string write_table(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("gcstream-seeds-" + std::to_string(::getpid()) + "-" + name);
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 // n_points grid points (Cluster:v_t = 0, 1, ...) of n_seeds runs each: w = 100 + 50 v_t
 // plus a between-seed scatter `scatter`, measurement errors err (not added: the scatter
@@ -60,7 +52,8 @@ TEST_CASE("seed summaries: mean, scatter between seeds, and the mean's uncertain
 
 TEST_CASE("seed points: runs of one grid point grouped, unfinished runs skipped, none without Seed:value",
           "[population][seeds]") {
-  const auto t = read_csv(write_table("points.csv",
+  const gcstream::test::TempDir dir("seed-scatter");
+  const auto t = read_csv(dir.write("points.csv",
                                       "name,model,f_gc,w_pc,w_pc_err,Cluster:v_t,Seed:value\n"
                                       "a1,SCo,0.9,100,10,4.9,1\n"
                                       "b1,SCo,0.8,200,20,2.9,1\n"
@@ -80,14 +73,15 @@ TEST_CASE("seed points: runs of one grid point grouped, unfinished runs skipped,
   CHECK(pooled_seed_scatter(f) == Approx(std::sqrt((2 * 0.01 + 1 * 0.02) / 3)));
   CHECK(std::isnan(pooled_seed_scatter({})));
 
-  const auto no_seeds = read_csv(write_table("noseeds.csv", "name,model,w_pc,w_pc_err,Cluster:v_t\na,SCo,1,1,2\nb,SCo,2,1,2\n"));
+  const auto no_seeds = read_csv(dir.write("noseeds.csv", "name,model,w_pc,w_pc_err,Cluster:v_t\na,SCo,1,1,2\nb,SCo,2,1,2\n"));
   CHECK(seed_points(no_seeds, "w_pc", "w_pc_err").empty());
 }
 
 TEST_CASE("pooled seed scatter recovers a known realisation scatter", "[population][seeds]") {
+  const gcstream::test::TempDir dir("seed-scatter");
   // 40 grid points of 3 seeds: 80 degrees of freedom, so the pooled estimate of 20 lies
   // within ~8% (1 sigma) of it; 25% is 3 sigma.
-  const auto t = read_csv(write_table("pooled.csv", seeded_table(40, 3, 20.0, 1.0, 11)));
+  const auto t = read_csv(dir.write("pooled.csv", seeded_table(40, 3, 20.0, 1.0, 11)));
   const auto points = seed_points(t, "w_pc", "w_pc_err");
   REQUIRE(points.size() == 40);
   CHECK(pooled_seed_scatter(points) == Approx(20.0).epsilon(0.25));
@@ -95,7 +89,8 @@ TEST_CASE("pooled seed scatter recovers a known realisation scatter", "[populati
 
 TEST_CASE("population groups: seeds as intrinsic scatter or merged into one stream per grid point",
           "[population][seeds]") {
-  const auto t = read_csv(write_table("groups.csv", seeded_table(4, 3, 20.0, 5.0, 3)));
+  const gcstream::test::TempDir dir("seed-scatter");
+  const auto t = read_csv(dir.write("groups.csv", seeded_table(4, 3, 20.0, 5.0, 3)));
   const auto intrinsic = group_measurements(t, "model", "w_pc");
   REQUIRE(intrinsic.size() == 1);
   CHECK(intrinsic[0].m.size() == 12);
@@ -110,7 +105,7 @@ TEST_CASE("population groups: seeds as intrinsic scatter or merged into one stre
   }
   CHECK(merged[0].stream_names[0] == "vt0_seed1+vt0_seed2+vt0_seed3");
   // One grid point of three seeds is one stream once merged: too few for eq. 1.
-  const auto one_point = read_csv(write_table("onepoint.csv", seeded_table(1, 3, 20.0, 5.0, 5)));
+  const auto one_point = read_csv(dir.write("onepoint.csv", seeded_table(1, 3, 20.0, 5.0, 5)));
   CHECK(group_measurements(one_point, "model", "w_pc").at(0).m.size() == 3);
   CHECK_THROWS_WITH(group_measurements(one_point, "model", "w_pc", SeedHandling::separate),
                     Catch::Contains("has 1 stream") && Catch::Contains("seeds merged"));

@@ -2,6 +2,7 @@
 // removed with everything in it when the test ends.
 #pragma once
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <unistd.h>
 
@@ -16,6 +17,12 @@ struct TempDir {
     std::filesystem::create_directories(path);
   }
   ~TempDir() { std::filesystem::remove_all(path); }
+  // Writes `text` to the file `name` in it; returns the file's path.
+  std::string write(const std::string& name, const std::string& text) const {
+    const auto file = path / name;
+    std::ofstream(file) << text;
+    return file.string();
+  }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
 };
