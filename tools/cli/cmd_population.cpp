@@ -13,6 +13,7 @@
 #include "analysis/population_classify.h"
 #include "analysis/population_sampler.h"
 #include "analysis/population_table.h"
+#include "cli/seed_point_json.h"
 #include "cli/commands.h"
 #include "cli/json_output.h"
 #include "cli/python_scripts.h"
@@ -79,8 +80,7 @@ nlohmann::json fit_group(const Group& g, const std::string& statistic, const std
   r["seed_handling"] = c.seeds;
   r["seed_points"] = nlohmann::json::array();
   for (const auto& p : g.seeds)
-    r["seed_points"].push_back({{"point", p.point}, {"runs", p.runs}, {"n", p.summary.n}, {"mean", p.summary.mean},
-                                {"scatter", p.summary.scatter}, {"mean_err", p.summary.mean_err}});
+    r["seed_points"].push_back(seed_point_json(p, true));
   r["seed_scatter"] = g.seeds.empty() ? nlohmann::json(nullptr) : nlohmann::json(pooled_seed_scatter(g.seeds));
   r["grid"] = interval_json(grid.summary);
   r["grid"]["cells"] = grid.cells;

@@ -18,6 +18,7 @@
 #include "io/run_directory.h"
 #include "cli/analyze_report.h"
 #include "cli/json_output.h"
+#include "cli/seed_point_json.h"
 #include "cli/suite_commands.h"
 #include "io/snapshot.h"
 #include "io/atomic_file.h"
@@ -135,8 +136,7 @@ json seed_scatter(const std::string& csv_path, const std::vector<double>& segmen
         points.push_back({{"point", p.point}, {"statistics", json::object()}});
         it = points.end() - 1;
       }
-      (*it)["statistics"][col] = {{"n", p.summary.n}, {"runs", p.runs}, {"mean", p.summary.mean},
-                                  {"scatter", p.summary.scatter}, {"mean_err", p.summary.mean_err}};
+      (*it)["statistics"][col] = seed_point_json(p, false);
     }
   for (const auto& p : points) {
     std::fprintf(out, "between seeds, %s:\n", p["point"] == "" ? "every run (one grid point)" : p["point"].get<std::string>().c_str());
