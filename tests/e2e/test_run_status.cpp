@@ -104,10 +104,17 @@ TEST_CASE("SIGTERM while the run is still starting (device, initial conditions) 
           "[e2e][restart][status]") {
   // A batch system may stop a job at any moment: the signal is held from the start, the
   // set-up finishes, and the run stops cleanly at its first step (it was killed before).
+  // The signal goes as soon as the process catches SIGTERM (SigCgt bit 15 in
+  // /proc/PID/status), early in main: a fixed delay raced the process's own start on a
+  // loaded machine.
   const Dir d("early-term");
   const fs::path out = d.path / "run";
   const std::string cmd = "(" + std::string(GCSTREAM_EXE) + " run" + long_run + " -P Integration:t_end=0.1 --out " +
-                          out.string() + " > " + (d.path / "a.log").string() + " 2>&1 & pid=$!; sleep 0.05; kill -TERM $pid; wait $pid)";
+                          out.string() + " > " + (d.path / "a.log").string() +
+                          " 2>&1 & pid=$!; for i in $(seq 2000); do"
+                          " m=$(awk '/^SigCgt/ {print $2}' /proc/$pid/status 2>/dev/null);"
+                          " [ -n \"$m\" ] && [ $(( 0x$m & 0x4000 )) -ne 0 ] && break; sleep 0.005; done;"
+                          " kill -TERM $pid; wait $pid)";
   const int rc = std::system(cmd.c_str());
   INFO(read_text(d.path / "a.log"));
   REQUIRE(WIFEXITED(rc));
