@@ -115,26 +115,19 @@ namespace {
 
 // The group's rows by grid point: their seed points, and with `merge` one stream per point.
 void gather_seeds(const CsvTable& t, const std::vector<std::size_t>& rows, bool merge, Group& g) {
-  std::vector<std::string> keys;
-  std::vector<std::vector<std::size_t>> members;  // indices into g's streams
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string key = grid_point(t, rows[i]);
-    const auto it = std::find(keys.begin(), keys.end(), key);
-    if (it == keys.end()) keys.push_back(key), members.push_back({i});
-    else members[it - keys.begin()].push_back(i);
-  }
   Group merged{g.name, {}, {}, g.without_value, {}};
-  for (std::size_t k = 0; k < keys.size(); ++k) {
+  // Members are positions in `rows`, which are those of g's streams.
+  for (const auto& point : group_by_grid_point(t, rows)) {
     std::vector<double> x, err;
     std::string names;
-    for (std::size_t i : members[k]) {
+    for (std::size_t i : point.members) {
       x.push_back(g.m.x[i]), err.push_back(g.m.err[i]);
       names += (names.empty() ? "" : "+") + g.stream_names[i];
     }
     const SeedSummary s = summarize_seeds(x, err);
-    if (members[k].size() >= 2) {
-      SeedPoint p{keys[k], {}, s};
-      for (std::size_t i : members[k]) p.runs.push_back(g.stream_names[i]);
+    if (point.members.size() >= 2) {
+      SeedPoint p{point.point, {}, s};
+      for (std::size_t i : point.members) p.runs.push_back(g.stream_names[i]);
       g.seeds.push_back(p);
     }
     merged.stream_names.push_back(names);

@@ -45,33 +45,40 @@ SeedSummary summarize_seeds(const std::vector<double>& x, const std::vector<doub
   return s;
 }
 
+std::vector<GridPointMembers> group_by_grid_point(const CsvTable& t, const std::vector<std::size_t>& rows) {
+  std::vector<GridPointMembers> groups;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string key = grid_point(t, rows[i]);
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const GridPointMembers& g) { return g.point == key; });
+    if (it == groups.end()) it = groups.insert(groups.end(), GridPointMembers{key, {}});
+    it->members.push_back(i);
+  }
+  return groups;
+}
+
 std::vector<SeedPoint> seed_points(const CsvTable& t, const std::string& column, const std::string& err_column) {
   std::vector<SeedPoint> points;
   if (!has_seed_column(t)) return points;
   const int v = t.column(column), e = err_column.empty() ? -1 : t.column(err_column), name = t.column("name");
   if (v < 0) throw std::runtime_error(t.source + ": no column '" + column + "'");
   if (!err_column.empty() && e < 0) throw std::runtime_error(t.source + ": no column '" + err_column + "'");
-  std::vector<std::vector<double>> xs, errs;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    if (t.rows[r][v].empty()) continue;
-    const std::string key = grid_point(t, r);
-    auto it = std::find_if(points.begin(), points.end(), [&](const SeedPoint& p) { return p.point == key; });
-    if (it == points.end()) {
-      it = points.insert(points.end(), SeedPoint{key, {}, {}});
-      xs.emplace_back(), errs.emplace_back();
+  std::vector<std::size_t> with_value;
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    if (!t.rows[r][v].empty()) with_value.push_back(r);
+  for (const auto& g : group_by_grid_point(t, with_value)) {
+    if (g.members.size() < 2) continue;
+    SeedPoint p{g.point, {}, {}};
+    std::vector<double> x, err;
+    for (std::size_t i : g.members) {
+      const std::size_t r = with_value[i];
+      p.runs.push_back(name >= 0 && !t.rows[r][name].empty() ? t.rows[r][name] : "row " + std::to_string(t.line[r]));
+      x.push_back(cell_number(t, r, v));
+      if (e >= 0) err.push_back(cell_number(t, r, e));
     }
-    const std::size_t k = it - points.begin();
-    it->runs.push_back(name >= 0 && !t.rows[r][name].empty() ? t.rows[r][name] : "row " + std::to_string(t.line[r]));
-    xs[k].push_back(cell_number(t, r, v));
-    if (e >= 0) errs[k].push_back(cell_number(t, r, e));
+    p.summary = summarize_seeds(x, err);
+    points.push_back(p);
   }
-  std::vector<SeedPoint> several;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    if (points[k].runs.size() < 2) continue;
-    points[k].summary = summarize_seeds(xs[k], errs[k]);
-    several.push_back(points[k]);
-  }
-  return several;
+  return points;
 }
 
 double pooled_seed_scatter(const std::vector<SeedPoint>& points) {

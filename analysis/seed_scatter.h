@@ -22,6 +22,14 @@ bool has_seed_column(const CsvTable& t);
 // ", "; "" when Seed:value is the only grid column (every run is one point).
 std::string grid_point(const CsvTable& t, std::size_t row);
 
+// The given rows of t grouped by grid_point(), in order of first appearance: each
+// group's point and its members as positions in `rows`.
+struct GridPointMembers {
+  std::string point;
+  std::vector<std::size_t> members;
+};
+std::vector<GridPointMembers> group_by_grid_point(const CsvTable& t, const std::vector<std::size_t>& rows);
+
 struct SeedSummary {
   std::size_t n = 0;
   double mean = std::numeric_limits<double>::quiet_NaN();
