@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -93,6 +94,12 @@ double cell_number(const CsvTable& t, std::size_t row, int column) {
     throw std::runtime_error(t.source + " line " + std::to_string(t.line[row]) + ": " + t.header[column] + " = '" +
                              cell + "' is not a finite number");
   return v;
+}
+
+double cell_number_or_nan(const CsvTable& t, std::size_t row, int column) {
+  const std::string& cell = t.rows[row][column];
+  if (cell.empty() || cell == "nan" || cell == "NaN") return std::numeric_limits<double>::quiet_NaN();
+  return cell_number(t, row, column);
 }
 
 std::string error_column(const CsvTable& t, const std::string& value_column) {

@@ -33,6 +33,8 @@ std::string statistic_column(const CsvTable& t, const std::string& statistic, do
 
 // A cell as a number: throws "FILE line N: COLUMN = 'cell' is not a finite number".
 double cell_number(const CsvTable& t, std::size_t row, int column);
+// As cell_number, but an empty cell or "nan" (not measured) is NaN.
+double cell_number_or_nan(const CsvTable& t, std::size_t row, int column);
 
 // The uncertainty column of `value_column`: value_column + "_err", or for a suffixed
 // column such as w_pc_10deg also w_pc_err_10deg (as suite collect writes it) when the

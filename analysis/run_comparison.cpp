@@ -9,13 +9,6 @@
 namespace gcstream::analysis {
 namespace {
 
-// An empty cell (no stream, not measured) is NaN; anything else must be a number.
-double value_or_nan(const CsvTable& t, std::size_t row, int column) {
-  const std::string& cell = t.rows[row][column];
-  if (cell.empty()) return std::numeric_limits<double>::quiet_NaN();
-  return cell_number(t, row, column);
-}
-
 bool finished(const CsvTable& t, std::size_t row) {
   const int state = t.column("state");
   return state < 0 || t.rows[row][state] == "done";
@@ -77,8 +70,8 @@ std::vector<RunDifferences> compare_with_reference(const CsvTable& t, const CsvT
       if (rt.column(c) < 0) continue;
       QuantityDifference q;
       q.quantity = c;
-      q.value = value_or_nan(t, r, t.column(c));
-      q.reference = value_or_nan(rt, ref, rt.column(c));
+      q.value = cell_number_or_nan(t, r, t.column(c));
+      q.reference = cell_number_or_nan(rt, ref, rt.column(c));
       if (!std::isfinite(q.value) || !std::isfinite(q.reference)) continue;
       q.difference = q.value - q.reference;
       if (auto it = seed_scatter.find(c); it != seed_scatter.end() && std::isfinite(it->second)) q.seed_scatter = it->second;

@@ -11,16 +11,7 @@ namespace {
 
 // A diagnostics cell: "nan" (not measured at that row) and empty cells read as NaN.
 double cell_or_nan(const CsvTable& t, std::size_t row, int column) {
-  if (column < 0) return std::numeric_limits<double>::quiet_NaN();
-  const std::string& cell = t.rows[row][column];
-  char* end = nullptr;
-  const double v = std::strtod(cell.c_str(), &end);
-  if (cell.empty() || *end != '\0') {
-    if (cell.empty() || cell == "nan" || cell == "NaN") return std::numeric_limits<double>::quiet_NaN();
-    throw std::runtime_error(t.source + " line " + std::to_string(t.line[row]) + ": " + t.header[column] + " = '" +
-                             cell + "' is not a number");
-  }
-  return v;
+  return column < 0 ? std::numeric_limits<double>::quiet_NaN() : cell_number_or_nan(t, row, column);
 }
 
 int required_column(const CsvTable& t, const std::string& name) {
