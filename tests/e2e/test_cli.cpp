@@ -178,6 +178,38 @@ TEST_CASE("a bad GalPot file or points file is one error line naming the file an
   fs::remove(model);
 }
 
+TEST_CASE("bench tree reports every solver side by side as JSON records, on a cusp or a core", "[e2e][tree]") {
+  // M0 = 1e6: the King GC and 1333 subhalo particles, small enough for a test.
+  const std::string small = "bench tree --sizes 1e6 --thetas 0.9 --sample 200 --repeats 1 --warmup 0 --json - ";
+  const auto r = gcstream(small + "--gamma 0 --solvers tree,fmm --fmm-thetas 0.5 --alphas 0.02");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.find("Dehnen gamma=0 subhalo") != std::string::npos);
+  const auto doc = nlohmann::json::parse(r.out);
+  REQUIRE(doc.size() == 3);  // tree geometric, tree relative, fmm
+  CHECK(doc[0]["solver"] == "tree");
+  CHECK(doc[0]["opening"] == "geometric");
+  CHECK(doc[1]["opening"] == "relative");
+  CHECK(doc[1]["alpha"] == Approx(0.02));
+  CHECK(doc[2]["solver"] == "fmm");
+  for (const auto& rec : doc) {
+    INFO(rec.dump());
+    CHECK(rec["subhalo_gamma"] == 0.0);
+    CHECK(rec["n"] == 11327);
+    CHECK(rec["interactions_per_particle"].get<double>() > 0);
+    CHECK(rec["median_error"].get<double>() > 0);
+    CHECK(rec["median_error"].get<double>() < 2e-3);
+    CHECK(rec["p99_error"].get<double>() < 2e-2);
+  }
+  const auto cusp = gcstream(small + "--gamma 1 --solvers tree");
+  REQUIRE(cusp.status == 0);
+  // Another body: the same solvers, other errors.
+  CHECK(nlohmann::json::parse(cusp.out)[0]["median_error"] != doc[0]["median_error"]);
+  const auto bad = gcstream("bench tree --sizes 1e6 --gamma 3");
+  CHECK(bad.status != 0);
+  CHECK(bad.err.find("--gamma") != std::string::npos);
+}
+
 TEST_CASE("bench host-field reports evaluations per second as JSON records", "[e2e][potential]") {
   const auto r = gcstream("bench host-field --sizes 1000,5000 --repeats 1 --warmup 0 --json -");
   REQUIRE(r.status == 0);

@@ -38,12 +38,13 @@ constexpr std::size_t gc_stars = 10000;
 double scale_radius(double m0) { return m0 == 1e8 ? 0.75 : m0 == 1e9 ? 1.6 : 0.75 * std::cbrt(m0 / 1e8); }
 
 // The GC first (indices [0, 1e4)), then the subhalo.
-Particles standard_body(double m0) {
+Particles standard_body(double m0, double gamma) {
   Particles p = ic::sample(ic::KingModel(ic::KingParams{}), 1, gc_stars);
   for (auto& x : p.pos) x += Vec3{0.5, 0, 0};
   ic::DehnenSphereParams d;
   d.mass = m0;
   d.r0 = scale_radius(m0);
+  d.gamma = gamma;
   const Particles dm = ic::sample_dehnen_sphere(d, 2).particles;
   for (std::size_t i = 0; i < dm.size(); ++i) p.push_back(dm.pos[i], dm.vel[i], dm.mass[i], dm.softening[i]);
   return p;
@@ -203,7 +204,7 @@ int run_bench_tree(const BenchTreeOptions& o) {
   for (double m0 : o.sizes) {
     std::snprintf(what, sizeof what, "M0 = %.3g: reference forces", m0);
     progress.update(done, what);
-    const Particles p = standard_body(m0);
+    const Particles p = standard_body(m0, o.gamma);
     const std::size_t n = p.size();
     const auto sample = random_sample(n, o.sample);
     const auto t0 = std::chrono::steady_clock::now();
@@ -214,9 +215,9 @@ int run_bench_tree(const BenchTreeOptions& o) {
     const ReferenceForces gc_ref = reference(p, gc_sample);
     const double ref_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     progress.clear();
-    std::fprintf(out, "\nbody: King GC 1e4 x 5 Msun at 0.5 kpc in a Dehnen gamma=1 subhalo M0=%.3g, r0=%.3g kpc: N=%zu "
+    std::fprintf(out, "\nbody: King GC 1e4 x 5 Msun at 0.5 kpc in a Dehnen gamma=%g subhalo M0=%.3g, r0=%.3g kpc: N=%zu "
                       "(reference on %zu particles: %.1f s)\n",
-                 m0, scale_radius(m0), n, sample.size(), ref_s);
+                 o.gamma, m0, scale_radius(m0), n, sample.size(), ref_s);
     std::fprintf(out, "%6s %6s %6s %10s %10s %10s %12s %8s %8s %10s %10s %10s %11s %8s %11s %10s\n", "solver",
                  "theta", "alpha", "s/eval", "cpu s/eval", "build [s]", "interact/p", "(pp", "pc)", "median", "p99", "max", "GC 1e4 [s]",
                  "GC/full", "GC rebuilt", "GC median");
@@ -241,6 +242,7 @@ int run_bench_tree(const BenchTreeOptions& o) {
       records.push_back({{"benchmark", "tree"},
                          {"solver", r.solver},
                          {"subhalo_mass", m0},
+                         {"subhalo_gamma", o.gamma},
                          {"n", n},
                          {"theta", r.theta},
                          {"opening", r.opening},

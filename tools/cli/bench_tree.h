@@ -8,10 +8,13 @@ namespace gcstream::cli {
 
 // The standard test bodies: a King GC (1e4 x 5 Msun, 2 pc) 0.5 kpc from the centre of
 // a Dehnen gamma = 1 subhalo (750 Msun, 20 pc particles) of mass M0 in `sizes`
-// (1e8: r0 = 0.75 kpc, 1.43e5 particles; 1e9: r0 = 1.6 kpc, 1.34e6 particles).
+// (1e8: r0 = 0.75 kpc, 1.43e5 particles; 1e9: r0 = 1.6 kpc, 1.34e6 particles). `gamma`
+// 0 gives the cored subhalos of SCo and LCo instead, whose accelerations vanish at the
+// centre (what the relative opening criterion is sensitive to).
 struct BenchTreeOptions {
   BenchCommon common{"", "", 3, 1};
   std::vector<double> sizes{1e8, 1e9};
+  double gamma = 1;  // the subhalo's inner slope
   std::vector<std::string> solvers{"tree", "fmm"};  // run in this order, side by side
   std::vector<double> thetas{0.4, 0.5, 0.6, 0.7, 0.8};  // the tree's (cell side)
   std::vector<double> fmm_thetas{0.4, 0.5, 0.6};        // the fmm's (cell extents)

@@ -53,6 +53,8 @@ Action add_bench_command(CLI::App& app) {
   add_common(t, tree->common);
   t->add_option("--sizes", tree->sizes, "Subhalo masses M0 [Msun] of the bodies (1e8: 1.43e5 particles, 1e9: 1.34e6)")
       ->delimiter(',')->check(CLI::PositiveNumber);
+  t->add_option("--gamma", tree->gamma, "Inner slope of the subhalos' Dehnen profile (1: the standard cusp, 0: a core as SCo's)")
+      ->check(CLI::Range(0.0, 2.0));
   t->add_option("--solvers", tree->solvers, "Solvers to compare (comma-separated: tree, fmm)")->delimiter(',');
   t->add_option("--thetas", tree->thetas, "Tree opening angles (comma-separated)")->delimiter(',')->check(CLI::Range(0.0, 1.0));
   t->add_option("--fmm-thetas", tree->fmm_thetas, "FMM opening angles (comma-separated, > 0)")
