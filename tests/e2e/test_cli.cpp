@@ -250,5 +250,20 @@ TEST_CASE("analyze and plot a run directory, and refuse bad input with one line"
   const auto bad = gcstream("analyze /no/such/snapshot.hdf5");
   CHECK(bad.status != 0);
   CHECK(lines(bad.err) == 1);
+  // The benchmark of the same analysis: its time as a figure, not a test.
+  const auto bench = gcstream("bench analyze " + dir.string() + "/snapshot_002.hdf5 --segment-deg 5,10 --repeats 2 --json -");
+  INFO(bench.err);
+  REQUIRE(bench.status == 0);
+  const auto bdoc = nlohmann::json::parse(bench.out);
+  REQUIRE(bdoc.size() == 1);
+  CHECK(bdoc[0]["benchmark"] == "analyze");
+  CHECK(bdoc[0]["n"] == 5000);
+  CHECK(bdoc[0]["n_stream"] == doc["snapshots"][2]["n_stream"]);
+  CHECK(bdoc[0]["seconds"].get<double>() > 0);
+  CHECK(bdoc[0]["repeats"] == 2);
+  const auto bench_dir = gcstream("bench analyze " + dir.string());
+  CHECK(bench_dir.status != 0);
+  CHECK(lines(bench_dir.err) == 1);
+  CHECK(bench_dir.err.find("is not a snapshot file") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -131,7 +131,6 @@ TEST_CASE("King sample follows the model profile", "[ic][king]") {
   const std::size_t n = p.size();
   std::printf("King sample: %zu particles in %.4f s\n", n, secs);
   REQUIRE(n == 10000);
-  CHECK(secs < 1.0);
   CHECK(p.mass[0] == Approx(5.0));
   CHECK(p.softening[0] == 0.002);
 

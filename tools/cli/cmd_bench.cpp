@@ -1,4 +1,5 @@
 // gcstream bench <name>: benchmark programs that print their figures (and JSON).
+#include "cli/bench_analyze.h"
 #include "cli/bench_direct.h"
 #include "cli/bench_host_field.h"
 #include "cli/bench_sample.h"
@@ -71,7 +72,16 @@ Action add_bench_command(CLI::App& app) {
       ->delimiter(',')->check(CLI::PositiveNumber);
   t->add_option("--soft-open", tree->soft_open, "Open cells within this many pair softenings (default: the solver's)");
 
-  return [d, direct, h, field, s, sample, t, tree] {
+  auto analyze = std::make_shared<BenchAnalyzeOptions>();
+  auto* a = bench->add_subcommand("analyze", "Stream analysis: seconds for gcstream analyze on one snapshot, same options");
+  a->add_option("snapshot", analyze->analysis.input, "Snapshot file (.hdf5)")->required();
+  add_analyze_options(a, analyze->analysis);
+  a->add_option("--json", analyze->common.json, "Also write the results as JSON to FILE ('-' for stdout)");
+  a->add_option("--repeats", analyze->common.repeats, "Timed runs (the median is reported)")->check(CLI::PositiveNumber);
+  a->add_option("--warmup", analyze->common.warmup, "Untimed runs before timing")->check(CLI::NonNegativeNumber);
+
+  return [d, direct, h, field, s, sample, t, tree, a, analyze] {
+    if (a->parsed()) return run_bench_analyze(*analyze);
     if (t->parsed()) return run_bench_tree(*tree);
     if (d->parsed()) return run_bench_direct(*direct);
     if (h->parsed()) return run_bench_host_field(*field);

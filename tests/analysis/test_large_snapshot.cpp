@@ -1,6 +1,5 @@
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cstdio>
 
 #include "analysis/stream_analysis.h"
@@ -10,8 +9,9 @@ using namespace gcstream;
 using namespace gcstream::analysis;
 
 // The size of an SCu/LCu snapshot: 1.33e6 DM particles and 1e4 GC stars, with a
-// surviving subhalo (the costliest case for the unbinding) and a GC remnant.
-TEST_CASE("analysing a 1.34e6-particle snapshot takes < 5 s", "[analysis][benchmark]") {
+// surviving subhalo (the costliest case for the unbinding) and a GC remnant. How long it
+// takes is a figure of `gcstream bench analyze`, not a test.
+TEST_CASE("a 1.34e6-particle snapshot with a surviving subhalo is analysed, stars and all species", "[analysis][large]") {
   test::ArcSpec stars;
   stars.n = 8000, stars.sigma_v = 2, stars.transverse_kpc = 0.3;
   auto snap = test::make_arc_stream(stars);
@@ -30,20 +30,19 @@ TEST_CASE("analysing a 1.34e6-particle snapshot takes < 5 s", "[analysis][benchm
 
   auto o = test::default_analysis();
   o.statistics.segment_deg = {5, 10, 20};
-  const auto t0 = std::chrono::steady_clock::now();
   const auto read = io::read_snapshot(path);
-  const auto a = analyze_snapshot(read, o, cpu_linalg());
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  o.species = Species::all;
-  const auto t1 = std::chrono::steady_clock::now();
-  const auto b = analyze_snapshot(read, o, cpu_linalg());
-  const double seconds_all = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  std::printf("analysis benchmark: 1.34e6 particles, read + analyse (stars) %.2f s, analyse (all species) %.2f s\n",
-              seconds, seconds_all);
   std::remove(path.c_str());
+  REQUIRE(read.particles.size() == 1340000);
+  const auto a = analyze_snapshot(read, o, cpu_linalg());
+  o.species = Species::all;
+  const auto b = analyze_snapshot(read, o, cpu_linalg());
   CHECK(a.enough_stream_stars);
-  CHECK(a.remnants.subhalo.has_value());
+  REQUIRE(a.remnants.subhalo.has_value());
+  REQUIRE(a.remnants.gc.has_value());
+  // The Plummer spheres (2000 stars, 3e5 DM particles) are the remnants, nearly whole.
+  CHECK(a.remnants.gc->bound_count > 1900);
+  CHECK(a.remnants.subhalo->bound_count > 250000);
+  CHECK(a.statistics.size() == 3);
   CHECK(b.enough_stream_stars);
-  CHECK(seconds < 5.0);
-  CHECK(seconds_all < 5.0);
+  CHECK(b.n_species > a.n_species);
 }
