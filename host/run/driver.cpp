@@ -261,6 +261,7 @@ void RunDriver::State::write_status(const char* state_word, const std::string& r
 RunSummary RunDriver::State::loop() {
   Progress progress(clock.end_gyr(), req.log, clock.time_gyr());
   const long first_step = clock.step;
+  const std::uint64_t substeps0 = integrator->substeps(), evaluations0 = integrator->particle_force_evaluations();
   StopReason stop = StopReason::none;
   while (!clock.done()) {
     step();
@@ -289,6 +290,9 @@ RunSummary RunDriver::State::loop() {
   sum.t_end_gyr = clock.time_gyr();
   sum.steps = clock.step;
   sum.wall_seconds = wall_seconds();
+  sum.steps_run = clock.step - first_step;
+  sum.substeps = integrator->substeps() - substeps0;
+  sum.force_evaluations = integrator->particle_force_evaluations() - evaluations0;
   sum.energy_drift = last_drift;
   sum.snapshots = outputs->snapshots();
   sum.end = stop == StopReason::none ? RunEnd::done : RunEnd::interrupted;

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdio>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,12 @@ struct RunSummary {
   double t_end_gyr = 0;  // the time reached
   long steps = 0;
   double wall_seconds = 0;
+  // The force work of this invocation (a restart counts from its checkpoint): steps of
+  // dt_max taken, block substeps, and particle forces computed (active particles summed
+  // over substeps); force_evaluations / (particles x steps_run) is the cost per step in
+  // full evaluations.
+  long steps_run = 0;
+  std::uint64_t substeps = 0, force_evaluations = 0;
   double energy_drift = 0;
   std::size_t snapshots = 0;
   RunEnd end = RunEnd::done;

@@ -88,6 +88,11 @@ TEST_CASE("run (the main job, shortened) writes snapshots, diagnostics, used par
   CHECK(doc["particles"] == 5000);
   CHECK(doc["snapshots"] == 3);
   CHECK(std::fabs(doc["energy_drift"].get<double>()) < 1e-6);
+  // Fixed 1 Myr steps: one full evaluation per step.
+  CHECK(doc["steps_run"] == 20);
+  CHECK(doc["substeps"] == 20);
+  CHECK(doc["force_evaluations"] == 20 * 5000);
+  CHECK(doc["full_evaluations_per_step"] == Approx(1.0));
   for (const char* f : {"used_parameters.yaml", "diagnostics.csv", "snapshot_000.hdf5", "snapshot_002.hdf5", "checkpoint.h5"})
     CHECK(fs::exists(dir / f));
   // The main job ends with the figures of `gcstream plot`.

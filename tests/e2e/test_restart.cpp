@@ -1,5 +1,6 @@
 // A run stopped by SIGTERM and restarted ends in the same state as an uninterrupted run.
 #include <catch2/catch.hpp>
+#include <regex>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -138,8 +139,20 @@ struct RunDirs {
 TEST_CASE("a restart may change outputs, t_end and the step hierarchy, whose levels are chosen afresh",
           "[e2e][restart]") {
   const RunDirs d("changes");
-  REQUIRE(run_gcstream(std::string("run") + block_run + " --out " + d.original.string(), d.base / "a.log").status == 0);
+  const auto first = run_gcstream(std::string("run") + block_run + " --out " + d.original.string(), d.base / "a.log");
+  REQUIRE(first.status == 0);
   const double e_before = diagnostics(d.original).back().second;
+  // The force work: 40 steps of 0.5 Myr, each of at most 16 substeps, with particles
+  // above level 0 (more than one full evaluation per step) but not all on level 4.
+  std::smatch work;
+  REQUIRE(std::regex_search(first.log, work, std::regex(R"(force work: (\d+) substeps, \S+ particle forces \(([0-9.]+) full)")));
+  const long substeps = std::stol(work[1]);
+  const double per_step = std::stod(work[2]);
+  INFO(work[0]);
+  CHECK(substeps > 40);
+  CHECK(substeps <= 40 * 16);
+  CHECK(per_step > 1.0);
+  CHECK(per_step < 16.0);
 
   // Fewer levels, a fixed step, a finer or a coarser dt_max: the continuation from the
   // synchronised checkpoint conserves energy and keeps its clock (diagnostics every 5

@@ -107,6 +107,11 @@ nlohmann::json figures_of(const std::string& dir, std::FILE* out) {
 // main prints it), 75 (EX_TEMPFAIL) interrupted with a checkpoint to continue from.
 constexpr int exit_interrupted = 75;
 
+double full_evaluations_per_step(const run::RunSummary& s) {
+  if (s.steps_run <= 0 || s.particles == 0) return 0;
+  return static_cast<double>(s.force_evaluations) / (static_cast<double>(s.particles) * s.steps_run);
+}
+
 int run_command(const RunOptions& o) {
   std::FILE* out = table_stream(o.json);
   run::RunRequest request = o.request;
@@ -127,6 +132,11 @@ int run_command(const RunOptions& o) {
     std::fprintf(out, "done: %zu particles to t = %.4f Gyr in %ld steps, %.1f s; energy drift %.2e; %zu snapshots, "
                  "diagnostics.csv and used_parameters.yaml in %s\n",
                  s.particles, s.t_end_gyr, s.steps, s.wall_seconds, s.energy_drift, s.snapshots, s.directory.c_str());
+  // Where the time went: block substeps and forces per step, in full evaluations.
+  const double per_step = full_evaluations_per_step(s);
+  if (s.steps_run > 0)
+    std::fprintf(out, "force work: %llu substeps, %.3g particle forces (%.2f full evaluations per step of dt_max)\n",
+                 static_cast<unsigned long long>(s.substeps), static_cast<double>(s.force_evaluations), per_step);
   // The run ends with the stream statistics of its last snapshot (gcstream analyze).
   nlohmann::json stats, figures;
   if (!interrupted && s.snapshots > 0) {
@@ -142,6 +152,10 @@ int run_command(const RunOptions& o) {
                       {"t_end_gyr", s.t_end_gyr},
                       {"steps", s.steps},
                       {"wall_seconds", s.wall_seconds},
+                      {"steps_run", s.steps_run},
+                      {"substeps", s.substeps},
+                      {"force_evaluations", s.force_evaluations},
+                      {"full_evaluations_per_step", per_step},
                       {"energy_drift", s.energy_drift},
                       {"snapshots", s.snapshots},
                       {"interrupted", interrupted},
