@@ -1,0 +1,19 @@
+# The cheapest candidate default (issue 18), on the initial conditions of
+# convergence-SCo.yaml (examples/SCo.yaml, seed 1): the geometric opening angle 1.0
+# (within the seed scatter of theta 0.5 in convergence-SCo) with DM steps of 2 Myr
+# (dt_max 2, levels 4: the same finest step of 0.125 Myr). The self-gravity criterion
+# dt = eta sqrt(eps / |a|) asks for >= 2.6 Myr in SCo's subhalo, so dt_max 1 caps the
+# DM's steps; the GC's stars take 0.5 Myr either way.
+#   gcstream suite plan examples/suites/speed-SCo.yaml --out suite-speed-SCo
+#   gcstream suite run suite-speed-SCo && gcstream suite collect suite-speed-SCo --segment-deg 5,10,20
+#   gcstream suite compare suite-speed-SCo --reference theta0.5_seed1 \
+#       --reference-suite suite-convergence-SCo --scatter suite-SCo-seeds
+Suite:
+  name: speed-SCo
+  seed: 2021
+Base: ../SCo.yaml
+Grid:
+  Gravity:theta: [1.0]
+  Integration:dt_max: [2.0]
+  Integration:levels: [4]
+  Seed:value: [1]
