@@ -101,11 +101,20 @@ PlanResult plan_suite(const std::string& suite_file, const std::string& dir, boo
                        " of " + std::to_string(runs.size()) + " runs differ, e.g. " + first +
                        "); nothing changed: choose another --out or pass --overwrite");
     }
-    // Overwrite: move aside every run directory that has outputs and a changed (or no) plan.
+    // Overwrite: move aside every run directory that has outputs and a changed (or no)
+    // plan. A run dropped from the plan before it ran holds only the config.yaml the
+    // plan wrote: it goes, so that runs/ lists the suite's runs alone.
     const std::string stamp = utc_stamp();
     for (const auto& n : old_names) {
       const fs::path rd = fs::path(dir) / "runs" / n;
-      if (same.count(n) || !fs::exists(rd) || !has_outputs(rd)) continue;
+      if (same.count(n) || !fs::exists(rd)) continue;
+      if (!has_outputs(rd)) {
+        if (!new_names.count(n)) {
+          fs::remove(rd / "config.yaml", ec);
+          fs::remove(rd, ec);  // only if nothing else is there
+        }
+        continue;
+      }
       const fs::path to = fs::path(dir) / "replaced" / (n + "-" + stamp);
       fs::create_directories(to.parent_path());
       fs::rename(rd, to, ec);

@@ -133,6 +133,10 @@ TEST_CASE("An existing suite directory planned from another suite is refused and
   for (const auto& e : fs::directory_iterator(dir / "replaced")) kept = kept || fs::exists(e.path() / "marker.txt");
   CHECK(kept);
   CHECK(by_name(status_json(dir)).size() == 2);
+  // The smoke runs without outputs are gone from runs/, which holds the new plan's runs alone.
+  std::size_t run_dirs = 0;
+  for (const auto& e : fs::directory_iterator(dir / "runs")) run_dirs += e.is_directory();
+  CHECK(run_dirs == 2);
   fs::remove_all(dir);
   fs::remove_all(other.parent_path());
 }
