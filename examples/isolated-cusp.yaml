@@ -30,7 +30,9 @@ Integration:
   fixed_step: false
 Gravity:
   solver: auto
-  theta: 0.9
+  theta: 1.0          # with the relative opening criterion (alpha 0.02): README, issue 18's study
+  opening: relative
+  alpha: 0.02
 Output:
   directory: run-isolated-cusp
   snapshot_interval: 0.5

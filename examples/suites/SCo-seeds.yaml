@@ -4,12 +4,15 @@
 #   gcstream suite plan examples/suites/SCo-seeds.yaml --out suite-SCo-seeds
 #   gcstream suite run suite-SCo-seeds --jobs 1 && gcstream suite collect suite-SCo-seeds
 # Seed:value in the grid replaces the seed a suite derives from its name. The third
-# seed is the one SCo-rp1.yaml derives for its run SCo_rp1.0_vt4.9, which is the same
-# config: that finished run directory can be copied in as runs/seed92224491 (its
-# config.yaml kept from this plan), and the suite skips it.
+# seed is the one SCo-rp1.yaml derives for its run SCo_rp1.0_vt4.9, which had this
+# config while the example's defaults were geometric theta 0.9 (SCo-rp1 now follows
+# the example's relative criterion at theta 1.0).
 Suite:
   name: SCo-seeds
   seed: 2021
 Base: ../SCo.yaml
 Grid:
+  # As measured (README): geometric theta 0.9, the defaults until issue 18's study.
+  Gravity:opening: [geometric]
+  Gravity:theta: [0.9]
   Seed:value: [1, 2, 92224491]

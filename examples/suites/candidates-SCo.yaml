@@ -7,7 +7,7 @@
 # Each is read against the theta 0.5 reference and the scatter between seeds:
 #   gcstream suite plan examples/suites/candidates-SCo.yaml --out suite-candidates-SCo
 #   gcstream suite run suite-candidates-SCo --jobs 1 && gcstream suite collect suite-candidates-SCo --segment-deg 5,10,20
-#   gcstream suite compare suite-candidates-SCo --reference theta0.5_seed1 \
+#   gcstream suite compare suite-candidates-SCo --reference openinggeometric_theta0.5_seed1 \
 #       --reference-suite suite-convergence-SCo --scatter suite-SCo-seeds
 Suite:
   name: candidates-SCo

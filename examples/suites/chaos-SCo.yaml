@@ -7,12 +7,14 @@
 # angles carry no information beyond that, and one seed per setting cannot resolve a bias.
 #   gcstream suite plan examples/suites/chaos-SCo.yaml --out suite-chaos-SCo
 #   gcstream suite run suite-chaos-SCo && gcstream suite collect suite-chaos-SCo --segment-deg 5,10,20
-#   gcstream suite compare suite-chaos-SCo --reference theta0.9_seed1 \
+#   gcstream suite compare suite-chaos-SCo --reference openinggeometric_theta0.9_seed1 \
 #       --reference-suite suite-convergence-SCo --scatter suite-SCo-seeds
 Suite:
   name: chaos-SCo
   seed: 2021
 Base: ../SCo.yaml
 Grid:
+  # As measured (README): the geometric criterion, the default until issue 18's study.
+  Gravity:opening: [geometric]
   Gravity:theta: [0.9001]
   Seed:value: [1]

@@ -12,6 +12,8 @@ Suite:
   seed: 2021
 Base: ../SCo.yaml
 Grid:
+  # As measured (README): the geometric criterion, the default until issue 18's study.
+  Gravity:opening: [geometric]
   # The reference and the loosest first: a suite stopped early already brackets the default.
   Gravity:theta: [0.5, 1.0, 0.9, 0.7]
   Seed:value: [1]

@@ -7,13 +7,15 @@
 # way, and after the subhalo dissolves its debris needs still longer steps.
 #   gcstream suite plan examples/suites/speed-SCo.yaml --out suite-speed-SCo
 #   gcstream suite run suite-speed-SCo && gcstream suite collect suite-speed-SCo --segment-deg 5,10,20
-#   gcstream suite compare suite-speed-SCo --reference theta0.5_seed1 \
+#   gcstream suite compare suite-speed-SCo --reference openinggeometric_theta0.5_seed1 \
 #       --reference-suite suite-convergence-SCo --scatter suite-SCo-seeds
 Suite:
   name: speed-SCo
   seed: 2021
 Base: ../SCo.yaml
 Grid:
+  # As measured (README): the geometric criterion, the default until issue 18's study.
+  Gravity:opening: [geometric]
   Gravity:theta: [1.0]
   Integration:dt_max: [2.0, 4.0]
   Integration:levels:

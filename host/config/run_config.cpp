@@ -93,12 +93,16 @@ std::vector<ParamSpec> make_schema() {
                  "auto: direct up to direct_max_particles, else tree; fmm: cell-cell interactions")),
       on_restart(free_key, real_param("Gravity", "fmm_theta", "0.45", Range::between(0, false, 1, true), "",
                  "fmm opening angle on the cells' extents ((b_T + b_S)/theta; 0.45: median force error ~1e-4)")),
-      on_restart(free_key, real_param("Gravity", "theta", "0.9", Range::between(0, true, 1, true), "",
-                 "tree opening angle on the cell side (l/theta; 0.9: median force error ~5e-4)")),
-      on_restart(free_key, word_param("Gravity", "opening", "geometric", {"geometric", "relative"},
-                 "tree: theta alone, or relative: also G M l^2 / d^4 <= alpha |a_old| (GADGET; theta the guard)")),
-      on_restart(free_key, real_param("Gravity", "alpha", "0.005", pos, "",
-                 "relative opening tolerance on the previous acceleration (GADGET's ErrTolForceAcc)")),
+      // The defaults are issue 18's convergence study (README): relative at theta 1.0,
+      // alpha 0.02 is within the seed scatter of theta 0.5 on SCo, 13% faster than the
+      // earlier geometric theta 0.9 and with half its median force error.
+      on_restart(free_key, real_param("Gravity", "theta", "1.0", Range::between(0, true, 1, true), "",
+                 "tree opening angle on the cell side (l/theta; with the relative criterion its guard)")),
+      on_restart(free_key, word_param("Gravity", "opening", "relative", {"geometric", "relative"},
+                 "tree: relative: G M l^2 / d^4 <= alpha |a_old| too (GADGET; theta the guard), or geometric: theta alone")),
+      on_restart(free_key, real_param("Gravity", "alpha", "0.02", pos, "",
+                 "relative opening tolerance on the previous acceleration (GADGET's ErrTolForceAcc; 0.02: median force "
+                 "error ~3e-4)")),
       on_restart(free_key, int_param("Gravity", "direct_max_particles", "20000", Range::ge(1), "largest N for the direct solver under auto")),
 
       text_param("Output", "directory", "gcstream-run", "run directory (snapshots, diagnostics, checkpoints, logs)"),
