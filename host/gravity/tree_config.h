@@ -8,6 +8,9 @@ namespace gcstream {
 // Accuracy and tuning of the tree code. The default theta gives a median relative
 // acceleration error of ~5e-4 and a 99th percentile of ~3e-3 on the standard
 // GC-in-subhalo body (gcstream bench tree; tests/tree check <= 1e-3 and <= 1e-2).
+// These are the library's defaults, which the tree tests build on; a run's come from
+// its config (Gravity:opening relative, theta 1.0, alpha 0.02 by default: the
+// convergence study in the README).
 struct TreeConfig {
   // Barnes-Hut tolerance: a cell of side l whose centre of mass is offset by delta from
   // its geometric centre is accepted when the target group's bounding box is farther
