@@ -95,7 +95,7 @@ std::vector<ParamSpec> make_schema() {
                  "fmm opening angle on the cells' extents ((b_T + b_S)/theta; 0.45: median force error ~1e-4)")),
       // The defaults are issue 18's convergence study (README): relative at theta 1.0,
       // alpha 0.02 is within the seed scatter of theta 0.5 on SCo, 13% faster than the
-      // earlier geometric theta 0.9 and with half its median force error.
+      // earlier geometric theta 0.9 and with 0.6x its median force error.
       on_restart(free_key, real_param("Gravity", "theta", "1.0", Range::between(0, true, 1, true), "",
                  "tree opening angle on the cell side (l/theta; with the relative criterion its guard)")),
       on_restart(free_key, word_param("Gravity", "opening", "relative", {"geometric", "relative"},

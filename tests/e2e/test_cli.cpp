@@ -184,7 +184,7 @@ TEST_CASE("a bad GalPot file or points file is one error line naming the file an
 }
 
 TEST_CASE("bench tree reports every solver side by side as JSON records, on a cusp or a core", "[e2e][tree]") {
-  // M0 = 1e6: the King GC and 1333 subhalo particles, small enough for a test.
+  // M0 = 1e6: the King GC and 1327 subhalo particles, small enough for a test.
   const std::string small = "bench tree --sizes 1e6 --thetas 0.9 --sample 200 --repeats 1 --warmup 0 --json - ";
   const auto r = gcstream(small + "--gamma 0 --solvers tree,fmm --fmm-thetas 0.5 --alphas 0.02");
   INFO(r.err);
