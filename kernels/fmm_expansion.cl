@@ -12,6 +12,9 @@
 // Every loop has constant bounds once inlined: fully unrolled, the indices and
 // binomials fold into constants (the looped code was ~10x slower on PoCL).
 
+// Forced: the loops unroll only where order is a constant at the call.
+#define FMM_INLINE inline __attribute__((always_inline))
+
 #ifndef FMM_ORDER
 #define FMM_ORDER 3
 #endif
@@ -41,7 +44,7 @@ inline double fmm_binom(int a, int b) { return fmm_binom_table[a][b]; }
 __constant double fmm_inverse[9] = {0.0, 1.0, 0.5, 1.0 / 3.0, 0.25, 0.2, 1.0 / 6.0, 1.0 / 7.0, 0.125};
 
 // a[idx(n)] for |n| <= order at X (with e^2 in R^2 = X^2 + e^2).
-inline void fmm_derivatives(const double3 X, const double e2, const int order, double* a) {
+FMM_INLINE void fmm_derivatives(const double3 X, const double e2, const int order, double* a) {
   const double R2 = dot(X, X) + e2;
   const double inv_R2 = 1.0 / R2;
   a[0] = sqrt(inv_R2);
@@ -70,7 +73,7 @@ __constant int fmm_src_n[7][3] = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 2}, {1
 
 // Adds to L (orders <= `order`) the expansion about the target centre of a source with
 // Q = (G M, G Sxx, G Syy, G Szz, G Sxy, G Sxz, G Syz) at X = z - c, softening e2.
-inline void fmm_m2l(const double3 X, const double e2, const double* Q, const int order, double* L) {
+FMM_INLINE void fmm_m2l(const double3 X, const double e2, const double* Q, const int order, double* L) {
   double a[FMM_NA];
   fmm_derivatives(X, e2, order + 2, a);
   #pragma unroll
@@ -94,7 +97,7 @@ inline void fmm_m2l(const double3 X, const double e2, const double* Q, const int
 }
 
 // y^k for |k| <= FMM_ORDER.
-inline void fmm_powers(const double3 y, double* yk) {
+FMM_INLINE void fmm_powers(const double3 y, double* yk) {
   yk[0] = 1.0;
   #pragma unroll
   for (int o = 1; o <= FMM_ORDER; ++o)
@@ -110,7 +113,7 @@ inline void fmm_powers(const double3 y, double* yk) {
 }
 
 // The expansion L about z moved to z + d: L'_j = sum_{k >= j} C(k, j) d^(k-j) L_k.
-inline void fmm_l2l(const double* L, const double3 d, double* out) {
+FMM_INLINE void fmm_l2l(const double* L, const double3 d, double* out) {
   double dk[FMM_NL];
   fmm_powers(d, dk);
   #pragma unroll
@@ -137,7 +140,7 @@ inline void fmm_l2l(const double* L, const double3 d, double* out) {
 }
 
 // (a, Phi) at z + y from the expansion: a = -grad Phi.
-inline double4 fmm_l2p(const double* L, const double3 y) {
+FMM_INLINE double4 fmm_l2p(const double* L, const double3 y) {
   double yk[FMM_NL];
   fmm_powers(y, yk);
   double phi = 0.0, gx = 0.0, gy = 0.0, gz = 0.0;
@@ -155,4 +158,73 @@ inline double4 fmm_l2p(const double* L, const double3 y) {
         if (kz > 0) gz += kz * l * yk[fmm_index(kx, ky, kz - 1)];
       }
   return (double4)(-gx, -gy, -gz, phi);
+}
+
+// ---- Float lanes: FMM_LANES source cells at once (explicit vectors on CPUs, 1 on GPUs).
+// The M2L dominates the solver's cost; in double scalar code it ran ~1e7 per second on
+// two cores. Float keeps the expansions' relative rounding at ~1e-6, far below the
+// truncation errors the acceptance criterion allows (>= 1e-5).
+#ifndef FMM_LANES
+#define FMM_LANES 8
+#endif
+#define FMM_CAT2(a, b) a##b
+#define FMM_CAT(a, b) FMM_CAT2(a, b)
+#if FMM_LANES == 1
+typedef float fmm_vec;
+#define FMM_VLOAD(p) (*(p))
+#define FMM_VSTORE(v, p) (*(p) = (v))
+#else
+typedef FMM_CAT(float, FMM_LANES) fmm_vec;
+#define FMM_VLOAD(p) FMM_CAT(vload, FMM_LANES)(0, p)
+#define FMM_VSTORE(v, p) FMM_CAT(vstore, FMM_LANES)(v, 0, p)
+#endif
+
+// fmm_derivatives, lane by lane, to order FMM_ORDER + 2.
+FMM_INLINE void fmm_derivatives_lanes(const fmm_vec x, const fmm_vec y, const fmm_vec z, const fmm_vec e2,
+                                      fmm_vec* a) {
+  const fmm_vec inv_R2 = 1.0f / (x * x + y * y + z * z + e2);
+  a[0] = sqrt(inv_R2);
+  #pragma unroll
+  for (int o = 1; o <= FMM_ORDER + 2; ++o) {
+    #pragma unroll
+    for (int t = 0; t <= o; ++t) {
+      #pragma unroll
+      for (int nz = 0; nz <= t; ++nz) {
+        const int ny = t - nz, nx = o - t;
+        fmm_vec s1 = 0.0f, s2 = 0.0f;
+        if (nx > 0) s1 += x * a[fmm_index(nx - 1, ny, nz)];
+        if (ny > 0) s1 += y * a[fmm_index(nx, ny - 1, nz)];
+        if (nz > 0) s1 += z * a[fmm_index(nx, ny, nz - 1)];
+        if (nx > 1) s2 += a[fmm_index(nx - 2, ny, nz)];
+        if (ny > 1) s2 += a[fmm_index(nx, ny - 2, nz)];
+        if (nz > 1) s2 += a[fmm_index(nx, ny, nz - 2)];
+        a[fmm_index(nx, ny, nz)] = -((float)(2 * o - 1) * s1 + (float)(o - 1) * s2) * inv_R2 * (1.0f / o);
+      }
+    }
+  }
+}
+
+// fmm_m2l lane by lane into the lanes' accumulators L (FMM_NL of them): Q as in fmm_m2l.
+FMM_INLINE void fmm_m2l_lanes(const fmm_vec x, const fmm_vec y, const fmm_vec z, const fmm_vec e2,
+                              const fmm_vec* Q, fmm_vec* L) {
+  fmm_vec a[FMM_NA];
+  fmm_derivatives_lanes(x, y, z, e2, a);
+  #pragma unroll
+  for (int o = 0; o <= FMM_ORDER; ++o) {
+    #pragma unroll
+    for (int t = 0; t <= o; ++t) {
+      #pragma unroll
+      for (int kz = 0; kz <= t; ++kz) {
+        const int ky = t - kz, kx = o - t;
+        fmm_vec s = 0.0f;
+        #pragma unroll
+        for (int q = 0; q < 7; ++q) {
+          const int nx = fmm_src_n[q][0], ny = fmm_src_n[q][1], nz = fmm_src_n[q][2];
+          const float c = fmm_binom(nx + kx, kx) * fmm_binom(ny + ky, ky) * fmm_binom(nz + kz, kz);
+          s += Q[q] * c * a[fmm_index(nx + kx, ny + ky, nz + kz)];
+        }
+        L[fmm_index(kx, ky, kz)] -= s;
+      }
+    }
+  }
 }

@@ -1,5 +1,7 @@
 // The cell-cell solver: a dual tree walk, one tree level per launch, with local Taylor
-// expansions passed down the tree (falcON, PKDGRAV, GADGET-4's FMM), in double.
+// expansions passed down the tree (falcON, PKDGRAV, GADGET-4's FMM). Expansions are kept
+// in double; M2L runs on float lanes of source cells (fmm_expansion.cl), particle pairs
+// on float target vectors (vector_math.cl).
 //
 // Every node T (a target cell) inherits its parent's local expansion (moved to T's centre
 // of mass) and its parent's list of pending source cells. Each pending source S, and its
@@ -85,20 +87,78 @@ inline double fmm_cell_e2(const double h, const double8 q) { return h * h + 2.0 
 
 // Source cell (c, q)'s monopole + quadrupole into the expansion L (up to `order`) about
 // a point at X - c.xyz = X_rel from it, whose targets have half-softening h.
-inline void fmm_m2l_cell(const double3 X_rel, const double h, const double4 c, const double8 q, const int order,
+FMM_INLINE void fmm_m2l_cell(const double3 X_rel, const double h, const double4 c, const double8 q, const int order,
                          double* L) {
   double Q[7];
   fmm_source_terms(c, q, Q);
   fmm_m2l(X_rel, fmm_cell_e2(h, q), Q, order, L);
 }
 
-// Source cell (c, q) into target cell (ct, st)'s expansions: slot 0 for its targets of
-// half-softening h_max, slot 1 (L + FMM_NL) for those of h_min. Returns the M2L count.
-inline uint fmm_m2l_slots(const double4 ct, const double4 st, const double4 c, const double8 q, double* L) {
-  fmm_m2l_cell(ct.xyz - c.xyz, st.y, c, q, FMM_ORDER, L);
-  if (st.z == st.y) return 1;
-  fmm_m2l_cell(ct.xyz - c.xyz, st.z, c, q, FMM_ORDER, L + FMM_NL);
-  return 2;
+// Accepted source cells wait here until they fill the float lanes (fmm_m2l_lanes);
+// L holds the lanes' sums for the target's slots: slot 0 for its targets of
+// half-softening h_max, slot 1 (L + FMM_NL) for those of h_min.
+typedef struct {
+  float x[FMM_LANES], y[FMM_LANES], z[FMM_LANES], h1[FMM_LANES], h2[FMM_LANES], q[7][FMM_LANES];
+  uint n;
+  fmm_vec L[2 * FMM_NL];
+} fmm_m2l_batch;
+
+inline void fmm_batch_begin(fmm_m2l_batch* b) {
+  b->n = 0;
+  for (int k = 0; k < 2 * FMM_NL; ++k) b->L[k] = 0.0f;
+}
+
+// The waiting sources into the target's slots (size st); empty lanes hold no mass.
+__attribute__((noinline)) void fmm_batch_flush(fmm_m2l_batch* b, const double4 st) {
+  if (b->n == 0) return;
+  for (uint l = b->n; l < FMM_LANES; ++l) {
+    b->x[l] = 1.0f;
+    b->y[l] = b->z[l] = b->h1[l] = b->h2[l] = 0.0f;
+    for (int k = 0; k < 7; ++k) b->q[k][l] = 0.0f;
+  }
+  fmm_vec Q[7];
+  for (int k = 0; k < 7; ++k) Q[k] = FMM_VLOAD(b->q[k]);
+  const fmm_vec x = FMM_VLOAD(b->x), y = FMM_VLOAD(b->y), z = FMM_VLOAD(b->z);
+  const fmm_vec h1 = FMM_VLOAD(b->h1), h2 = FMM_VLOAD(b->h2);
+  const int slots = st.z == st.y ? 1 : 2;
+  for (int slot = 0; slot < slots; ++slot) {
+    // e^2 of a target with half-softening h: sum m (h + h_j)^2 / M (fmm_cell_e2).
+    const float h = slot == 0 ? (float)st.y : (float)st.z;
+    fmm_m2l_lanes(x, y, z, h * h + 2.0f * h * h1 + h2, Q, b->L + slot * FMM_NL);
+  }
+  b->n = 0;
+}
+
+// Source cell (c, q) into target cell (ct, st)'s expansions. Returns the M2L count.
+inline uint fmm_batch_push(fmm_m2l_batch* b, const double4 ct, const double4 st, const double4 c, const double8 q) {
+  const uint l = b->n++;
+  b->x[l] = (float)(ct.x - c.x);
+  b->y[l] = (float)(ct.y - c.y);
+  b->z[l] = (float)(ct.z - c.z);
+  b->h1[l] = (float)q.s6;
+  b->h2[l] = (float)q.s7;
+  b->q[0][l] = (float)c.w;
+  b->q[1][l] = (float)q.s0;
+  b->q[2][l] = (float)q.s1;
+  b->q[3][l] = (float)q.s2;
+  b->q[4][l] = (float)q.s3;
+  b->q[5][l] = (float)q.s4;
+  b->q[6][l] = (float)q.s5;
+  if (b->n == FMM_LANES) fmm_batch_flush(b, st);
+  return st.z == st.y ? 1 : 2;
+}
+
+// The last sources, and the lanes' sums added to the double expansions L (in a fixed
+// order: a subset's forces stay bitwise those of a full evaluation).
+inline void fmm_batch_finish(fmm_m2l_batch* b, const double4 st, double* L) {
+  fmm_batch_flush(b, st);
+  for (int k = 0; k < 2 * FMM_NL; ++k) {
+    float lanes[FMM_LANES];
+    FMM_VSTORE(b->L[k], lanes);
+    double sum = 0.0;
+    for (int l = 0; l < FMM_LANES; ++l) sum += lanes[l];
+    L[k] += sum;
+  }
 }
 
 // The slot of a node (size st) that serves targets of half-softening h.
@@ -144,13 +204,15 @@ inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, co
                               double* L, __global uint* out, uint* m2l) {
   const bool expandable = st.w != 0.0;
   uint deferred = 0;
+  fmm_m2l_batch batch;
+  fmm_batch_begin(&batch);
   fmm_source_walk walk = fmm_walk_begin();
   uint s;
   while (fmm_walk_next(&walk, pending, n_pending, &s)) {
     const double4 cs = cell[s], ss = size[s];
     const uint4 nd = node[s];
     if (expandable && fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
-      if (pass > 0) *m2l += fmm_m2l_slots(ct, st, cs, quad[s], L);
+      if (pass > 0) *m2l += fmm_batch_push(&batch, ct, st, cs, quad[s]);
     } else if ((nd.w >> 8) == 0 || ss.x <= st.x) {
       if (pass == 1) out[deferred] = s;
       ++deferred;
@@ -158,7 +220,27 @@ inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, co
       fmm_walk_split(&walk, nd);
     }
   }
+  if (pass > 0) fmm_batch_finish(&batch, st, L);
   return deferred;
+}
+
+// Target vectors of a leaf chunk, for the particle pairs (VW lanes, vector_math.cl).
+#define FMM_TV ((FMM_CHUNK + VW - 1) / VW)
+// Source particles summed in float between moves of the sums into double.
+#define FMM_P2P_FLUSH 128
+
+// The chunk's float pair sums (in gc_softened_pair's units of 2/r) into acc, then zeroed.
+inline void fmm_p2p_flush(floatv* bx, floatv* by, floatv* bz, floatv* bp, const uint nt, double4* acc) {
+  for (uint v = 0; v < FMM_TV; ++v) {
+    float lx[VW], ly[VW], lz[VW], lp[VW];
+    vstorev(bx[v], 0, lx);
+    vstorev(by[v], 0, ly);
+    vstorev(bz[v], 0, lz);
+    vstorev(bp[v], 0, lp);
+    for (uint l = 0; l < VW && v * VW + l < nt; ++l)
+      acc[v * VW + l] += (double4)(0.125 * lx[l], 0.125 * ly[l], 0.125 * lz[l], 0.5 * lp[l]);
+    bx[v] = by[v] = bz[v] = bp[v] = 0.0f;
+  }
 }
 
 __kernel void fmm_level(const uint level, const uint first, const uint count, __global const uint4* node,
@@ -166,7 +248,7 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
                         __global const double4* size, __global const uint* node_active, __global double* expansion,
                         __global uint2* node_list, __global const uint* items_in, __global uint* items_out,
                         const uint items_cap, __global uint* items_used, const double inv_theta,
-                        const double soft_open, const double G, __global const double4* src_double,
+                        const double soft_open, const double G, __global const float4* src, __global const double4* src_double,
                         __global const float* src_half_eps, __global const uint* order,
                         __global const uint* active_flag, const int use_active, __global double4* acc_pot,
                         __global uint4* stats) {
@@ -236,6 +318,25 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       xt[l] = src_double[tg[l]].xyz;
       ht[l] = src_half_eps[tg[l]];
     }
+    // The targets again as float lanes for the particle pairs (lanes past nt repeat the
+    // last target; their sums are dropped).
+    float tx[FMM_TV * VW], ty[FMM_TV * VW], tz[FMM_TV * VW], th[FMM_TV * VW];
+    uint tid[FMM_TV * VW];
+    for (uint l = 0; l < FMM_TV * VW; ++l)
+      gc_load_target(l, tg[min(l, nt - 1)], src, src_half_eps, tx, ty, tz, th, tid);
+    floatv xi[FMM_TV], yi[FMM_TV], zi[FMM_TV], hi[FMM_TV], bx[FMM_TV], by[FMM_TV], bz[FMM_TV], bp[FMM_TV];
+    uintv ti[FMM_TV];
+    for (uint v = 0; v < FMM_TV; ++v) {
+      xi[v] = vloadv(v, tx);
+      yi[v] = vloadv(v, ty);
+      zi[v] = vloadv(v, tz);
+      hi[v] = vloadv(v, th);
+      ti[v] = vloadv(v, tid);
+      bx[v] = by[v] = bz[v] = bp[v] = 0.0f;
+    }
+    uint since_flush = 0;
+    fmm_m2l_batch batch;
+    fmm_batch_begin(&batch);
     fmm_source_walk walk = fmm_walk_begin();
     uint s;
     while (fmm_walk_next(&walk, pending, n_pending, &s)) {
@@ -244,7 +345,7 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       if (fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
         const double8 q = quad[s];
         if (expandable) {
-          if (chunk == 0) m2l += fmm_m2l_slots(ct, st, cs, q, L);
+          if (chunk == 0) m2l += fmm_batch_push(&batch, ct, st, cs, q);
         } else {
           // A third softening: each target with its own pair softening (Lt = Phi, grad Phi).
           for (uint l = 0; l < nt; ++l) {
@@ -257,23 +358,22 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       } else if ((ns.w >> 8) > 0) {
         fmm_walk_split(&walk, ns);
       } else {
-        for (uint i = ns.x; i < ns.x + ns.y; ++i) {
-          const double4 sj = src_double[i];
-          const double gm = G * sj.w, hj = src_half_eps[i];
-          for (uint l = 0; l < nt; ++l) {
-            const double3 d = sj.xyz - xt[l];
-            const double e = ht[l] + hj;
-            const double r2 = dot(d, d) + e * e;
-            // The self-pair, and coincident point masses (as on the host), add nothing.
-            if (tg[l] == i || r2 == 0.0) continue;
-            const double w = rsqrt(r2);
-            const double mw = gm * w;
-            acc[l] += (double4)(mw * w * w * d, -mw);
-          }
+        for (uint j = ns.x; j < ns.x + ns.y; ++j) {
+          const float4 sj = src[j];
+          const float hj = src_half_eps[j];
+          for (uint v = 0; v < FMM_TV; ++v)
+            gc_softened_pair(sj, hj, xi[v], yi[v], zi[v], hi[v], ti[v] == (uintv)(j), &bx[v], &by[v], &bz[v],
+                             &bp[v]);
+        }
+        if ((since_flush += ns.y) >= FMM_P2P_FLUSH) {
+          fmm_p2p_flush(bx, by, bz, bp, nt, acc);
+          since_flush = 0;
         }
         p2p += ns.y * nt;
       }
     }
+    fmm_p2p_flush(bx, by, bz, bp, nt, acc);
+    if (chunk == 0 && expandable) fmm_batch_finish(&batch, st, L);
     for (uint l = 0; l < nt; ++l)
       acc_pot[order[tg[l]]] = acc[l] + fmm_l2p(L + fmm_slot(st, ht[l]) * FMM_NL, xt[l] - ct.xyz);
     stored += nt;

@@ -38,6 +38,7 @@ KernelProfile gpu_entry() {
   p.tree_vector_width = 8;
   p.tree_group_vectors = 2;
   p.tree_walk_group = 64;
+  p.fmm_lanes = 1;
   p.scan_group = 256;
   p.sort_chunks = 1024;
   p.single_item_groups = false;
@@ -83,6 +84,7 @@ void fit_to_device(KernelProfile& p, const DeviceInfo& d) {
   if (!p.gpu_shapes) {
     p.direct_vector_width = std::min(p.direct_vector_width, native_lanes(d));
     p.tree_vector_width = std::min(p.tree_vector_width, native_lanes(d));
+    p.fmm_lanes = std::min(p.fmm_lanes, native_lanes(d));
   }
   const auto cap = [&](unsigned& g) {
     g = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(g, d.max_work_group_size)));
@@ -139,6 +141,8 @@ std::vector<std::pair<std::string, std::string>> KernelProfile::describe() const
                                     (tree_walk_group == 1 ? std::string("one item per group")
                                                           : "groups of " + s(tree_walk_group)) +
                                     ", " + rsqrt);
+  out.emplace_back("fmm", fmm_lanes == 1 ? std::string("scalar float M2L")
+                                         : "float" + s(fmm_lanes) + " M2L lanes");
   out.emplace_back("tree scan", scan_group == 1 ? std::string("single item") : s(scan_group) + " items in one group");
   out.emplace_back("radix sort", s(sort_chunks) + " chunks, " +
                                      (single_item_groups ? "one item per group" : "driver-chosen groups"));

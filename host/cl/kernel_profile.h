@@ -37,6 +37,9 @@ struct KernelProfile {
   unsigned tree_group_vectors = 2;
   unsigned tree_walk_group = 1;
 
+  // FMM: source cells per float vector in its M2L (1: scalar, as GPUs want).
+  unsigned fmm_lanes = 16;
+
   // Tree build: the exclusive scan runs in one group of scan_group items; the radix
   // sort over sort_chunks work items; single_item_groups launches the chunked kernels
   // (sort, bounding box) with one item per group (CPU tasks) instead of the driver's choice.

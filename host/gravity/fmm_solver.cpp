@@ -46,9 +46,16 @@ FmmSolver::FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config)
       single_item_groups_(cl::kernel_profile(rt_->info()).single_item_groups) {
   if (!rt_->info().fp64)
     throw std::runtime_error("device " + rt_->info().name + " lacks cl_khr_fp64, which gcstream needs for particle state");
-  const std::string options =
-      "-DFMM_CHUNK=" + std::to_string(config_.leaf_size) + " -DFMM_ORDER=" + std::to_string(config_.order);
-  const auto& program = rt_->program({"common.cl", "tree_targets.cl", "fmm_expansion.cl", "fmm_walk.cl"}, options);
+  // M2L over fmm_lanes source cells, particle pairs over the tree walk's float vectors.
+  const cl::KernelProfile profile = cl::kernel_profile(rt_->info());
+  const bool request_x86 = profile.rsqrt == "auto" || profile.rsqrt == "x86";
+  const std::string options = cl::rsqrt_options(profile.rsqrt, request_x86) +
+                              " -DVW=" + std::to_string(profile.tree_vector_width) +
+                              " -DFMM_CHUNK=" + std::to_string(config_.leaf_size) +
+                              " -DFMM_ORDER=" + std::to_string(config_.order) +
+                              " -DFMM_LANES=" + std::to_string(profile.fmm_lanes);
+  const auto& program = rt_->program(
+      {"common.cl", "vector_math.cl", "tree_targets.cl", "fmm_expansion.cl", "fmm_walk.cl"}, options);
   cl::checked("creating the fmm kernels", [&] {
     cells_ = ::cl::Kernel(program, "fmm_cells");
     mark_nodes_ = ::cl::Kernel(program, "fmm_mark_nodes");
@@ -175,6 +182,7 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
         level_.setArg(a++, 1.0 / config_.theta);
         level_.setArg(a++, config_.soft_open);
         level_.setArg(a++, G);
+        level_.setArg(a++, tree_.src.buffer());
         level_.setArg(a++, tree_.src_double.buffer());
         level_.setArg(a++, tree_.src_half_eps.buffer());
         level_.setArg(a++, tree_.order.buffer());

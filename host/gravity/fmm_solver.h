@@ -33,15 +33,11 @@ struct FmmConfig {
 };
 
 // A dual tree walk with local Taylor expansions (order 5 by default) passed down the tree and
-// monopole + quadrupole sources (kernels/fmm_expansion.cl, fmm_walk.cl), in double,
-// on the tree of TreeBuilder. One launch per tree level; a target's force depends only
+// monopole + quadrupole sources (kernels/fmm_expansion.cl, fmm_walk.cl), on the tree of
+// TreeBuilder: M2L in float lanes of source cells, particle pairs in float target vectors,
+// expansions, L2L and L2P in double. One launch per tree level; a target's force depends only
 // on the nodes above it, so an active subset runs only the nodes holding active
 // particles and gets bitwise the forces of a full evaluation.
-// Not yet fast on a CPU: on the 1.43e5 bench body (gcstream bench tree, 2 loaded cores)
-// it takes 14 s per evaluation at theta 0.5 (median 1.0e-4, p99 1.1e-3), the tree 0.47 s
-// at theta 0.9 (5.8e-4 / 3.6e-3): ~1.7e7 scalar double M2L of order 5 (~1 us each on
-// PoCL) and double P2P dominate. Quadrupole sources limit theta; octupole sources,
-// mutual M2L and float SIMD P2P (as tree_walk.cl) are the next steps.
 class FmmSolver final : public ForceSolver {
  public:
   explicit FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config = {});

@@ -31,7 +31,7 @@ TEST_CASE("gcstream devices --kernels says what each kernel gets, and GCSTREAM_K
   for (const auto& d : doc) {
     INFO(d.dump());
     REQUIRE(d.contains("kernels"));
-    for (const char* family : {"entry", "direct", "tree walk", "tree scan", "radix sort", "host field", "direct_built"})
+    for (const char* family : {"entry", "direct", "tree walk", "fmm", "tree scan", "radix sort", "host field", "direct_built"})
       CHECK(d["kernels"].contains(family));
   }
   const auto gpu = gcstream("devices --kernels --json -", "GCSTREAM_KERNEL_PROFILE=gpu");
