@@ -1,12 +1,13 @@
 // Cartesian Taylor expansions of the Plummer-softened potential for the cell-cell
-// solver (fmm_walk.cl), in double precision.
+// solver (fmm_walk.cl): in double, and in float lanes of source cells (the M2L).
 //
 // f(X) = (X^2 + e^2)^-1/2 and its Taylor coefficients a_n = D^n f / n! (multi-index n)
 // obey the recurrence of the unsoftened 1/r, because only R^2 grad f = -X f enters it:
 //   |n| R^2 a_n = -(2|n| - 1) sum_i X_i a_{n-e_i} - (|n| - 1) sum_i a_{n-2e_i}.
-// A source cell (centre of mass c, G M, second moments G S) seen from a target centre z
-// gives the local expansion Phi(z + y) = sum_k L_k y^k (|k| <= FMM_ORDER) with
-//   L_k = -sum_n Q_n C(n+k, k) a_{n+k}(z - c),   Q_0 = G M, Q_{e_i+e_j} = G S_ij,
+// A source cell (centre of mass c, G M, second moments G S, third moments G O) seen from
+// a target centre z gives the local expansion Phi(z + y) = sum_k L_k y^k (|k| <= FMM_ORDER)
+//   L_k = -sum_n Q_n C(n+k, k) a_{n+k}(z - c),   Q_n = (-1)^|n| G sum m d^n (d = x - c):
+// Q_0 = G M, Q_{e_i+e_j} = G S_ij, Q_n = -G O_n at |n| = 3, with
 // C(n+k, k) = prod_i binom(n_i + k_i, k_i) (the dipole vanishes about the centre of mass).
 // Coefficients are stored by total order, then by (ny + nz), then nz (fmm_index).
 // Every loop has constant bounds once inlined: fully unrolled, the indices and
@@ -20,28 +21,35 @@
 #endif
 #define FMM_COEFFS(p) (((p) + 1) * ((p) + 2) * ((p) + 3) / 6)
 #define FMM_NL FMM_COEFFS(FMM_ORDER)       // local coefficients
-#define FMM_NA FMM_COEFFS(FMM_ORDER + 2)   // derivatives of f needed with a quadrupole source
+// Source multipoles up to this order: 2 (monopole + quadrupole, 7 terms) or 3 (and the
+// octupole, 17 terms); the dipole vanishes about the centre of mass.
+#ifndef FMM_SOURCE_ORDER
+#define FMM_SOURCE_ORDER 3
+#endif
+#define FMM_SRC_TERMS (FMM_SOURCE_ORDER == 3 ? 17 : 7)
+#define FMM_NA FMM_COEFFS(FMM_ORDER + FMM_SOURCE_ORDER)  // derivatives of f the M2L needs
 
 inline int fmm_index(int nx, int ny, int nz) {
   const int o = nx + ny + nz, t = ny + nz;
   return o * (o + 1) * (o + 2) / 6 + t * (t + 1) / 2 + nz;
 }
 
-// binom(a, b) for a, b <= 8 (orders up to 6 with a quadrupole source).
-__constant double fmm_binom_table[9][9] = {
-    {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
-    {1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
-    {1.0, 2.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
-    {1.0, 3.0, 3.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0},
-    {1.0, 4.0, 6.0, 4.0, 1.0, 0.0, 0.0, 0.0, 0.0},
-    {1.0, 5.0, 10.0, 10.0, 5.0, 1.0, 0.0, 0.0, 0.0},
-    {1.0, 6.0, 15.0, 20.0, 15.0, 6.0, 1.0, 0.0, 0.0},
-    {1.0, 7.0, 21.0, 35.0, 35.0, 21.0, 7.0, 1.0, 0.0},
-    {1.0, 8.0, 28.0, 56.0, 70.0, 56.0, 28.0, 8.0, 1.0}};
+// binom(a, b) for a, b <= 9 (orders up to 6 with an octupole source).
+__constant double fmm_binom_table[10][10] = {
+    {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 2.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 3.0, 3.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 4.0, 6.0, 4.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 5.0, 10.0, 10.0, 5.0, 1.0, 0.0, 0.0, 0.0, 0.0},
+    {1.0, 6.0, 15.0, 20.0, 15.0, 6.0, 1.0, 0.0, 0.0, 0.0},
+    {1.0, 7.0, 21.0, 35.0, 35.0, 21.0, 7.0, 1.0, 0.0, 0.0},
+    {1.0, 8.0, 28.0, 56.0, 70.0, 56.0, 28.0, 8.0, 1.0, 0.0},
+    {1.0, 9.0, 36.0, 84.0, 126.0, 126.0, 84.0, 36.0, 9.0, 1.0}};
 inline double fmm_binom(int a, int b) { return fmm_binom_table[a][b]; }
 
-// 1/o for the recurrence (o <= 8).
-__constant double fmm_inverse[9] = {0.0, 1.0, 0.5, 1.0 / 3.0, 0.25, 0.2, 1.0 / 6.0, 1.0 / 7.0, 0.125};
+// 1/o for the recurrence (o <= 9).
+__constant double fmm_inverse[10] = {0.0, 1.0, 0.5, 1.0 / 3.0, 0.25, 0.2, 1.0 / 6.0, 1.0 / 7.0, 0.125, 1.0 / 9.0};
 
 // a[idx(n)] for |n| <= order at X (with e^2 in R^2 = X^2 + e^2).
 FMM_INLINE void fmm_derivatives(const double3 X, const double e2, const int order, double* a) {
@@ -68,14 +76,18 @@ FMM_INLINE void fmm_derivatives(const double3 X, const double e2, const int orde
   }
 }
 
-// The seven source terms: monopole and the six second moments (n = 2e_i or e_i + e_j).
-__constant int fmm_src_n[7][3] = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 2}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1}};
+// The source terms: monopole, the six second moments (n = 2e_i or e_i + e_j) and the ten
+// third moments, in the order of fmm_source_terms.
+__constant int fmm_src_n[17][3] = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 2}, {1, 1, 0}, {1, 0, 1},
+                                   {0, 1, 1}, {3, 0, 0}, {0, 3, 0}, {0, 0, 3}, {2, 1, 0}, {2, 0, 1},
+                                   {1, 2, 0}, {0, 2, 1}, {1, 0, 2}, {0, 1, 2}, {1, 1, 1}};
 
 // Adds to L (orders <= `order`) the expansion about the target centre of a source with
-// Q = (G M, G Sxx, G Syy, G Szz, G Sxy, G Sxz, G Syz) at X = z - c, softening e2.
+// terms Q (Q_n = (-1)^|n| G sum m d^n, d = x - c: G M, G S_ij, -G O_ijk) at X = z - c,
+// softening e2.
 FMM_INLINE void fmm_m2l(const double3 X, const double e2, const double* Q, const int order, double* L) {
   double a[FMM_NA];
-  fmm_derivatives(X, e2, order + 2, a);
+  fmm_derivatives(X, e2, order + FMM_SOURCE_ORDER, a);
   #pragma unroll
   for (int o = 0; o <= order; ++o) {
     #pragma unroll
@@ -85,7 +97,7 @@ FMM_INLINE void fmm_m2l(const double3 X, const double e2, const double* Q, const
         const int ky = t - kz, kx = o - t;
         double s = 0.0;
         #pragma unroll
-        for (int q = 0; q < 7; ++q) {
+        for (int q = 0; q < FMM_SRC_TERMS; ++q) {
           const int nx = fmm_src_n[q][0], ny = fmm_src_n[q][1], nz = fmm_src_n[q][2];
           const double c = fmm_binom(nx + kx, kx) * fmm_binom(ny + ky, ky) * fmm_binom(nz + kz, kz);
           s += Q[q] * c * a[fmm_index(nx + kx, ny + ky, nz + kz)];
@@ -179,13 +191,13 @@ typedef FMM_CAT(float, FMM_LANES) fmm_vec;
 #define FMM_VSTORE(v, p) FMM_CAT(vstore, FMM_LANES)(v, 0, p)
 #endif
 
-// fmm_derivatives, lane by lane, to order FMM_ORDER + 2.
+// fmm_derivatives, lane by lane, to order FMM_ORDER + FMM_SOURCE_ORDER.
 FMM_INLINE void fmm_derivatives_lanes(const fmm_vec x, const fmm_vec y, const fmm_vec z, const fmm_vec e2,
                                       fmm_vec* a) {
   const fmm_vec inv_R2 = 1.0f / (x * x + y * y + z * z + e2);
   a[0] = sqrt(inv_R2);
   #pragma unroll
-  for (int o = 1; o <= FMM_ORDER + 2; ++o) {
+  for (int o = 1; o <= FMM_ORDER + FMM_SOURCE_ORDER; ++o) {
     #pragma unroll
     for (int t = 0; t <= o; ++t) {
       #pragma unroll
@@ -218,7 +230,7 @@ FMM_INLINE void fmm_m2l_lanes(const fmm_vec x, const fmm_vec y, const fmm_vec z,
         const int ky = t - kz, kx = o - t;
         fmm_vec s = 0.0f;
         #pragma unroll
-        for (int q = 0; q < 7; ++q) {
+        for (int q = 0; q < FMM_SRC_TERMS; ++q) {
           const int nx = fmm_src_n[q][0], ny = fmm_src_n[q][1], nz = fmm_src_n[q][2];
           const float c = fmm_binom(nx + kx, kx) * fmm_binom(ny + ky, ky) * fmm_binom(nz + kz, kz);
           s += Q[q] * c * a[fmm_index(nx + kx, ny + ky, nz + kz)];

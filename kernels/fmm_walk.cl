@@ -29,11 +29,15 @@
 #define FMM_CHUNK 16
 #endif
 
-// Per node: cell = (com, G M), quad = (G S, <h>, <h^2>), size = (b, h_max, h_min, E), with
-// E = 1 when the node's softenings take at most two values (it can hold expansions).
+// Per node: cell = (com, G M), quad = (G S, <h>, <h^2>), oct = -G O (the third moments
+// O_n = sum m d^n about the centre of mass, |n| = 3, in fmm_src_n's order from entry 7),
+// size = (b, h_max, h_min, E), with E = 1 when the node's softenings take at most two
+// values (it can hold expansions). The octupole is summed over the node's particles
+// (O(N) per tree level, as the softening range).
 __kernel void fmm_cells(const uint n_nodes, const double G, __global const uint4* node, __global const double4* com_m,
                         __global const double8* second, __global const double* b_max,
-                        __global const float* src_half_eps, __global double4* cell, __global double8* quad,
+                        __global const double4* src_double, __global const float* src_half_eps,
+                        __global double4* cell, __global double8* quad, __global double16* oct,
                         __global double4* size, __global uint* parent) {
   const uint k = get_global_id(0);
   if (k >= n_nodes) return;
@@ -43,10 +47,27 @@ __kernel void fmm_cells(const uint n_nodes, const double G, __global const uint4
   cell[k] = (double4)(cm.xyz, G * cm.w);
   quad[k] = (double8)(G * s.s0, G * s.s1, G * s.s2, G * s.s3, G * s.s4, G * s.s5, s.s6, s.s7);
   float lo = INFINITY, hi = 0.0f;
+  double16 o = (double16)(0.0);
   for (uint i = nd.x; i < nd.x + nd.y; ++i) {
     lo = fmin(lo, src_half_eps[i]);
     hi = fmax(hi, src_half_eps[i]);
+    if (FMM_SOURCE_ORDER == 3) {
+      const double4 p = src_double[i];
+      const double3 d = p.xyz - cm.xyz;
+      const double mx = p.w * d.x, my = p.w * d.y, mz = p.w * d.z;
+      o.s0 += mx * d.x * d.x;
+      o.s1 += my * d.y * d.y;
+      o.s2 += mz * d.z * d.z;
+      o.s3 += mx * d.x * d.y;
+      o.s4 += mx * d.x * d.z;
+      o.s5 += mx * d.y * d.y;
+      o.s6 += my * d.y * d.z;
+      o.s7 += mx * d.z * d.z;
+      o.s8 += my * d.z * d.z;
+      o.s9 += mx * d.y * d.z;
+    }
   }
+  oct[k] = -G * o;
   bool two_valued = true;
   for (uint i = nd.x; i < nd.x + nd.y && two_valued; ++i) two_valued = src_half_eps[i] == lo || src_half_eps[i] == hi;
   size[k] = (double4)(b_max[k], hi, lo, two_valued ? 1.0 : 0.0);
@@ -68,11 +89,13 @@ __kernel void fmm_mark_nodes(const uint n_nodes, const uint n, __global const ui
 
 inline bool fmm_accept(const double4 ct, const double4 st, const double4 cs, const double4 ss, const double inv_theta,
                        const double soft_open) {
-  const double d = length(ct.xyz - cs.xyz);
-  return d > (st.x + ss.x) * inv_theta && d - st.x > soft_open * (st.y + ss.y);
+  // d > (b_T + b_S) / theta and d - b_T > soft_open (h_T + h_S), compared squared.
+  const double3 r = ct.xyz - cs.xyz;
+  const double reach = fmax((st.x + ss.x) * inv_theta, st.x + soft_open * (st.y + ss.y));
+  return dot(r, r) > reach * reach;
 }
 
-inline void fmm_source_terms(const double4 c, const double8 q, double* Q) {
+inline void fmm_source_terms(const double4 c, const double8 q, const double16 o, double* Q) {
   Q[0] = c.w;
   Q[1] = q.s0;
   Q[2] = q.s1;
@@ -80,17 +103,29 @@ inline void fmm_source_terms(const double4 c, const double8 q, double* Q) {
   Q[4] = q.s3;
   Q[5] = q.s4;
   Q[6] = q.s5;
+  if (FMM_SRC_TERMS == 17) {
+    Q[7] = o.s0;
+    Q[8] = o.s1;
+    Q[9] = o.s2;
+    Q[10] = o.s3;
+    Q[11] = o.s4;
+    Q[12] = o.s5;
+    Q[13] = o.s6;
+    Q[14] = o.s7;
+    Q[15] = o.s8;
+    Q[16] = o.s9;
+  }
 }
 
 // e^2 of a target with half-softening h against a cell: sum m (h + h_j)^2 / M.
 inline double fmm_cell_e2(const double h, const double8 q) { return h * h + 2.0 * h * q.s6 + q.s7; }
 
-// Source cell (c, q)'s monopole + quadrupole into the expansion L (up to `order`) about
-// a point at X - c.xyz = X_rel from it, whose targets have half-softening h.
-FMM_INLINE void fmm_m2l_cell(const double3 X_rel, const double h, const double4 c, const double8 q, const int order,
-                         double* L) {
-  double Q[7];
-  fmm_source_terms(c, q, Q);
+// Source cell (c, q, o)'s multipoles into the expansion L (up to `order`) about a point
+// at X - c.xyz = X_rel from it, whose targets have half-softening h.
+FMM_INLINE void fmm_m2l_cell(const double3 X_rel, const double h, const double4 c, const double8 q, const double16 o,
+                             const int order, double* L) {
+  double Q[17];
+  fmm_source_terms(c, q, o, Q);
   fmm_m2l(X_rel, fmm_cell_e2(h, q), Q, order, L);
 }
 
@@ -98,7 +133,7 @@ FMM_INLINE void fmm_m2l_cell(const double3 X_rel, const double h, const double4 
 // L holds the lanes' sums for the target's slots: slot 0 for its targets of
 // half-softening h_max, slot 1 (L + FMM_NL) for those of h_min.
 typedef struct {
-  float x[FMM_LANES], y[FMM_LANES], z[FMM_LANES], h1[FMM_LANES], h2[FMM_LANES], q[7][FMM_LANES];
+  float x[FMM_LANES], y[FMM_LANES], z[FMM_LANES], h1[FMM_LANES], h2[FMM_LANES], q[FMM_SRC_TERMS][FMM_LANES];
   uint n;
   fmm_vec L[2 * FMM_NL];
 } fmm_m2l_batch;
@@ -114,10 +149,10 @@ __attribute__((noinline)) void fmm_batch_flush(fmm_m2l_batch* b, const double4 s
   for (uint l = b->n; l < FMM_LANES; ++l) {
     b->x[l] = 1.0f;
     b->y[l] = b->z[l] = b->h1[l] = b->h2[l] = 0.0f;
-    for (int k = 0; k < 7; ++k) b->q[k][l] = 0.0f;
+    for (int k = 0; k < FMM_SRC_TERMS; ++k) b->q[k][l] = 0.0f;
   }
-  fmm_vec Q[7];
-  for (int k = 0; k < 7; ++k) Q[k] = FMM_VLOAD(b->q[k]);
+  fmm_vec Q[FMM_SRC_TERMS];
+  for (int k = 0; k < FMM_SRC_TERMS; ++k) Q[k] = FMM_VLOAD(b->q[k]);
   const fmm_vec x = FMM_VLOAD(b->x), y = FMM_VLOAD(b->y), z = FMM_VLOAD(b->z);
   const fmm_vec h1 = FMM_VLOAD(b->h1), h2 = FMM_VLOAD(b->h2);
   const int slots = st.z == st.y ? 1 : 2;
@@ -129,21 +164,18 @@ __attribute__((noinline)) void fmm_batch_flush(fmm_m2l_batch* b, const double4 s
   b->n = 0;
 }
 
-// Source cell (c, q) into target cell (ct, st)'s expansions. Returns the M2L count.
-inline uint fmm_batch_push(fmm_m2l_batch* b, const double4 ct, const double4 st, const double4 c, const double8 q) {
+// Source cell (c, q, o) into target cell (ct, st)'s expansions. Returns the M2L count.
+inline uint fmm_batch_push(fmm_m2l_batch* b, const double4 ct, const double4 st, const double4 c, const double8 q,
+                           const double16 o) {
   const uint l = b->n++;
   b->x[l] = (float)(ct.x - c.x);
   b->y[l] = (float)(ct.y - c.y);
   b->z[l] = (float)(ct.z - c.z);
   b->h1[l] = (float)q.s6;
   b->h2[l] = (float)q.s7;
-  b->q[0][l] = (float)c.w;
-  b->q[1][l] = (float)q.s0;
-  b->q[2][l] = (float)q.s1;
-  b->q[3][l] = (float)q.s2;
-  b->q[4][l] = (float)q.s3;
-  b->q[5][l] = (float)q.s4;
-  b->q[6][l] = (float)q.s5;
+  double Q[17];
+  fmm_source_terms(c, q, o, Q);
+  for (int k = 0; k < FMM_SRC_TERMS; ++k) b->q[k][l] = (float)Q[k];
   if (b->n == FMM_LANES) fmm_batch_flush(b, st);
   return st.z == st.y ? 1 : 2;
 }
@@ -200,6 +232,7 @@ inline void fmm_walk_split(fmm_source_walk* w, const uint4 nd) {
 inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, const double4 st,
                               __global const uint* pending, const uint n_pending, __global const uint4* node,
                               __global const double4* cell, __global const double8* quad,
+                              __global const double16* oct,
                               __global const double4* size, const double inv_theta, const double soft_open,
                               double* L, __global uint* out, uint* m2l) {
   const bool expandable = st.w != 0.0;
@@ -212,7 +245,7 @@ inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, co
     const double4 cs = cell[s], ss = size[s];
     const uint4 nd = node[s];
     if (expandable && fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
-      if (pass > 0) *m2l += fmm_batch_push(&batch, ct, st, cs, quad[s]);
+      if (pass > 0) *m2l += fmm_batch_push(&batch, ct, st, cs, quad[s], oct[s]);
     } else if ((nd.w >> 8) == 0 || ss.x <= st.x) {
       if (pass == 1) out[deferred] = s;
       ++deferred;
@@ -245,6 +278,7 @@ inline void fmm_p2p_flush(floatv* bx, floatv* by, floatv* bz, floatv* bp, const 
 
 __kernel void fmm_level(const uint level, const uint first, const uint count, __global const uint4* node,
                         __global const uint* parent, __global const double4* cell, __global const double8* quad,
+                        __global const double16* oct,
                         __global const double4* size, __global const uint* node_active, __global double* expansion,
                         __global uint2* node_list, __global const uint* items_in, __global uint* items_out,
                         const uint items_cap, __global uint* items_used, const double inv_theta,
@@ -286,11 +320,11 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     // Space for the deferred sources: counted first, then reserved (the host grows
     // items_out and reruns the level when it overflows).
     uint unused = 0;
-    const uint n_def = fmm_internal_pass(0, t, ct, st, pending, n_pending, node, cell, quad, size, inv_theta,
+    const uint n_def = fmm_internal_pass(0, t, ct, st, pending, n_pending, node, cell, quad, oct, size, inv_theta,
                                          soft_open, L, items_out, &unused);
     const uint offset = atomic_add(items_used, n_def);
     const bool fits = offset + n_def <= items_cap;
-    fmm_internal_pass(fits ? 1 : 2, t, ct, st, pending, n_pending, node, cell, quad, size, inv_theta, soft_open, L,
+    fmm_internal_pass(fits ? 1 : 2, t, ct, st, pending, n_pending, node, cell, quad, oct, size, inv_theta, soft_open, L,
                       items_out + (fits ? offset : 0), &m2l);
     node_list[t] = (uint2)(offset, n_def);
     for (int k = 0; k < 2 * FMM_NL; ++k) expansion[(size_t)t * 2 * FMM_NL + k] = L[k];
@@ -344,13 +378,14 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       const uint4 ns = node[s];
       if (fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
         const double8 q = quad[s];
+        const double16 o = oct[s];
         if (expandable) {
-          if (chunk == 0) m2l += fmm_batch_push(&batch, ct, st, cs, q);
+          if (chunk == 0) m2l += fmm_batch_push(&batch, ct, st, cs, q, o);
         } else {
           // A third softening: each target with its own pair softening (Lt = Phi, grad Phi).
           for (uint l = 0; l < nt; ++l) {
             double Lt[4] = {0.0, 0.0, 0.0, 0.0};
-            fmm_m2l_cell(xt[l] - cs.xyz, ht[l], cs, q, 1, Lt);
+            fmm_m2l_cell(xt[l] - cs.xyz, ht[l], cs, q, o, 1, Lt);
             acc[l] += (double4)(-Lt[1], -Lt[2], -Lt[3], Lt[0]);
           }
           m2p += nt;
@@ -361,9 +396,12 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
         for (uint j = ns.x; j < ns.x + ns.y; ++j) {
           const float4 sj = src[j];
           const float hj = src_half_eps[j];
+          // Only the target leaf itself holds the self pairs. (Unrolled: the sums stay in
+          // registers.)
+          #pragma unroll
           for (uint v = 0; v < FMM_TV; ++v)
-            gc_softened_pair(sj, hj, xi[v], yi[v], zi[v], hi[v], ti[v] == (uintv)(j), &bx[v], &by[v], &bz[v],
-                             &bp[v]);
+            gc_softened_pair(sj, hj, xi[v], yi[v], zi[v], hi[v], s == t ? ti[v] == (uintv)(j) : (intv)(0), &bx[v],
+                             &by[v], &bz[v], &bp[v]);
         }
         if ((since_flush += ns.y) >= FMM_P2P_FLUSH) {
           fmm_p2p_flush(bx, by, bz, bp, nt, acc);

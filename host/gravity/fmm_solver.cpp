@@ -29,13 +29,16 @@ FmmConfig FmmConfig::resolved(const cl::DeviceInfo& device) const {
     throw std::invalid_argument("fmm soft_open must be finite and >= 0");
   if (c.order < 2 || c.order > 6)
     throw std::invalid_argument("fmm order must lie in [2, 6], not " + std::to_string(c.order));
+  if (c.source_order != 2 && c.source_order != 3)
+    throw std::invalid_argument("fmm source order must be 2 or 3, not " + std::to_string(c.source_order));
   if (c.sort_chunks == 0) c.sort_chunks = cl::kernel_profile(device).sort_chunks;
   return c;
 }
 
 std::string FmmConfig::describe() const {
-  char buf[120];
-  std::snprintf(buf, sizeof buf, "fmm(theta=%.3g, order=%u, leaf=%u, soft_open=%.3g)", theta, order, leaf_size, soft_open);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "fmm(theta=%.3g, order=%u, sources=%s, leaf=%u, soft_open=%.3g)", theta, order,
+                source_order == 3 ? "octupole" : "quadrupole", leaf_size, soft_open);
   return buf;
 }
 
@@ -53,6 +56,7 @@ FmmSolver::FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config)
                               " -DVW=" + std::to_string(profile.tree_vector_width) +
                               " -DFMM_CHUNK=" + std::to_string(config_.leaf_size) +
                               " -DFMM_ORDER=" + std::to_string(config_.order) +
+                              " -DFMM_SOURCE_ORDER=" + std::to_string(config_.source_order) +
                               " -DFMM_LANES=" + std::to_string(profile.fmm_lanes);
   const auto& program = rt_->program(
       {"common.cl", "vector_math.cl", "tree_targets.cl", "fmm_expansion.cl", "fmm_walk.cl"}, options);
@@ -84,6 +88,7 @@ void FmmSolver::compute(const DeviceParticles& p, const ActiveSet& active, const
     cell_ = cl::DeviceArray<cl_double4>(*rt_, cap, "fmm cells");
     size_ = cl::DeviceArray<cl_double4>(*rt_, cap, "fmm cell sizes");
     quad_ = cl::DeviceArray<cl_double8>(*rt_, cap, "fmm cell quadrupoles");
+    oct_ = cl::DeviceArray<cl_double16>(*rt_, cap, "fmm cell octupoles");
     parent_ = cl::DeviceArray<cl_uint>(*rt_, cap, "fmm parents");
     node_active_ = cl::DeviceArray<cl_uint>(*rt_, cap, "fmm active nodes");
     local_ = cl::DeviceArray<cl_double>(*rt_, cap * 2 * local_coefficients(config_.order), "fmm local expansions");  // two softening slots
@@ -140,11 +145,13 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
     cells_.setArg(3, tree_.com_m.buffer());
     cells_.setArg(4, tree_.second.buffer());
     cells_.setArg(5, tree_.b_max.buffer());
-    cells_.setArg(6, tree_.src_half_eps.buffer());
-    cells_.setArg(7, cell_.buffer());
-    cells_.setArg(8, quad_.buffer());
-    cells_.setArg(9, size_.buffer());
-    cells_.setArg(10, parent_.buffer());
+    cells_.setArg(6, tree_.src_double.buffer());
+    cells_.setArg(7, tree_.src_half_eps.buffer());
+    cells_.setArg(8, cell_.buffer());
+    cells_.setArg(9, quad_.buffer());
+    cells_.setArg(10, oct_.buffer());
+    cells_.setArg(11, size_.buffer());
+    cells_.setArg(12, parent_.buffer());
     q.enqueueNDRangeKernel(cells_, ::cl::NullRange, ::cl::NDRange(round_to(nodes, 64)), ::cl::NullRange);
     q.enqueueFillBuffer(stats_.buffer(), cl_uint4{{0, 0, 0, 0}}, 0, nodes * sizeof(cl_uint4));
   });
@@ -171,6 +178,7 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
         level_.setArg(a++, parent_.buffer());
         level_.setArg(a++, cell_.buffer());
         level_.setArg(a++, quad_.buffer());
+        level_.setArg(a++, oct_.buffer());
         level_.setArg(a++, size_.buffer());
         level_.setArg(a++, node_active_.buffer());
         level_.setArg(a++, local_.buffer());

@@ -15,7 +15,11 @@ struct FmmConfig {
   // Cell-cell acceptance: |com_T - com_S| > (b_T + b_S) / theta, b the largest particle
   // distance from a cell's centre of mass (falcON's criterion; its values compare with
   // falcON's theta, not with the tree's cell-side theta). Must lie in (0, 1].
-  double theta = 0.45;  // with order 5: median ~1e-4, p99 ~7e-3 on the mixed-softening test bodies
+  // 0.45 keeps the 99th percentile below 1e-2 on every test body (tree_accuracy). On
+  // the 1.43e5 bench body larger values pay off (order 5, leaves of 32: 0.8 gives median
+  // 5.8e-4, p99 6.6e-3 in 0.14 s), but on bodies of 1e4-2e4 particles its p99 reaches
+  // 2-6e-2: the worst case of the local expansion's truncation grows as theta^(order+1).
+  double theta = 0.45;
   // Cells nearer than soft_open * (h_T + h_S) to a target are not expanded (as the tree).
   double soft_open = 2.0;
   // Evaluations for an active subset refit the last tree built for the same particles.
@@ -24,7 +28,13 @@ struct FmmConfig {
   // error from the targets' side falls as theta^order: falcON's order 3 gives a 99th
   // percentile of 5e-2 at theta 0.5 on the GC-in-subhalo test body, order 5 6.5e-3.
   unsigned order = 5;
-  unsigned leaf_size = 16;
+  // Source multipoles: 3 (monopole, quadrupole, octupole) or 2 (no octupole). With
+  // quadrupoles alone the sources' truncation limits theta: on few-particle cells the
+  // octupole is large (test bodies of 1e4-2e4 particles: p99 3-6e-2 at theta 0.8).
+  unsigned source_order = 2;
+  // Larger leaves trade M2L for particle pairs, which run on float vectors: 32 is 1.4x
+  // faster than 16 at theta 0.8 (bench tree).
+  unsigned leaf_size = 32;
   unsigned sort_chunks = 0;  // radix sort work items (0: the device's kernel table)
 
   // Validated, with device defaults filled in; throws std::invalid_argument.
@@ -67,6 +77,7 @@ class FmmSolver final : public ForceSolver {
   ::cl::Kernel cells_, mark_nodes_, level_, mark_targets_;
   cl::DeviceArray<cl_double4> cell_, size_;
   cl::DeviceArray<cl_double8> quad_;
+  cl::DeviceArray<cl_double16> oct_;
   cl::DeviceArray<cl_uint> parent_, node_active_, active_flag_, prefix_, flag_total_, items_used_, dummy_;
   cl::DeviceArray<cl_uint> items_[2];
   cl::DeviceArray<cl_double> local_;

@@ -53,6 +53,26 @@ TEST_CASE("fmm error falls with the expansion order", "[tree][fmm]") {
   }
 }
 
+TEST_CASE("fmm octupole sources lower the median error at a given opening angle", "[tree][fmm]") {
+  // The octupole is the sources' first neglected term with quadrupoles alone; the 99th
+  // percentile comes from the targets' side (theta^(order+1)) and need not fall.
+  auto rt = test::runtime();
+  const Particles p = test::king_in_subhalo(1000, 10000, 29);
+  const auto sample = test::sample_indices(p.size(), 1000, 6);
+  double median[2] = {0, 0};
+  for (unsigned source_order : {2u, 3u}) {
+    FmmConfig c;
+    c.theta = 0.6;
+    c.source_order = source_order;
+    FmmSolver solver(rt, c);
+    const auto e = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
+    std::printf("fmm %s %s\n", c.describe().c_str(), e.summary().c_str());
+    median[source_order - 2] = e.median_acc;
+    CHECK(e.p99_acc <= 3e-2);
+  }
+  CHECK(median[1] < 0.8 * median[0]);
+}
+
 TEST_CASE("fmm cells of two softenings take expansions, a third is summed target by target", "[tree][fmm]") {
   // A GC's 2 pc stars among 20 pc DM particles fill every cell near the GC with both
   // softenings: each softening gets an expansion of its own (before, those cells were

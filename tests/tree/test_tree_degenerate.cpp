@@ -48,6 +48,9 @@ TEST_CASE("tree and fmm refuse degenerate input with a clear error", "[tree][fmm
   FmmConfig bad_order;
   bad_order.order = 9;
   CHECK_THROWS_WITH(bad_order.resolved(rt->info()), Contains("order"));
+  FmmConfig bad_sources;
+  bad_sources.source_order = 4;
+  CHECK_THROWS_WITH(bad_sources.resolved(rt->info()), Contains("source order"));
 }
 
 TEST_CASE("tree and fmm handle a lone particle and massless particles among massive ones", "[tree][fmm]") {

@@ -184,6 +184,7 @@ int run_bench_tree(const BenchTreeOptions& o) {
   auto fmm_config = [&](double theta) {
     FmmConfig c = with_shared_options(FmmConfig{}, theta);
     if (o.fmm_order > 0) c.order = o.fmm_order;
+    if (o.fmm_source_order > 0) c.source_order = o.fmm_source_order;
     return c;
   };
   auto runs = [&](const std::string& s) { return std::count(o.solvers.begin(), o.solvers.end(), s) > 0; };

@@ -61,6 +61,8 @@ Action add_bench_command(CLI::App& app) {
   t->add_option("--fmm-thetas", tree->fmm_thetas, "FMM opening angles (comma-separated, > 0)")
       ->delimiter(',')->check(CLI::Range(1e-3, 1.0));
   t->add_option("--fmm-order", tree->fmm_order, "FMM expansion order, 2..6 (default: the solver's)");
+  t->add_option("--fmm-source-order", tree->fmm_source_order,
+                "FMM source multipoles: 2 (quadrupole) or 3 (octupole; default: the solver's)");
   t->add_option("--sample", tree->sample, "Particles checked against the double-precision direct sum")
       ->check(CLI::PositiveNumber);
   t->add_option("--leaf-size", tree->leaf_size, "Particles per leaf (default: the solver's)");
