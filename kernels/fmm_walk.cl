@@ -7,7 +7,7 @@
 // of mass) and its parent's list of pending source cells. Each pending source S, and its
 // descendants as S is split, is either
 //  - accepted (|com_T - com_S| > (b_T + b_S) / theta, and the nearest target farther than
-//    soft_open (h_T + h_S) from com_S): its monopole + quadrupole go into T's expansion
+//    soft_open (h_T + h_S) from com_S): its multipoles go into T's expansion
 //    (M2L). The pair softening enters the expansion, so T keeps one expansion per
 //    softening its targets have: two slots, for h_max and h_min (a GC's stars inside a
 //    subhalo's DM: every cell there holds both). A cell with a third softening (custom

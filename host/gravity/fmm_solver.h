@@ -24,13 +24,13 @@ struct FmmConfig {
   double soft_open = 2.0;
   // Evaluations for an active subset refit the last tree built for the same particles.
   bool refit_subsets = true;
-  // Order of the local Taylor expansions; sources are monopole + quadrupole. The force
+  // Order of the local Taylor expansions (the sources': source_order). The force
   // error from the targets' side falls as theta^order: falcON's order 3 gives a 99th
   // percentile of 5e-2 at theta 0.5 on the GC-in-subhalo test body, order 5 6.5e-3.
   unsigned order = 5;
-  // Source multipoles: 3 (monopole, quadrupole, octupole) or 2 (no octupole). With
-  // quadrupoles alone the sources' truncation limits theta: on few-particle cells the
-  // octupole is large (test bodies of 1e4-2e4 particles: p99 3-6e-2 at theta 0.8).
+  // Source multipoles: 2 (monopole + quadrupole) or 3 (and the octupole). Octupoles
+  // halve the median error at a given theta on the bench body (theta 0.5-0.8) but leave
+  // the 99th percentile, which comes from the targets' side, at 1.5x the cost.
   unsigned source_order = 2;
   // Larger leaves trade M2L for particle pairs, which run on float vectors: 32 is 1.4x
   // faster than 16 at theta 0.8 (bench tree).
@@ -43,7 +43,7 @@ struct FmmConfig {
 };
 
 // A dual tree walk with local Taylor expansions (order 5 by default) passed down the tree and
-// monopole + quadrupole sources (kernels/fmm_expansion.cl, fmm_walk.cl), on the tree of
+// multipole sources (kernels/fmm_expansion.cl, fmm_walk.cl), on the tree of
 // TreeBuilder: M2L in float lanes of source cells, particle pairs in float target vectors,
 // expansions, L2L and L2P in double. One launch per tree level; a target's force depends only
 // on the nodes above it, so an active subset runs only the nodes holding active
