@@ -368,6 +368,7 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       ti[v] = vloadv(v, tid);
       bx[v] = by[v] = bz[v] = bp[v] = 0.0f;
     }
+    const uint n_vectors = (nt + VW - 1) / VW;
     uint since_flush = 0;
     fmm_m2l_batch batch;
     fmm_batch_begin(&batch);
@@ -396,12 +397,14 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
         for (uint j = ns.x; j < ns.x + ns.y; ++j) {
           const float4 sj = src[j];
           const float hj = src_half_eps[j];
-          // Only the target leaf itself holds the self pairs. (Unrolled: the sums stay in
-          // registers.)
+          // Only the target leaf itself holds the self pairs; only the vectors holding
+          // targets are summed (a leaf is often far from full). Unrolled: the sums stay
+          // in registers.
           #pragma unroll
           for (uint v = 0; v < FMM_TV; ++v)
-            gc_softened_pair(sj, hj, xi[v], yi[v], zi[v], hi[v], s == t ? ti[v] == (uintv)(j) : (intv)(0), &bx[v],
-                             &by[v], &bz[v], &bp[v]);
+            if (v < n_vectors)
+              gc_softened_pair(sj, hj, xi[v], yi[v], zi[v], hi[v], s == t ? ti[v] == (uintv)(j) : (intv)(0),
+                               &bx[v], &by[v], &bz[v], &bp[v]);
         }
         if ((since_flush += ns.y) >= FMM_P2P_FLUSH) {
           fmm_p2p_flush(bx, by, bz, bp, nt, acc);

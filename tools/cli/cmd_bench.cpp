@@ -9,11 +9,17 @@
 namespace gcstream::cli {
 namespace {
 
-void add_common(CLI::App* sub, BenchCommon& c) {
-  sub->add_option("--device", c.device, "OpenCL device: index or name substring (default $GCSTREAM_DEVICE, GPU, PoCL)");
+// --json, --repeats and (where the benchmark has untimed runs) --warmup.
+void add_timing(CLI::App* sub, BenchCommon& c, bool warmup = true) {
   sub->add_option("--json", c.json, "Also write the results as JSON to FILE ('-' for stdout)");
   sub->add_option("--repeats", c.repeats, "Timed runs per case (the median is reported)")->check(CLI::PositiveNumber);
-  sub->add_option("--warmup", c.warmup, "Untimed runs before timing")->check(CLI::NonNegativeNumber);
+  if (warmup) sub->add_option("--warmup", c.warmup, "Untimed runs before timing")->check(CLI::NonNegativeNumber);
+}
+
+// The device benchmarks' options: the timing ones and --device.
+void add_common(CLI::App* sub, BenchCommon& c) {
+  sub->add_option("--device", c.device, "OpenCL device: index or name substring (default $GCSTREAM_DEVICE, GPU, PoCL)");
+  add_timing(sub, c);
 }
 
 }  // namespace
@@ -42,8 +48,7 @@ Action add_bench_command(CLI::App& app) {
 
   auto sample = std::make_shared<BenchSampleOptions>();
   auto* s = bench->add_subcommand("sample", "Initial conditions: seconds to sample a Dehnen subhalo (default LCo)");
-  s->add_option("--json", sample->common.json, "Also write the results as JSON to FILE ('-' for stdout)");
-  s->add_option("--repeats", sample->common.repeats, "Timed runs (the median is reported)")->check(CLI::PositiveNumber);
+  add_timing(s, sample->common, false);
   s->add_option("--mass", sample->mass, "M0 [Msun]");
   s->add_option("--r0", sample->r0, "r0 [kpc]");
   s->add_option("--gamma", sample->gamma, "inner slope gamma");
@@ -78,9 +83,7 @@ Action add_bench_command(CLI::App& app) {
   auto* a = bench->add_subcommand("analyze", "Stream analysis: seconds for gcstream analyze on one snapshot, same options");
   a->add_option("snapshot", analyze->analysis.input, "Snapshot file (.hdf5)")->required();
   add_analyze_options(a, analyze->analysis);
-  a->add_option("--json", analyze->common.json, "Also write the results as JSON to FILE ('-' for stdout)");
-  a->add_option("--repeats", analyze->common.repeats, "Timed runs (the median is reported)")->check(CLI::PositiveNumber);
-  a->add_option("--warmup", analyze->common.warmup, "Untimed runs before timing")->check(CLI::NonNegativeNumber);
+  add_timing(a, analyze->common);  // analyze's own --device picks clblast's (add_analyze_options)
 
   return [d, direct, h, field, s, sample, t, tree, a, analyze] {
     if (a->parsed()) return run_bench_analyze(*analyze);
