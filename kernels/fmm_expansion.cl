@@ -1,5 +1,5 @@
 // Cartesian Taylor expansions of the Plummer-softened potential for the cell-cell
-// solver (fmm_walk.cl): in double, and in float lanes of source cells (the M2L).
+// solver (fmm_walk.cl): L2L and L2P in double, the M2L in float lanes of source cells.
 //
 // f(X) = (X^2 + e^2)^-1/2 and its Taylor coefficients a_n = D^n f / n! (multi-index n)
 // obey the recurrence of the unsoftened 1/r, because only R^2 grad f = -X f enters it:
@@ -48,65 +48,11 @@ __constant double fmm_binom_table[10][10] = {
     {1.0, 9.0, 36.0, 84.0, 126.0, 126.0, 84.0, 36.0, 9.0, 1.0}};
 inline double fmm_binom(int a, int b) { return fmm_binom_table[a][b]; }
 
-// 1/o for the recurrence (o <= 9).
-__constant double fmm_inverse[10] = {0.0, 1.0, 0.5, 1.0 / 3.0, 0.25, 0.2, 1.0 / 6.0, 1.0 / 7.0, 0.125, 1.0 / 9.0};
-
-// a[idx(n)] for |n| <= order at X (with e^2 in R^2 = X^2 + e^2).
-FMM_INLINE void fmm_derivatives(const double3 X, const double e2, const int order, double* a) {
-  const double R2 = dot(X, X) + e2;
-  const double inv_R2 = 1.0 / R2;
-  a[0] = sqrt(inv_R2);
-  #pragma unroll
-  for (int o = 1; o <= order; ++o) {
-    #pragma unroll
-    for (int t = 0; t <= o; ++t) {
-      #pragma unroll
-      for (int nz = 0; nz <= t; ++nz) {
-        const int ny = t - nz, nx = o - t;
-        double s1 = 0.0, s2 = 0.0;
-        if (nx > 0) s1 += X.x * a[fmm_index(nx - 1, ny, nz)];
-        if (ny > 0) s1 += X.y * a[fmm_index(nx, ny - 1, nz)];
-        if (nz > 0) s1 += X.z * a[fmm_index(nx, ny, nz - 1)];
-        if (nx > 1) s2 += a[fmm_index(nx - 2, ny, nz)];
-        if (ny > 1) s2 += a[fmm_index(nx, ny - 2, nz)];
-        if (nz > 1) s2 += a[fmm_index(nx, ny, nz - 2)];
-        a[fmm_index(nx, ny, nz)] = -((2 * o - 1) * s1 + (o - 1) * s2) * inv_R2 * fmm_inverse[o];
-      }
-    }
-  }
-}
-
 // The source terms: monopole, the six second moments (n = 2e_i or e_i + e_j) and the ten
 // third moments, in the order of fmm_source_terms.
 __constant int fmm_src_n[17][3] = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 2}, {1, 1, 0}, {1, 0, 1},
                                    {0, 1, 1}, {3, 0, 0}, {0, 3, 0}, {0, 0, 3}, {2, 1, 0}, {2, 0, 1},
                                    {1, 2, 0}, {0, 2, 1}, {1, 0, 2}, {0, 1, 2}, {1, 1, 1}};
-
-// Adds to L (orders <= `order`) the expansion about the target centre of a source with
-// terms Q (Q_n = (-1)^|n| G sum m d^n, d = x - c: G M, G S_ij, -G O_ijk) at X = z - c,
-// softening e2.
-FMM_INLINE void fmm_m2l(const double3 X, const double e2, const double* Q, const int order, double* L) {
-  double a[FMM_NA];
-  fmm_derivatives(X, e2, order + FMM_SOURCE_ORDER, a);
-  #pragma unroll
-  for (int o = 0; o <= order; ++o) {
-    #pragma unroll
-    for (int t = 0; t <= o; ++t) {
-      #pragma unroll
-      for (int kz = 0; kz <= t; ++kz) {
-        const int ky = t - kz, kx = o - t;
-        double s = 0.0;
-        #pragma unroll
-        for (int q = 0; q < FMM_SRC_TERMS; ++q) {
-          const int nx = fmm_src_n[q][0], ny = fmm_src_n[q][1], nz = fmm_src_n[q][2];
-          const double c = fmm_binom(nx + kx, kx) * fmm_binom(ny + ky, ky) * fmm_binom(nz + kz, kz);
-          s += Q[q] * c * a[fmm_index(nx + kx, ny + ky, nz + kz)];
-        }
-        L[fmm_index(kx, ky, kz)] -= s;
-      }
-    }
-  }
-}
 
 // y^k for |k| <= FMM_ORDER.
 FMM_INLINE void fmm_powers(const double3 y, double* yk) {
@@ -191,7 +137,8 @@ typedef FMM_CAT(float, FMM_LANES) fmm_vec;
 #define FMM_VSTORE(v, p) FMM_CAT(vstore, FMM_LANES)(v, 0, p)
 #endif
 
-// fmm_derivatives, lane by lane, to order FMM_ORDER + FMM_SOURCE_ORDER.
+// a[idx(n)] for |n| <= FMM_ORDER + FMM_SOURCE_ORDER at X = (x, y, z), lane by lane (with
+// e^2 in R^2 = X^2 + e^2).
 FMM_INLINE void fmm_derivatives_lanes(const fmm_vec x, const fmm_vec y, const fmm_vec z, const fmm_vec e2,
                                       fmm_vec* a) {
   const fmm_vec inv_R2 = 1.0f / (x * x + y * y + z * z + e2);
@@ -216,7 +163,9 @@ FMM_INLINE void fmm_derivatives_lanes(const fmm_vec x, const fmm_vec y, const fm
   }
 }
 
-// fmm_m2l lane by lane into the lanes' accumulators L (FMM_NL of them): Q as in fmm_m2l.
+// Adds to the lanes' accumulators L (orders <= FMM_ORDER) the expansion about the target
+// centre of a source with terms Q (Q_n = (-1)^|n| G sum m d^n, d = x - c: G M, G S_ij,
+// -G O_ijk) at X = z - c, softening e2.
 FMM_INLINE void fmm_m2l_lanes(const fmm_vec x, const fmm_vec y, const fmm_vec z, const fmm_vec e2,
                               const fmm_vec* Q, fmm_vec* L) {
   fmm_vec a[FMM_NA];

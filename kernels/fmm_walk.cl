@@ -117,18 +117,6 @@ inline void fmm_source_terms(const double4 c, const double8 q, const double16 o,
   }
 }
 
-// e^2 of a target with half-softening h against a cell: sum m (h + h_j)^2 / M.
-inline double fmm_cell_e2(const double h, const double8 q) { return h * h + 2.0 * h * q.s6 + q.s7; }
-
-// Source cell (c, q, o)'s multipoles into the expansion L (up to `order`) about a point
-// at X - c.xyz = X_rel from it, whose targets have half-softening h.
-FMM_INLINE void fmm_m2l_cell(const double3 X_rel, const double h, const double4 c, const double8 q, const double16 o,
-                             const int order, double* L) {
-  double Q[17];
-  fmm_source_terms(c, q, o, Q);
-  fmm_m2l(X_rel, fmm_cell_e2(h, q), Q, order, L);
-}
-
 // Accepted source cells wait here until they fill the float lanes (fmm_m2l_lanes);
 // L holds the lanes' sums for the target's slots: slot 0 for its targets of
 // half-softening h_max, slot 1 (L + FMM_NL) for those of h_min.
@@ -157,7 +145,7 @@ __attribute__((noinline)) void fmm_batch_flush(fmm_m2l_batch* b, const double4 s
   const fmm_vec h1 = FMM_VLOAD(b->h1), h2 = FMM_VLOAD(b->h2);
   const int slots = st.z == st.y ? 1 : 2;
   for (int slot = 0; slot < slots; ++slot) {
-    // e^2 of a target with half-softening h: sum m (h + h_j)^2 / M (fmm_cell_e2).
+    // e^2 of a target with half-softening h: sum m (h + h_j)^2 / M.
     const float h = slot == 0 ? (float)st.y : (float)st.z;
     fmm_m2l_lanes(x, y, z, h * h + 2.0f * h * h1 + h2, Q, b->L + slot * FMM_NL);
   }
@@ -276,6 +264,66 @@ inline void fmm_p2p_flush(floatv* bx, floatv* by, floatv* bz, floatv* bp, const 
   }
 }
 
+// Source cell (c = (com, G M), q = (G S, <h>, <h^2>)) at the chunk's target vectors:
+// the softened monopole + quadrupole of tree_walk.cl's cells, in gc_softened_pair's units
+// (8 a and 2 Phi, with w = 2/r and Q = x.S.x, x = com - target):
+// 8a = [M w^3 - 3/8 tr(S) w^5 + 15/32 Q w^7] x - 3/4 w^5 S x, 2Phi = -M w + tr(S)/8 w^3 - 3/32 Q w^5.
+// With octupole sources (o = -G O, fmm_cells' order) it adds, with X = target - com,
+// f = 1/r, P = O:XXX, u_i = O_ijk X_j X_k, t_k = O_iik:
+// Phi_3 = G/6 [9 t.X f^5 - 15 P f^7], a_3 = -G/6 [9 t f^5 - 45 (u + (t.X) X) f^7 + 105 P X f^9].
+inline void fmm_m2p_vectors(const double4 c, const double8 q, const double16 o, const uint n_vectors,
+                            const floatv* xi, const floatv* yi, const floatv* zi, const floatv* hi, floatv* bx,
+                            floatv* by, floatv* bz, floatv* bp) {
+  const float cx = (float)c.x, cy = (float)c.y, cz = (float)c.z, gm = (float)c.w;
+  const float s0 = (float)q.s0, s1 = (float)q.s1, s2 = (float)q.s2, s3 = (float)q.s3, s4 = (float)q.s4,
+              s5 = (float)q.s5, h1 = (float)q.s6, h2 = (float)q.s7;
+  const float tr = s0 + s1 + s2;
+  // G O in fmm_src_n's order: xxx, yyy, zzz, xxy, xxz, xyy, yyz, xzz, yzz, xyz.
+  const float o_xxx = (float)-o.s0, o_yyy = (float)-o.s1, o_zzz = (float)-o.s2, o_xxy = (float)-o.s3,
+              o_xxz = (float)-o.s4, o_xyy = (float)-o.s5, o_yyz = (float)-o.s6, o_xzz = (float)-o.s7,
+              o_yzz = (float)-o.s8, o_xyz = (float)-o.s9;
+  const float t_x = o_xxx + o_xyy + o_xzz, t_y = o_xxy + o_yyy + o_yzz, t_z = o_xxz + o_yyz + o_zzz;
+  #pragma unroll
+  for (uint v = 0; v < FMM_TV; ++v) {
+    if (v >= n_vectors) continue;
+    const floatv dx = cx - xi[v], dy = cy - yi[v], dz = cz - zi[v];
+    const floatv e2 = fma(hi[v], hi[v] + 2.0f * h1, h2);
+    const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e2)));
+    const floatv w = gc_twice_inv_r(r2), w2 = w * w;
+    const floatv w3 = w * w2, w5 = w3 * w2;
+    const floatv sx = fma(s0, dx, fma(s3, dy, s4 * dz));
+    const floatv sy = fma(s3, dx, fma(s1, dy, s5 * dz));
+    const floatv sz = fma(s4, dx, fma(s5, dy, s2 * dz));
+    const floatv qw2 = fma(dx, sx, fma(dy, sy, dz * sz)) * w2;
+    const floatv f = fma(gm, w3, w5 * fma(0.46875f, qw2, -0.375f * tr));
+    const floatv g = -0.75f * w5;
+    bx[v] = fma(f, dx, fma(g, sx, bx[v]));
+    by[v] = fma(f, dy, fma(g, sy, by[v]));
+    bz[v] = fma(f, dz, fma(g, sz, bz[v]));
+    bp[v] += fma(-gm, w, w3 * fma(-0.09375f, qw2, 0.125f * tr));
+    if (FMM_SOURCE_ORDER == 3) {
+      // In the 2/r units (w = 2f): 8 a_3 and 2 Phi_3, with X = -(dx, dy, dz).
+      const floatv X = -dx, Y = -dy, Z = -dz;
+      const floatv ux = fma(o_xxx, X * X, fma(2.0f * o_xxy, X * Y, fma(2.0f * o_xxz, X * Z, fma(o_xyy, Y * Y,
+                        fma(2.0f * o_xyz, Y * Z, o_xzz * Z * Z)))));
+      const floatv uy = fma(o_xxy, X * X, fma(2.0f * o_xyy, X * Y, fma(2.0f * o_xyz, X * Z, fma(o_yyy, Y * Y,
+                        fma(2.0f * o_yyz, Y * Z, o_yzz * Z * Z)))));
+      const floatv uz = fma(o_xxz, X * X, fma(2.0f * o_xyz, X * Y, fma(2.0f * o_xzz, X * Z, fma(o_yyz, Y * Y,
+                        fma(2.0f * o_yzz, Y * Z, o_zzz * Z * Z)))));
+      const floatv P = fma(ux, X, fma(uy, Y, uz * Z));
+      const floatv tX = fma(t_x, X, fma(t_y, Y, t_z * Z));
+      const floatv f2 = 0.25f * w2, f5 = 0.5f * w * f2 * f2, f7 = f5 * f2, f9 = f7 * f2;
+      // a_3 = -G/6 [9 t f^5 - 45 (u + tX X) f^7 + 105 P X f^9]; the sums hold 8 a and 2 Phi.
+      const floatv c7 = -45.0f * f7, c9 = 105.0f * P * f9 - 45.0f * tX * f7;
+      const float k = -8.0f / 6.0f;
+      bx[v] = fma(k, fma(9.0f * t_x, f5, fma(c7, ux, c9 * X)), bx[v]);
+      by[v] = fma(k, fma(9.0f * t_y, f5, fma(c7, uy, c9 * Y)), by[v]);
+      bz[v] = fma(k, fma(9.0f * t_z, f5, fma(c7, uz, c9 * Z)), bz[v]);
+      bp[v] += (2.0f / 6.0f) * fma(9.0f * tX, f5, -15.0f * P * f7);
+    }
+  }
+}
+
 __kernel void fmm_level(const uint level, const uint first, const uint count, __global const uint4* node,
                         __global const uint* parent, __global const double4* cell, __global const double8* quad,
                         __global const double16* oct,
@@ -332,8 +380,7 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     return;
   }
 
-  // A leaf: its active targets in chunks; the first chunk's walk also builds L.
-  const bool expandable = st.w != 0.0;
+  // A leaf: its active targets in chunks, each with its own walk; L came from above.
   uint next = nd.x;
   const uint end = nd.x + nd.y;
   for (int chunk = 0; next < end; ++chunk) {
@@ -370,8 +417,6 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     }
     const uint n_vectors = (nt + VW - 1) / VW;
     uint since_flush = 0;
-    fmm_m2l_batch batch;
-    fmm_batch_begin(&batch);
     fmm_source_walk walk = fmm_walk_begin();
     uint s;
     while (fmm_walk_next(&walk, pending, n_pending, &s)) {
@@ -380,17 +425,13 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       if (fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
         const double8 q = quad[s];
         const double16 o = oct[s];
-        if (expandable) {
-          if (chunk == 0) m2l += fmm_batch_push(&batch, ct, st, cs, q, o);
-        } else {
-          // A third softening: each target with its own pair softening (Lt = Phi, grad Phi).
-          for (uint l = 0; l < nt; ++l) {
-            double Lt[4] = {0.0, 0.0, 0.0, 0.0};
-            fmm_m2l_cell(xt[l] - cs.xyz, ht[l], cs, q, o, 1, Lt);
-            acc[l] += (double4)(-Lt[1], -Lt[2], -Lt[3], Lt[0]);
-          }
-          m2p += nt;
-        }
+        // At a leaf a source is evaluated at each target (M2P), not expanded: it costs
+        // ~5 flops per target and lane against ~200 per source and lane for an M2L, it
+        // is exact in each target's own softening, and it has no truncation on the
+        // targets' side, whose worst case (theta^(order+1)) set the 99th percentile.
+        fmm_m2p_vectors(cs, q, o, n_vectors, xi, yi, zi, hi, bx, by, bz, bp);
+        m2p += nt;
+        ++since_flush;
       } else if ((ns.w >> 8) > 0) {
         fmm_walk_split(&walk, ns);
       } else {
@@ -414,7 +455,6 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       }
     }
     fmm_p2p_flush(bx, by, bz, bp, nt, acc);
-    if (chunk == 0 && expandable) fmm_batch_finish(&batch, st, L);
     for (uint l = 0; l < nt; ++l)
       acc_pot[order[tg[l]]] = acc[l] + fmm_l2p(L + fmm_slot(st, ht[l]) * FMM_NL, xt[l] - ct.xyz);
     stored += nt;

@@ -14,8 +14,8 @@ struct TreeStats {
   std::size_t targets = 0, nodes = 0, levels = 0;
   double particle_interactions = 0;  // per target
   double cell_interactions = 0;      // per target
-  // Of cell_interactions, cells summed into single targets (fmm M2P): zero unless a cell
-  // holds three or more softenings (two get one expansion each); the tree reports 0.
+  // Of cell_interactions, cells evaluated at single targets (the fmm's M2P at its
+  // leaves); the tree reports 0.
   double target_expansions = 0;
   double interactions() const { return particle_interactions + cell_interactions; }
   // The tree's size and the walk's interaction totals over `targets` targets as

@@ -35,6 +35,8 @@ TEST_CASE("fmm error decreases monotonically with its opening angle", "[tree][fm
 }
 
 TEST_CASE("fmm error falls with the expansion order", "[tree][fmm]") {
+  // At a wide angle, where the local expansions' truncation (theta^(order+1)) dominates;
+  // octupole sources, so that the sources' own truncation does not cap it first.
   auto rt = test::runtime();
   const Particles p = test::king_in_subhalo(1000, 10000, 23);
   const auto sample = test::sample_indices(p.size(), 1000, 4);
@@ -42,6 +44,8 @@ TEST_CASE("fmm error falls with the expansion order", "[tree][fmm]") {
   for (unsigned order : {2u, 3u, 4u, 5u, 6u}) {
     FmmConfig c;
     c.order = order;
+    c.theta = 0.8;
+    c.source_order = 3;
     FmmSolver solver(rt, c);
     const auto e = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
     std::printf("fmm order=%u theta=%.2f %s\n", order, c.theta, e.summary().c_str());
@@ -73,24 +77,28 @@ TEST_CASE("fmm octupole sources lower the median error at a given opening angle"
   CHECK(median[1] < 0.8 * median[0]);
 }
 
-TEST_CASE("fmm cells of two softenings take expansions, a third is summed target by target", "[tree][fmm]") {
+TEST_CASE("fmm cells of two softenings take expansions, a third is left to the leaves", "[tree][fmm]") {
   // A GC's 2 pc stars among 20 pc DM particles fill every cell near the GC with both
   // softenings: each softening gets an expansion of its own (before, those cells were
   // summed target by target all the way down, 51 s per evaluation of the 1.43e5 body).
-  // A third softening has no slot: its cells' leaves fall back to M2P, still accurate.
+  // A third softening has no slot: its cells pass their sources down to the leaves, whose
+  // sources are evaluated at each target (M2P) in its own softening, still accurate.
   auto rt = test::runtime();
   Particles p = test::mixed_particles(20000, 31);
   const auto sample = test::sample_indices(p.size(), 1000, 5);
   FmmSolver solver(rt);
   const auto two = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
-  const double two_m2p = solver.last_stats().target_expansions;
+  const TreeStats two_stats = solver.last_stats();
   for (std::size_t i = 0; i < p.size(); i += 7) p.softening[i] = 0.006;
   const auto three = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
-  const double three_m2p = solver.last_stats().target_expansions;
-  std::printf("fmm two softenings %s, %.1f M2P per target; three: %s, %.1f M2P per target\n", two.summary().c_str(),
-              two_m2p, three.summary().c_str(), three_m2p);
-  CHECK(two_m2p == 0.0);
-  CHECK(three_m2p > 1.0);
+  const TreeStats three_stats = solver.last_stats();
+  const auto m2l = [](const TreeStats& s) { return s.cell_interactions - s.target_expansions; };
+  std::printf("fmm two softenings %s, %.1f M2L + %.1f M2P per target; three: %s, %.1f M2L + %.1f M2P\n",
+              two.summary().c_str(), m2l(two_stats), two_stats.target_expansions, three.summary().c_str(),
+              m2l(three_stats), three_stats.target_expansions);
+  CHECK(m2l(two_stats) > 0.0);
+  CHECK(m2l(three_stats) < 0.5 * m2l(two_stats));
+  CHECK(three_stats.target_expansions > 1.5 * two_stats.target_expansions);
   for (const auto& e : {two, three}) {
     CHECK(e.median_acc <= 1e-3);
     CHECK(e.p99_acc <= 1e-2);
