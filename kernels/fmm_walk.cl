@@ -7,18 +7,20 @@
 // of mass) and its parent's list of pending source cells. Each pending source S, and its
 // descendants as S is split, is either
 //  - accepted (|com_T - com_S| > (b_T + b_S) / theta, and the nearest target farther than
-//    soft_open (h_T + h_S) from com_S): its multipoles go into T's expansion
-//    (M2L). The pair softening enters the expansion, so T keeps one expansion per
-//    softening its targets have: two slots, for h_max and h_min (a GC's stars inside a
-//    subhalo's DM: every cell there holds both). A cell with a third softening (custom
-//    set-ups only) accepts nothing; its leaves sum accepted cells target by target (M2P);
+//    soft_open (h_T + h_S) from com_S): at an internal T its multipoles go into T's
+//    expansion (M2L); at a leaf they are evaluated at each target (M2P). The pair
+//    softening enters the expansion, so T keeps one expansion per softening its targets
+//    have: two slots, for h_max and h_min (a GC's stars inside a subhalo's DM: every cell
+//    there holds both). A cell with a third softening (custom set-ups only) accepts
+//    nothing into an expansion and defers its sources to its leaves' M2P;
 //  - deferred to T's children (T internal, S a leaf or not larger than T);
 //  - split (S larger than T, or T a leaf);
 //  - summed particle by particle with the exact pair softening (both leaves).
 // b is the largest particle distance from the centre of mass (tree_moments), h the
 // half-softening. A target's force depends only on the nodes above it, so an active
 // subset, which runs only the nodes holding active particles, gets bitwise the forces
-// of a full evaluation.
+// of a full evaluation. The walk tests acceptance on float records (com, G M, b, h_max,
+// h_min, E: one cache line per source) and reads a source's node only when it opens it.
 
 #ifndef TREE_KEY_BITS
 #define TREE_KEY_BITS 21
@@ -32,51 +34,91 @@
 // Per node: cell = (com, G M), quad = (G S, <h>, <h^2>), oct = -G O (the third moments
 // O_n = sum m d^n about the centre of mass, |n| = 3, in fmm_src_n's order from entry 7),
 // size = (b, h_max, h_min, E), with E = 1 when the node's softenings take at most two
-// values (it can hold expansions). The octupole is summed over the node's particles
-// (O(N) per tree level, as the softening range).
-__kernel void fmm_cells(const uint n_nodes, const double G, __global const uint4* node, __global const double4* com_m,
-                        __global const double8* second, __global const double* b_max,
+// values (it can hold expansions). One level per launch from the deepest, as
+// tree_moments: leaves from their particles, internal nodes from their children (the
+// octupole by the parallel-axis shift), so a pass costs O(nodes + N), not O(N) per level.
+__kernel void fmm_cells(const uint first, const uint count, const double G, __global const uint4* node,
+                        __global const double4* com_m, __global const double8* second, __global const double* b_max,
                         __global const double4* src_double, __global const float* src_half_eps,
                         __global double4* cell, __global double8* quad, __global double16* oct,
-                        __global double4* size, __global uint* parent) {
-  const uint k = get_global_id(0);
-  if (k >= n_nodes) return;
+                        __global double4* size, __global uint* parent, __global float8* rec,
+                        __global float8* quad_f) {
+  const uint j = get_global_id(0);
+  if (j >= count) return;
+  const uint k = first + j;
   const uint4 nd = node[k];
+  const uint nchild = nd.w >> 8;
   const double4 cm = com_m[k];
   const double8 s = second[k];
   cell[k] = (double4)(cm.xyz, G * cm.w);
   quad[k] = (double8)(G * s.s0, G * s.s1, G * s.s2, G * s.s3, G * s.s4, G * s.s5, s.s6, s.s7);
-  float lo = INFINITY, hi = 0.0f;
-  double16 o = (double16)(0.0);
-  for (uint i = nd.x; i < nd.x + nd.y; ++i) {
-    lo = fmin(lo, src_half_eps[i]);
-    hi = fmax(hi, src_half_eps[i]);
-    if (FMM_SOURCE_ORDER == 3) {
-      const double4 p = src_double[i];
-      const double3 d = p.xyz - cm.xyz;
-      const double mx = p.w * d.x, my = p.w * d.y, mz = p.w * d.z;
-      o.s0 += mx * d.x * d.x;
-      o.s1 += my * d.y * d.y;
-      o.s2 += mz * d.z * d.z;
-      o.s3 += mx * d.x * d.y;
-      o.s4 += mx * d.x * d.z;
-      o.s5 += mx * d.y * d.y;
-      o.s6 += my * d.y * d.z;
-      o.s7 += mx * d.z * d.z;
-      o.s8 += my * d.z * d.z;
-      o.s9 += mx * d.y * d.z;
+  double lo = INFINITY, hi = 0.0;
+  bool two_valued = true;
+  double16 o = (double16)(0.0);  // -G O
+  if (nchild == 0) {
+    for (uint i = nd.x; i < nd.x + nd.y; ++i) {
+      lo = fmin(lo, (double)src_half_eps[i]);
+      hi = fmax(hi, (double)src_half_eps[i]);
+      if (FMM_SOURCE_ORDER == 3) {
+        const double4 p = src_double[i];
+        const double3 d = p.xyz - cm.xyz;
+        const double mx = p.w * d.x, my = p.w * d.y, mz = p.w * d.z;
+        o.s0 += mx * d.x * d.x;
+        o.s1 += my * d.y * d.y;
+        o.s2 += mz * d.z * d.z;
+        o.s3 += mx * d.x * d.y;
+        o.s4 += mx * d.x * d.z;
+        o.s5 += mx * d.y * d.y;
+        o.s6 += my * d.y * d.z;
+        o.s7 += mx * d.z * d.z;
+        o.s8 += my * d.z * d.z;
+        o.s9 += mx * d.y * d.z;
+      }
+    }
+    o *= -G;
+    for (uint i = nd.x; i < nd.x + nd.y && two_valued; ++i)
+      two_valued = src_half_eps[i] == lo || src_half_eps[i] == hi;
+  } else {
+    for (uint c = nd.z; c < nd.z + nchild; ++c) {
+      const double4 sc = size[c];
+      lo = fmin(lo, sc.z);
+      hi = fmax(hi, sc.y);
+    }
+    for (uint c = nd.z; c < nd.z + nchild; ++c) {
+      const double4 sc = size[c];
+      two_valued = two_valued && sc.w != 0.0 && (sc.y == lo || sc.y == hi) && (sc.z == lo || sc.z == hi);
+      if (FMM_SOURCE_ORDER == 3) {
+        // O = sum over children of O_c + (d_i S_jk + d_j S_ik + d_k S_ij) + M d_i d_j d_k,
+        // d = com_c - com (the children's first moments about their own com vanish);
+        // in the stored units: oct_c = -G O_c, quad_c = G S_c, cell_c.w = G M_c.
+        const double4 cc = cell[c];
+        const double8 q = quad[c];
+        const double3 d = cc.xyz - cm.xyz;
+        const double gm = cc.w;
+        double16 t = (double16)(0.0);
+        t.s0 = 3.0 * d.x * q.s0 + gm * d.x * d.x * d.x;
+        t.s1 = 3.0 * d.y * q.s1 + gm * d.y * d.y * d.y;
+        t.s2 = 3.0 * d.z * q.s2 + gm * d.z * d.z * d.z;
+        t.s3 = 2.0 * d.x * q.s3 + d.y * q.s0 + gm * d.x * d.x * d.y;
+        t.s4 = 2.0 * d.x * q.s4 + d.z * q.s0 + gm * d.x * d.x * d.z;
+        t.s5 = d.x * q.s1 + 2.0 * d.y * q.s3 + gm * d.x * d.y * d.y;
+        t.s6 = 2.0 * d.y * q.s5 + d.z * q.s1 + gm * d.y * d.y * d.z;
+        t.s7 = d.x * q.s2 + 2.0 * d.z * q.s4 + gm * d.x * d.z * d.z;
+        t.s8 = d.y * q.s2 + 2.0 * d.z * q.s5 + gm * d.y * d.z * d.z;
+        t.s9 = d.x * q.s5 + d.y * q.s4 + d.z * q.s3 + gm * d.x * d.y * d.z;
+        o += oct[c] - t;
+      }
     }
   }
-  oct[k] = -G * o;
-  bool two_valued = true;
-  for (uint i = nd.x; i < nd.x + nd.y && two_valued; ++i) two_valued = src_half_eps[i] == lo || src_half_eps[i] == hi;
+  oct[k] = o;
   size[k] = (double4)(b_max[k], hi, lo, two_valued ? 1.0 : 0.0);
-  const uint nchild = nd.w >> 8;
+  rec[k] = (float8)((float)cm.x, (float)cm.y, (float)cm.z, (float)(G * cm.w), (float)b_max[k], (float)hi, (float)lo,
+                    two_valued ? 1.0f : 0.0f);
+  quad_f[k] = convert_float8(quad[k]);
   for (uint c = nd.z; c < nd.z + nchild; ++c) parent[c] = k;
   if (k == 0) parent[0] = 0;
 }
 
-// active[k] = 1 when node k holds an active particle (prefix: exclusive scan of the flags).
 __kernel void fmm_mark_nodes(const uint n_nodes, const uint n, __global const uint4* node,
                              __global const uint* prefix, __global const uint* total, __global uint* active) {
   const uint k = get_global_id(0);
@@ -87,11 +129,10 @@ __kernel void fmm_mark_nodes(const uint n_nodes, const uint n, __global const ui
   active[k] = after > prefix[nd.x];
 }
 
-inline bool fmm_accept(const double4 ct, const double4 st, const double4 cs, const double4 ss, const double inv_theta,
-                       const double soft_open) {
+inline bool fmm_accept(const float8 rt, const float8 rs, const float inv_theta, const float soft_open) {
   // d > (b_T + b_S) / theta and d - b_T > soft_open (h_T + h_S), compared squared.
-  const double3 r = ct.xyz - cs.xyz;
-  const double reach = fmax((st.x + ss.x) * inv_theta, st.x + soft_open * (st.y + ss.y));
+  const float3 r = rt.s012 - rs.s012;
+  const float reach = fmax((rt.s4 + rs.s4) * inv_theta, rt.s4 + soft_open * (rt.s5 + rs.s5));
   return dot(r, r) > reach * reach;
 }
 
@@ -217,12 +258,11 @@ inline void fmm_walk_split(fmm_source_walk* w, const uint4 nd) {
 // An internal target cell: pass 0 counts the sources it defers; pass 1 sums the
 // accepted ones into L (both slots) and writes the deferred ones to out; pass 2 (no
 // room) only sums.
-inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, const double4 st,
+inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, const double4 st, const float8 rt,
                               __global const uint* pending, const uint n_pending, __global const uint4* node,
                               __global const double4* cell, __global const double8* quad,
-                              __global const double16* oct,
-                              __global const double4* size, const double inv_theta, const double soft_open,
-                              double* L, __global uint* out, uint* m2l) {
+                              __global const double16* oct, __global const float8* rec, const float inv_theta,
+                              const float soft_open, double* L, __global uint* out, uint* m2l) {
   const bool expandable = st.w != 0.0;
   uint deferred = 0;
   fmm_m2l_batch batch;
@@ -230,11 +270,13 @@ inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, co
   fmm_source_walk walk = fmm_walk_begin();
   uint s;
   while (fmm_walk_next(&walk, pending, n_pending, &s)) {
-    const double4 cs = cell[s], ss = size[s];
+    const float8 rs = rec[s];
+    if (expandable && fmm_accept(rt, rs, inv_theta, soft_open)) {
+      if (pass > 0) *m2l += fmm_batch_push(&batch, ct, st, cell[s], quad[s], oct[s]);
+      continue;
+    }
     const uint4 nd = node[s];
-    if (expandable && fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
-      if (pass > 0) *m2l += fmm_batch_push(&batch, ct, st, cs, quad[s], oct[s]);
-    } else if ((nd.w >> 8) == 0 || ss.x <= st.x) {
+    if ((nd.w >> 8) == 0 || rs.s4 <= rt.s4) {
       if (pass == 1) out[deferred] = s;
       ++deferred;
     } else {
@@ -264,19 +306,18 @@ inline void fmm_p2p_flush(floatv* bx, floatv* by, floatv* bz, floatv* bp, const 
   }
 }
 
-// Source cell (c = (com, G M), q = (G S, <h>, <h^2>)) at the chunk's target vectors:
+// Source cell (c = rec: (com, G M, ...), q = (G S, <h>, <h^2>)) at the chunk's target vectors:
 // the softened monopole + quadrupole of tree_walk.cl's cells, in gc_softened_pair's units
 // (8 a and 2 Phi, with w = 2/r and Q = x.S.x, x = com - target):
 // 8a = [M w^3 - 3/8 tr(S) w^5 + 15/32 Q w^7] x - 3/4 w^5 S x, 2Phi = -M w + tr(S)/8 w^3 - 3/32 Q w^5.
 // With octupole sources (o = -G O, fmm_cells' order) it adds, with X = target - com,
 // f = 1/r, P = O:XXX, u_i = O_ijk X_j X_k, t_k = O_iik:
 // Phi_3 = G/6 [9 t.X f^5 - 15 P f^7], a_3 = -G/6 [9 t f^5 - 45 (u + (t.X) X) f^7 + 105 P X f^9].
-inline void fmm_m2p_vectors(const double4 c, const double8 q, const double16 o, const uint n_vectors,
+inline void fmm_m2p_vectors(const float8 c, const float8 q, const double16 o, const uint n_vectors,
                             const floatv* xi, const floatv* yi, const floatv* zi, const floatv* hi, floatv* bx,
                             floatv* by, floatv* bz, floatv* bp) {
-  const float cx = (float)c.x, cy = (float)c.y, cz = (float)c.z, gm = (float)c.w;
-  const float s0 = (float)q.s0, s1 = (float)q.s1, s2 = (float)q.s2, s3 = (float)q.s3, s4 = (float)q.s4,
-              s5 = (float)q.s5, h1 = (float)q.s6, h2 = (float)q.s7;
+  const float cx = c.s0, cy = c.s1, cz = c.s2, gm = c.s3;
+  const float s0 = q.s0, s1 = q.s1, s2 = q.s2, s3 = q.s3, s4 = q.s4, s5 = q.s5, h1 = q.s6, h2 = q.s7;
   const float tr = s0 + s1 + s2;
   // G O in fmm_src_n's order: xxx, yyy, zzz, xxy, xxz, xyy, yyz, xzz, yzz, xyz.
   const float o_xxx = (float)-o.s0, o_yyy = (float)-o.s1, o_zzz = (float)-o.s2, o_xxy = (float)-o.s3,
@@ -333,13 +374,15 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
                         const double soft_open, const double G, __global const float4* src, __global const double4* src_double,
                         __global const float* src_half_eps, __global const uint* order,
                         __global const uint* active_flag, const int use_active, __global double4* acc_pot,
-                        __global uint4* stats) {
+                        __global uint4* stats, __global const float8* rec, __global const float8* quad_f) {
   const uint j = get_global_id(0);
   if (j >= count) return;
   const uint t = first + j;
   if (!node_active[t]) return;
   const uint4 nd = node[t];
   const double4 ct = cell[t], st = size[t];
+  const float8 rt = rec[t];
+  const float inv_theta_f = (float)inv_theta, soft_open_f = (float)soft_open;
   // The parent's expansion and pending sources; the root's pending list is the root
   // itself (items_in[0] = 0 at level 0).
   // Each slot of T continues the parent's slot of the same softening (a parent with a
@@ -368,12 +411,12 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     // Space for the deferred sources: counted first, then reserved (the host grows
     // items_out and reruns the level when it overflows).
     uint unused = 0;
-    const uint n_def = fmm_internal_pass(0, t, ct, st, pending, n_pending, node, cell, quad, oct, size, inv_theta,
-                                         soft_open, L, items_out, &unused);
+    const uint n_def = fmm_internal_pass(0, t, ct, st, rt, pending, n_pending, node, cell, quad, oct, rec,
+                                         inv_theta_f, soft_open_f, L, items_out, &unused);
     const uint offset = atomic_add(items_used, n_def);
     const bool fits = offset + n_def <= items_cap;
-    fmm_internal_pass(fits ? 1 : 2, t, ct, st, pending, n_pending, node, cell, quad, oct, size, inv_theta, soft_open, L,
-                      items_out + (fits ? offset : 0), &m2l);
+    fmm_internal_pass(fits ? 1 : 2, t, ct, st, rt, pending, n_pending, node, cell, quad, oct, rec, inv_theta_f,
+                      soft_open_f, L, items_out + (fits ? offset : 0), &m2l);
     node_list[t] = (uint2)(offset, n_def);
     for (int k = 0; k < 2 * FMM_NL; ++k) expansion[(size_t)t * 2 * FMM_NL + k] = L[k];
     stats[t] = (uint4)(0, m2l, 0, 0);
@@ -420,19 +463,20 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     fmm_source_walk walk = fmm_walk_begin();
     uint s;
     while (fmm_walk_next(&walk, pending, n_pending, &s)) {
-      const double4 cs = cell[s], ss = size[s];
-      const uint4 ns = node[s];
-      if (fmm_accept(ct, st, cs, ss, inv_theta, soft_open)) {
-        const double8 q = quad[s];
+      const float8 rs = rec[s];
+      if (fmm_accept(rt, rs, inv_theta_f, soft_open_f)) {
         const double16 o = oct[s];
         // At a leaf a source is evaluated at each target (M2P), not expanded: it costs
         // ~5 flops per target and lane against ~200 per source and lane for an M2L, it
         // is exact in each target's own softening, and it has no truncation on the
         // targets' side, whose worst case (theta^(order+1)) set the 99th percentile.
-        fmm_m2p_vectors(cs, q, o, n_vectors, xi, yi, zi, hi, bx, by, bz, bp);
+        fmm_m2p_vectors(rs, quad_f[s], o, n_vectors, xi, yi, zi, hi, bx, by, bz, bp);
         m2p += nt;
         ++since_flush;
-      } else if ((ns.w >> 8) > 0) {
+        continue;
+      }
+      const uint4 ns = node[s];
+      if ((ns.w >> 8) > 0) {
         fmm_walk_split(&walk, ns);
       } else {
         for (uint j = ns.x; j < ns.x + ns.y; ++j) {

@@ -89,6 +89,8 @@ void FmmSolver::compute(const DeviceParticles& p, const ActiveSet& active, const
     size_ = cl::DeviceArray<cl_double4>(*rt_, cap, "fmm cell sizes");
     quad_ = cl::DeviceArray<cl_double8>(*rt_, cap, "fmm cell quadrupoles");
     oct_ = cl::DeviceArray<cl_double16>(*rt_, cap, "fmm cell octupoles");
+    rec_ = cl::DeviceArray<cl_float8>(*rt_, cap, "fmm walk records");
+    quad_f_ = cl::DeviceArray<cl_float8>(*rt_, cap, "fmm float quadrupoles");
     parent_ = cl::DeviceArray<cl_uint>(*rt_, cap, "fmm parents");
     node_active_ = cl::DeviceArray<cl_uint>(*rt_, cap, "fmm active nodes");
     local_ = cl::DeviceArray<cl_double>(*rt_, cap * 2 * local_coefficients(config_.order), "fmm local expansions");  // two softening slots
@@ -139,20 +141,28 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
   const std::size_t nodes = tree_.n_nodes;
   auto& q = rt_->queue();
   cl::checked("preparing the fmm cells", [&] {
-    cells_.setArg(0, static_cast<cl_uint>(nodes));
-    cells_.setArg(1, G);
-    cells_.setArg(2, tree_.node.buffer());
-    cells_.setArg(3, tree_.com_m.buffer());
-    cells_.setArg(4, tree_.second.buffer());
-    cells_.setArg(5, tree_.b_max.buffer());
-    cells_.setArg(6, tree_.src_double.buffer());
-    cells_.setArg(7, tree_.src_half_eps.buffer());
-    cells_.setArg(8, cell_.buffer());
-    cells_.setArg(9, quad_.buffer());
-    cells_.setArg(10, oct_.buffer());
-    cells_.setArg(11, size_.buffer());
-    cells_.setArg(12, parent_.buffer());
-    q.enqueueNDRangeKernel(cells_, ::cl::NullRange, ::cl::NDRange(round_to(nodes, 64)), ::cl::NullRange);
+    cells_.setArg(2, G);
+    cells_.setArg(3, tree_.node.buffer());
+    cells_.setArg(4, tree_.com_m.buffer());
+    cells_.setArg(5, tree_.second.buffer());
+    cells_.setArg(6, tree_.b_max.buffer());
+    cells_.setArg(7, tree_.src_double.buffer());
+    cells_.setArg(8, tree_.src_half_eps.buffer());
+    cells_.setArg(9, cell_.buffer());
+    cells_.setArg(10, quad_.buffer());
+    cells_.setArg(11, oct_.buffer());
+    cells_.setArg(12, size_.buffer());
+    cells_.setArg(13, parent_.buffer());
+    cells_.setArg(14, rec_.buffer());
+    cells_.setArg(15, quad_f_.buffer());
+    // Children before parents: the deepest level first.
+    for (std::size_t l = tree_.level_first.size(); l-- > 0;) {
+      const std::size_t count = tree_.level_count[l];
+      if (count == 0) continue;
+      cells_.setArg(0, static_cast<cl_uint>(tree_.level_first[l]));
+      cells_.setArg(1, static_cast<cl_uint>(count));
+      q.enqueueNDRangeKernel(cells_, ::cl::NullRange, ::cl::NDRange(round_to(count, 64)), ::cl::NullRange);
+    }
     q.enqueueFillBuffer(stats_.buffer(), cl_uint4{{0, 0, 0, 0}}, 0, nodes * sizeof(cl_uint4));
   });
   std::size_t widest = 1;
@@ -198,6 +208,8 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
         level_.setArg(a++, cl_int(use_active ? 1 : 0));
         level_.setArg(a++, acc_pot.buffer());
         level_.setArg(a++, stats_.buffer());
+        level_.setArg(a++, rec_.buffer());
+        level_.setArg(a++, quad_f_.buffer());
         const std::size_t global = single_item_groups_ ? count : round_to(count, 64);
         q.enqueueNDRangeKernel(level_, ::cl::NullRange, ::cl::NDRange(global), local);
       });

@@ -78,6 +78,9 @@ class FmmSolver final : public ForceSolver {
   cl::DeviceArray<cl_double4> cell_, size_;
   cl::DeviceArray<cl_double8> quad_;
   cl::DeviceArray<cl_double16> oct_;
+  // What the walk reads for every source it visits, in float (one cache line), and the
+  // quadrupoles of the leaves' M2P.
+  cl::DeviceArray<cl_float8> rec_, quad_f_;
   cl::DeviceArray<cl_uint> parent_, node_active_, active_flag_, prefix_, flag_total_, items_used_, dummy_;
   cl::DeviceArray<cl_uint> items_[2];
   cl::DeviceArray<cl_double> local_;
