@@ -1,5 +1,6 @@
 // Cartesian Taylor expansions of the Plummer-softened potential for the cell-cell
-// solver (fmm_walk.cl): L2L and L2P in double, the M2L in float lanes of source cells.
+// solver (fmm_walk.cl): L2L in double, L2P on float target vectors, the M2L in float
+// lanes of source cells.
 //
 // f(X) = (X^2 + e^2)^-1/2 and its Taylor coefficients a_n = D^n f / n! (multi-index n)
 // obey the recurrence of the unsoftened 1/r, because only R^2 grad f = -X f enters it:
@@ -54,26 +55,27 @@ __constant int fmm_src_n[17][3] = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {0, 0, 2}, {
                                    {0, 1, 1}, {3, 0, 0}, {0, 3, 0}, {0, 0, 3}, {2, 1, 0}, {2, 0, 1},
                                    {1, 2, 0}, {0, 2, 1}, {1, 0, 2}, {0, 1, 2}, {1, 1, 1}};
 
-// y^k for |k| <= FMM_ORDER.
-FMM_INLINE void fmm_powers(const double3 y, double* yk) {
-  yk[0] = 1.0;
-  #pragma unroll
-  for (int o = 1; o <= FMM_ORDER; ++o)
-    #pragma unroll
-    for (int t = 0; t <= o; ++t)
-      #pragma unroll
-      for (int nz = 0; nz <= t; ++nz) {
-        const int ny = t - nz, nx = o - t;
-        yk[fmm_index(nx, ny, nz)] = nx > 0   ? y.x * yk[fmm_index(nx - 1, ny, nz)]
-                                    : ny > 0 ? y.y * yk[fmm_index(nx, ny - 1, nz)]
-                                             : y.z * yk[fmm_index(nx, ny, nz - 1)];
-      }
-}
+// y^k for |k| <= FMM_ORDER, for double (fmm_powers) and for float target vectors
+// (fmm_powers_v).
+#define FMM_DEFINE_POWERS(name, T)                                                     \
+  FMM_INLINE void name(const T x, const T y, const T z, T* yk) {                       \
+    yk[0] = (T)(1.0f);                                                                 \
+    _Pragma("unroll") for (int o = 1; o <= FMM_ORDER; ++o)                            \
+    _Pragma("unroll") for (int t = 0; t <= o; ++t)                                    \
+    _Pragma("unroll") for (int nz = 0; nz <= t; ++nz) {                               \
+      const int ny = t - nz, nx = o - t;                                               \
+      yk[fmm_index(nx, ny, nz)] = nx > 0   ? x * yk[fmm_index(nx - 1, ny, nz)]         \
+                                  : ny > 0 ? y * yk[fmm_index(nx, ny - 1, nz)]         \
+                                           : z * yk[fmm_index(nx, ny, nz - 1)];        \
+    }                                                                                  \
+  }
+FMM_DEFINE_POWERS(fmm_powers, double)
+FMM_DEFINE_POWERS(fmm_powers_v, floatv)
 
 // The expansion L about z moved to z + d: L'_j = sum_{k >= j} C(k, j) d^(k-j) L_k.
 FMM_INLINE void fmm_l2l(const double* L, const double3 d, double* out) {
   double dk[FMM_NL];
-  fmm_powers(d, dk);
+  fmm_powers(d.x, d.y, d.z, dk);
   #pragma unroll
   for (int o = 0; o <= FMM_ORDER; ++o)
     #pragma unroll
@@ -97,25 +99,32 @@ FMM_INLINE void fmm_l2l(const double* L, const double3 d, double* out) {
       }
 }
 
-// (a, Phi) at z + y from the expansion: a = -grad Phi.
-FMM_INLINE double4 fmm_l2p(const double* L, const double3 y) {
-  double yk[FMM_NL];
-  fmm_powers(y, yk);
-  double phi = 0.0, gx = 0.0, gy = 0.0, gz = 0.0;
+// (a, Phi) at VW targets z + y from the expansion (a = -grad Phi), in float, each lane
+// from the slot its mask selects (slot1: lanes whose targets take the second softening's
+// expansion, L + FMM_NL). Float rounding (~1e-7) stays far below the expansion's
+// truncation (>= 1e-5), and VW targets at once cost what one did in double.
+FMM_INLINE void fmm_l2p_vectors(const double* L, const intv slot1, const floatv yx, const floatv yy, const floatv yz,
+                                floatv* ax, floatv* ay, floatv* az, floatv* phi) {
+  floatv yk[FMM_NL];
+  fmm_powers_v(yx, yy, yz, yk);
+  floatv p = 0.0f, gx = 0.0f, gy = 0.0f, gz = 0.0f;
   #pragma unroll
   for (int o = 0; o <= FMM_ORDER; ++o)
     #pragma unroll
     for (int t = 0; t <= o; ++t)
       #pragma unroll
       for (int kz = 0; kz <= t; ++kz) {
-        const int ky = t - kz, kx = o - t;
-        const double l = L[fmm_index(kx, ky, kz)];
-        phi += l * yk[fmm_index(kx, ky, kz)];
-        if (kx > 0) gx += kx * l * yk[fmm_index(kx - 1, ky, kz)];
-        if (ky > 0) gy += ky * l * yk[fmm_index(kx, ky - 1, kz)];
-        if (kz > 0) gz += kz * l * yk[fmm_index(kx, ky, kz - 1)];
+        const int ky = t - kz, kx = o - t, k = fmm_index(kx, ky, kz);
+        const floatv l = select((floatv)((float)L[k]), (floatv)((float)L[FMM_NL + k]), slot1);
+        p = fma(l, yk[k], p);
+        if (kx > 0) gx = fma((float)kx * l, yk[fmm_index(kx - 1, ky, kz)], gx);
+        if (ky > 0) gy = fma((float)ky * l, yk[fmm_index(kx, ky - 1, kz)], gy);
+        if (kz > 0) gz = fma((float)kz * l, yk[fmm_index(kx, ky, kz - 1)], gz);
       }
-  return (double4)(-gx, -gy, -gz, phi);
+  *ax = -gx;
+  *ay = -gy;
+  *az = -gz;
+  *phi = p;
 }
 
 // ---- Float lanes: FMM_LANES source cells at once (explicit vectors on CPUs, 1 on GPUs).

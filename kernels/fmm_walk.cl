@@ -435,13 +435,7 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     }
     if (nt == 0) break;  // (the first chunk of an active leaf always holds a target)
     double4 acc[FMM_CHUNK];
-    double3 xt[FMM_CHUNK];
-    double ht[FMM_CHUNK];
-    for (uint l = 0; l < nt; ++l) {
-      acc[l] = (double4)(0.0);
-      xt[l] = src_double[tg[l]].xyz;
-      ht[l] = src_half_eps[tg[l]];
-    }
+    for (uint l = 0; l < nt; ++l) acc[l] = (double4)(0.0);
     // The targets again as float lanes for the particle pairs (lanes past nt repeat the
     // last target; their sums are dropped).
     float tx[FMM_TV * VW], ty[FMM_TV * VW], tz[FMM_TV * VW], th[FMM_TV * VW];
@@ -499,8 +493,24 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       }
     }
     fmm_p2p_flush(bx, by, bz, bp, nt, acc);
-    for (uint l = 0; l < nt; ++l)
-      acc_pot[order[tg[l]]] = acc[l] + fmm_l2p(L + fmm_slot(st, ht[l]) * FMM_NL, xt[l] - ct.xyz);
+    // The expansion from above at the target vectors (a cell with a third softening
+    // holds none).
+    if (st.w != 0.0) {
+      const float cx = (float)ct.x, cy = (float)ct.y, cz = (float)ct.z, h_max = (float)st.y;
+      #pragma unroll
+      for (uint v = 0; v < FMM_TV; ++v) {
+        if (v >= n_vectors) continue;
+        floatv ax, ay, az, ph;
+        fmm_l2p_vectors(L, hi[v] != h_max, xi[v] - cx, yi[v] - cy, zi[v] - cz, &ax, &ay, &az, &ph);
+        float lx[VW], ly[VW], lz[VW], lp[VW];
+        vstorev(ax, 0, lx);
+        vstorev(ay, 0, ly);
+        vstorev(az, 0, lz);
+        vstorev(ph, 0, lp);
+        for (uint l = 0; l < VW && v * VW + l < nt; ++l) acc[v * VW + l] += (double4)(lx[l], ly[l], lz[l], lp[l]);
+      }
+    }
+    for (uint l = 0; l < nt; ++l) acc_pot[order[tg[l]]] = acc[l];
     stored += nt;
   }
   stats[t] = (uint4)(p2p, m2l, m2p, stored);

@@ -45,7 +45,7 @@ struct FmmConfig {
 // A dual tree walk with local Taylor expansions (order 5 by default) passed down the tree and
 // multipole sources (kernels/fmm_expansion.cl, fmm_walk.cl), on the tree of
 // TreeBuilder: M2L in float lanes of source cells, particle pairs in float target vectors,
-// expansions, L2L and L2P in double. One launch per tree level; a target's force depends only
+// expansions and L2L in double, L2P on float target vectors. One launch per tree level; a target's force depends only
 // on the nodes above it, so an active subset runs only the nodes holding active
 // particles and gets bitwise the forces of a full evaluation.
 class FmmSolver final : public ForceSolver {
