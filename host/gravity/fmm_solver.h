@@ -15,10 +15,10 @@ struct FmmConfig {
   // Cell-cell acceptance: |com_T - com_S| > (b_T + b_S) / theta, b the largest particle
   // distance from a cell's centre of mass (falcON's criterion; its values compare with
   // falcON's theta, not with the tree's cell-side theta). Must lie in (0, 1].
-  // 0.45 keeps the 99th percentile below 1e-2 on every test body (tree_accuracy). On
-  // the 1.43e5 bench body larger values pay off (order 5, leaves of 32: 0.8 gives median
-  // 5.8e-4, p99 6.6e-3 in 0.14 s), but on bodies of 1e4-2e4 particles its p99 reaches
-  // 2-6e-2: the worst case of the local expansion's truncation grows as theta^(order+1).
+  // The library's 0.45 (median ~6e-5, p99 ~1e-3 on the bench body), which the fmm tests
+  // build on, is tighter than a run's Gravity:fmm_theta 0.9: bench tree's 1.43e5 body
+  // gives median 9.4e-4, p99 8.9e-3 there in half the tree's time, and SCo at 0.9 ends
+  // within the seed scatter of the tree at theta 0.5 (README, examples/suites/fmm-SCo.yaml).
   double theta = 0.45;
   // Cells nearer than soft_open * (h_T + h_S) to a target are not expanded (as the tree).
   double soft_open = 2.0;
