@@ -313,55 +313,96 @@ inline void fmm_p2p_flush(floatv* bx, floatv* by, floatv* bz, floatv* bp, const 
 // With octupole sources (o = -G O, fmm_cells' order) it adds, with X = target - com,
 // f = 1/r, P = O:XXX, u_i = O_ijk X_j X_k, t_k = O_iik:
 // Phi_3 = G/6 [9 t.X f^5 - 15 P f^7], a_3 = -G/6 [9 t f^5 - 45 (u + (t.X) X) f^7 + 105 P X f^9].
-inline void fmm_m2p_vectors(const float8 c, const float8 q, const double16 o, const uint n_vectors,
-                            const floatv* xi, const floatv* yi, const floatv* zi, const floatv* hi, floatv* bx,
-                            floatv* by, floatv* bz, floatv* bp) {
+inline void fmm_m2p(const float8 c, const float8 q, const double16 o, const floatv xi, const floatv yi,
+                    const floatv zi, const floatv hi, floatv* bx, floatv* by, floatv* bz, floatv* bp) {
   const float cx = c.s0, cy = c.s1, cz = c.s2, gm = c.s3;
   const float s0 = q.s0, s1 = q.s1, s2 = q.s2, s3 = q.s3, s4 = q.s4, s5 = q.s5, h1 = q.s6, h2 = q.s7;
   const float tr = s0 + s1 + s2;
-  // G O in fmm_src_n's order: xxx, yyy, zzz, xxy, xxz, xyy, yyz, xzz, yzz, xyz.
-  const float o_xxx = (float)-o.s0, o_yyy = (float)-o.s1, o_zzz = (float)-o.s2, o_xxy = (float)-o.s3,
-              o_xxz = (float)-o.s4, o_xyy = (float)-o.s5, o_yyz = (float)-o.s6, o_xzz = (float)-o.s7,
-              o_yzz = (float)-o.s8, o_xyz = (float)-o.s9;
-  const float t_x = o_xxx + o_xyy + o_xzz, t_y = o_xxy + o_yyy + o_yzz, t_z = o_xxz + o_yyz + o_zzz;
-  #pragma unroll
-  for (uint v = 0; v < FMM_TV; ++v) {
-    if (v >= n_vectors) continue;
-    const floatv dx = cx - xi[v], dy = cy - yi[v], dz = cz - zi[v];
-    const floatv e2 = fma(hi[v], hi[v] + 2.0f * h1, h2);
-    const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e2)));
-    const floatv w = gc_twice_inv_r(r2), w2 = w * w;
-    const floatv w3 = w * w2, w5 = w3 * w2;
-    const floatv sx = fma(s0, dx, fma(s3, dy, s4 * dz));
-    const floatv sy = fma(s3, dx, fma(s1, dy, s5 * dz));
-    const floatv sz = fma(s4, dx, fma(s5, dy, s2 * dz));
-    const floatv qw2 = fma(dx, sx, fma(dy, sy, dz * sz)) * w2;
-    const floatv f = fma(gm, w3, w5 * fma(0.46875f, qw2, -0.375f * tr));
-    const floatv g = -0.75f * w5;
-    bx[v] = fma(f, dx, fma(g, sx, bx[v]));
-    by[v] = fma(f, dy, fma(g, sy, by[v]));
-    bz[v] = fma(f, dz, fma(g, sz, bz[v]));
-    bp[v] += fma(-gm, w, w3 * fma(-0.09375f, qw2, 0.125f * tr));
-    if (FMM_SOURCE_ORDER == 3) {
-      // In the 2/r units (w = 2f): 8 a_3 and 2 Phi_3, with X = -(dx, dy, dz).
-      const floatv X = -dx, Y = -dy, Z = -dz;
-      const floatv ux = fma(o_xxx, X * X, fma(2.0f * o_xxy, X * Y, fma(2.0f * o_xxz, X * Z, fma(o_xyy, Y * Y,
-                        fma(2.0f * o_xyz, Y * Z, o_xzz * Z * Z)))));
-      const floatv uy = fma(o_xxy, X * X, fma(2.0f * o_xyy, X * Y, fma(2.0f * o_xyz, X * Z, fma(o_yyy, Y * Y,
-                        fma(2.0f * o_yyz, Y * Z, o_yzz * Z * Z)))));
-      const floatv uz = fma(o_xxz, X * X, fma(2.0f * o_xyz, X * Y, fma(2.0f * o_xzz, X * Z, fma(o_yyz, Y * Y,
-                        fma(2.0f * o_yzz, Y * Z, o_zzz * Z * Z)))));
-      const floatv P = fma(ux, X, fma(uy, Y, uz * Z));
-      const floatv tX = fma(t_x, X, fma(t_y, Y, t_z * Z));
-      const floatv f2 = 0.25f * w2, f5 = 0.5f * w * f2 * f2, f7 = f5 * f2, f9 = f7 * f2;
-      // a_3 = -G/6 [9 t f^5 - 45 (u + tX X) f^7 + 105 P X f^9]; the sums hold 8 a and 2 Phi.
-      const floatv c7 = -45.0f * f7, c9 = 105.0f * P * f9 - 45.0f * tX * f7;
-      const float k = -8.0f / 6.0f;
-      bx[v] = fma(k, fma(9.0f * t_x, f5, fma(c7, ux, c9 * X)), bx[v]);
-      by[v] = fma(k, fma(9.0f * t_y, f5, fma(c7, uy, c9 * Y)), by[v]);
-      bz[v] = fma(k, fma(9.0f * t_z, f5, fma(c7, uz, c9 * Z)), bz[v]);
-      bp[v] += (2.0f / 6.0f) * fma(9.0f * tX, f5, -15.0f * P * f7);
+  const floatv dx = cx - xi, dy = cy - yi, dz = cz - zi;
+  const floatv e2 = fma(hi, hi + 2.0f * h1, h2);
+  const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e2)));
+  const floatv w = gc_twice_inv_r(r2), w2 = w * w;
+  const floatv w3 = w * w2, w5 = w3 * w2;
+  const floatv sx = fma(s0, dx, fma(s3, dy, s4 * dz));
+  const floatv sy = fma(s3, dx, fma(s1, dy, s5 * dz));
+  const floatv sz = fma(s4, dx, fma(s5, dy, s2 * dz));
+  const floatv qw2 = fma(dx, sx, fma(dy, sy, dz * sz)) * w2;
+  const floatv f = fma(gm, w3, w5 * fma(0.46875f, qw2, -0.375f * tr));
+  const floatv g = -0.75f * w5;
+  *bx = fma(f, dx, fma(g, sx, *bx));
+  *by = fma(f, dy, fma(g, sy, *by));
+  *bz = fma(f, dz, fma(g, sz, *bz));
+  *bp += fma(-gm, w, w3 * fma(-0.09375f, qw2, 0.125f * tr));
+  if (FMM_SOURCE_ORDER == 3) {
+    // G O in fmm_src_n's order: xxx, yyy, zzz, xxy, xxz, xyy, yyz, xzz, yzz, xyz.
+    const float o_xxx = (float)-o.s0, o_yyy = (float)-o.s1, o_zzz = (float)-o.s2, o_xxy = (float)-o.s3,
+                o_xxz = (float)-o.s4, o_xyy = (float)-o.s5, o_yyz = (float)-o.s6, o_xzz = (float)-o.s7,
+                o_yzz = (float)-o.s8, o_xyz = (float)-o.s9;
+    const float t_x = o_xxx + o_xyy + o_xzz, t_y = o_xxy + o_yyy + o_yzz, t_z = o_xxz + o_yyz + o_zzz;
+    // In the 2/r units (w = 2f): 8 a_3 and 2 Phi_3, with X = -(dx, dy, dz).
+    const floatv X = -dx, Y = -dy, Z = -dz;
+    const floatv ux = fma(o_xxx, X * X, fma(2.0f * o_xxy, X * Y, fma(2.0f * o_xxz, X * Z, fma(o_xyy, Y * Y,
+                      fma(2.0f * o_xyz, Y * Z, o_xzz * Z * Z)))));
+    const floatv uy = fma(o_xxy, X * X, fma(2.0f * o_xyy, X * Y, fma(2.0f * o_xyz, X * Z, fma(o_yyy, Y * Y,
+                      fma(2.0f * o_yyz, Y * Z, o_yzz * Z * Z)))));
+    const floatv uz = fma(o_xxz, X * X, fma(2.0f * o_xyz, X * Y, fma(2.0f * o_xzz, X * Z, fma(o_yyz, Y * Y,
+                      fma(2.0f * o_yzz, Y * Z, o_zzz * Z * Z)))));
+    const floatv P = fma(ux, X, fma(uy, Y, uz * Z));
+    const floatv tX = fma(t_x, X, fma(t_y, Y, t_z * Z));
+    const floatv f2 = 0.25f * w2, f5 = 0.5f * w * f2 * f2, f7 = f5 * f2, f9 = f7 * f2;
+    // a_3 = -G/6 [9 t f^5 - 45 (u + tX X) f^7 + 105 P X f^9]; the sums hold 8 a and 2 Phi.
+    const floatv c7 = -45.0f * f7, c9 = 105.0f * P * f9 - 45.0f * tX * f7;
+    const float k = -8.0f / 6.0f;
+    *bx = fma(k, fma(9.0f * t_x, f5, fma(c7, ux, c9 * X)), *bx);
+    *by = fma(k, fma(9.0f * t_y, f5, fma(c7, uy, c9 * Y)), *by);
+    *bz = fma(k, fma(9.0f * t_z, f5, fma(c7, uz, c9 * Z)), *bz);
+    *bp += (2.0f / 6.0f) * fma(9.0f * tX, f5, -15.0f * P * f7);
+  }
+}
+
+// Accepted sources are gathered and evaluated in batches, target vector by target
+// vector over the batch: one vector's sums stay in registers (all of a chunk's would
+// spill).
+#define FMM_M2P_BATCH 16
+inline void fmm_m2p_batch(const uint* batch, const uint n_batch, __global const float8* rec,
+                          __global const float8* quad_f, __global const double16* oct, const uint n_vectors,
+                          const floatv* xi, const floatv* yi, const floatv* zi, const floatv* hi, floatv* bx,
+                          floatv* by, floatv* bz, floatv* bp) {
+  for (uint v = 0; v < n_vectors; ++v) {
+    floatv ax = bx[v], ay = by[v], az = bz[v], ap = bp[v];
+    const floatv x = xi[v], y = yi[v], z = zi[v], h = hi[v];
+    for (uint k = 0; k < n_batch; ++k) {
+      const uint s = batch[k];
+      fmm_m2p(rec[s], quad_f[s], FMM_SOURCE_ORDER == 3 ? oct[s] : (double16)(0.0), x, y, z, h, &ax, &ay, &az, &ap);
     }
+    bx[v] = ax;
+    by[v] = ay;
+    bz[v] = az;
+    bp[v] = ap;
+  }
+}
+
+// A source leaf's particles, target vector by target vector (as fmm_m2p_batch); only the
+// target leaf itself (self) holds the self pairs.
+inline void fmm_p2p_leaf(const uint4 ns, const bool self, __global const float4* src,
+                         __global const float* src_half_eps, const uint n_vectors, const floatv* xi, const floatv* yi,
+                         const floatv* zi, const floatv* hi, const uintv* ti, floatv* bx, floatv* by, floatv* bz,
+                         floatv* bp) {
+  for (uint v = 0; v < n_vectors; ++v) {
+    floatv ax = bx[v], ay = by[v], az = bz[v], ap = bp[v];
+    const floatv x = xi[v], y = yi[v], z = zi[v], h = hi[v];
+    if (self) {
+      const uintv id = ti[v];
+      for (uint j = ns.x; j < ns.x + ns.y; ++j)
+        gc_softened_pair(src[j], src_half_eps[j], x, y, z, h, id == (uintv)(j), &ax, &ay, &az, &ap);
+    } else {
+      for (uint j = ns.x; j < ns.x + ns.y; ++j)
+        gc_softened_pair(src[j], src_half_eps[j], x, y, z, h, (intv)(0), &ax, &ay, &az, &ap);
+    }
+    bx[v] = ax;
+    by[v] = ay;
+    bz[v] = az;
+    bp[v] = ap;
   }
 }
 
@@ -454,18 +495,23 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     }
     const uint n_vectors = (nt + VW - 1) / VW;
     uint since_flush = 0;
+    uint batch[FMM_M2P_BATCH];
+    uint n_batch = 0;
     fmm_source_walk walk = fmm_walk_begin();
     uint s;
     while (fmm_walk_next(&walk, pending, n_pending, &s)) {
       const float8 rs = rec[s];
       if (fmm_accept(rt, rs, inv_theta_f, soft_open_f)) {
-        const double16 o = oct[s];
         // At a leaf a source is evaluated at each target (M2P), not expanded: it costs
         // ~5 flops per target and lane against ~200 per source and lane for an M2L, it
         // is exact in each target's own softening, and it has no truncation on the
         // targets' side, whose worst case (theta^(order+1)) set the 99th percentile.
-        fmm_m2p_vectors(rs, quad_f[s], o, n_vectors, xi, yi, zi, hi, bx, by, bz, bp);
+        batch[n_batch++] = s;
         m2p += nt;
+        if (n_batch == FMM_M2P_BATCH) {
+          fmm_m2p_batch(batch, n_batch, rec, quad_f, oct, n_vectors, xi, yi, zi, hi, bx, by, bz, bp);
+          n_batch = 0;
+        }
         ++since_flush;
         continue;
       }
@@ -473,25 +519,18 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       if ((ns.w >> 8) > 0) {
         fmm_walk_split(&walk, ns);
       } else {
-        for (uint j = ns.x; j < ns.x + ns.y; ++j) {
-          const float4 sj = src[j];
-          const float hj = src_half_eps[j];
-          // Only the target leaf itself holds the self pairs; only the vectors holding
-          // targets are summed (a leaf is often far from full). Unrolled: the sums stay
-          // in registers.
-          #pragma unroll
-          for (uint v = 0; v < FMM_TV; ++v)
-            if (v < n_vectors)
-              gc_softened_pair(sj, hj, xi[v], yi[v], zi[v], hi[v], s == t ? ti[v] == (uintv)(j) : (intv)(0),
-                               &bx[v], &by[v], &bz[v], &bp[v]);
-        }
-        if ((since_flush += ns.y) >= FMM_P2P_FLUSH) {
-          fmm_p2p_flush(bx, by, bz, bp, nt, acc);
-          since_flush = 0;
-        }
+        fmm_p2p_leaf(ns, s == t, src, src_half_eps, n_vectors, xi, yi, zi, hi, ti, bx, by, bz, bp);
         p2p += ns.y * nt;
+        since_flush += ns.y;
+      }
+      if (since_flush >= FMM_P2P_FLUSH) {
+        fmm_m2p_batch(batch, n_batch, rec, quad_f, oct, n_vectors, xi, yi, zi, hi, bx, by, bz, bp);
+        n_batch = 0;
+        fmm_p2p_flush(bx, by, bz, bp, nt, acc);
+        since_flush = 0;
       }
     }
+    fmm_m2p_batch(batch, n_batch, rec, quad_f, oct, n_vectors, xi, yi, zi, hi, bx, by, bz, bp);
     fmm_p2p_flush(bx, by, bz, bp, nt, acc);
     // The expansion from above at the target vectors (a cell with a third softening
     // holds none).
