@@ -485,14 +485,7 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       gc_load_target(l, tg[min(l, nt - 1)], src, src_half_eps, tx, ty, tz, th, tid);
     floatv xi[FMM_TV], yi[FMM_TV], zi[FMM_TV], hi[FMM_TV], bx[FMM_TV], by[FMM_TV], bz[FMM_TV], bp[FMM_TV];
     uintv ti[FMM_TV];
-    for (uint v = 0; v < FMM_TV; ++v) {
-      xi[v] = vloadv(v, tx);
-      yi[v] = vloadv(v, ty);
-      zi[v] = vloadv(v, tz);
-      hi[v] = vloadv(v, th);
-      ti[v] = vloadv(v, tid);
-      bx[v] = by[v] = bz[v] = bp[v] = 0.0f;
-    }
+    gc_target_vectors(FMM_TV, tx, ty, tz, th, tid, xi, yi, zi, hi, ti, bx, by, bz, bp);
     const uint n_vectors = (nt + VW - 1) / VW;
     uint since_flush = 0;
     uint batch[FMM_M2P_BATCH];

@@ -105,14 +105,7 @@ __kernel void tree_walk(const uint n, __global const uint* group_list, const int
   floatv xi[NV], yi[NV], zi[NV], hi[NV];
   uintv ti[NV];
   floatv bx[NV], by[NV], bz[NV], bp[NV];
-  for (uint v = 0; v < NV; ++v) {
-    xi[v] = vloadv(v, tx);
-    yi[v] = vloadv(v, ty);
-    zi[v] = vloadv(v, tz);
-    hi[v] = vloadv(v, th);
-    ti[v] = vloadv(v, tid);
-    bx[v] = by[v] = bz[v] = bp[v] = 0.0f;
-  }
+  gc_target_vectors(NV, tx, ty, tz, th, tid, xi, yi, zi, hi, ti, bx, by, bz, bp);
   double ox[GROUP], oy[GROUP], oz[GROUP], opot[GROUP];
   for (uint l = 0; l < GROUP; ++l) ox[l] = oy[l] = oz[l] = opot[l] = 0.0;
   const float3 box_centre = 0.5f * (lo + hi3), box_half = 0.5f * (hi3 - lo);

@@ -66,6 +66,20 @@ inline float4 gc_load_target(const uint l, const uint i, __global const float4* 
   return s;
 }
 
+// The first nv target vectors from the lane arrays, with their sums zeroed.
+inline void gc_target_vectors(const uint nv, const float* tx, const float* ty, const float* tz, const float* th,
+                              const uint* tid, floatv* xi, floatv* yi, floatv* zi, floatv* hi, uintv* ti,
+                              floatv* bx, floatv* by, floatv* bz, floatv* bp) {
+  for (uint v = 0; v < nv; ++v) {
+    xi[v] = vloadv(v, tx);
+    yi[v] = vloadv(v, ty);
+    zi[v] = vloadv(v, tz);
+    hi[v] = vloadv(v, th);
+    ti[v] = vloadv(v, tid);
+    bx[v] = by[v] = bz[v] = bp[v] = 0.0f;
+  }
+}
+
 // One source s (G m in .w, half softening hj) against VW targets at (xi, yi, zi) with
 // half softenings hi: pair softening e = hi + hj (Plummer, eps_ij = (eps_i + eps_j) / 2).
 // Adds 8 x the acceleration to (bx, by, bz) and 2 x the potential to bp (sums in the

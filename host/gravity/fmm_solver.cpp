@@ -155,14 +155,7 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
     cells_.setArg(13, parent_.buffer());
     cells_.setArg(14, rec_.buffer());
     cells_.setArg(15, quad_f_.buffer());
-    // Children before parents: the deepest level first.
-    for (std::size_t l = tree_.level_first.size(); l-- > 0;) {
-      const std::size_t count = tree_.level_count[l];
-      if (count == 0) continue;
-      cells_.setArg(0, static_cast<cl_uint>(tree_.level_first[l]));
-      cells_.setArg(1, static_cast<cl_uint>(count));
-      q.enqueueNDRangeKernel(cells_, ::cl::NullRange, ::cl::NDRange(round_to(count, 64)), ::cl::NullRange);
-    }
+    enqueue_levels_bottom_up(q, cells_, tree_);  // children before parents
     q.enqueueFillBuffer(stats_.buffer(), cl_uint4{{0, 0, 0, 0}}, 0, nodes * sizeof(cl_uint4));
   });
   std::size_t widest = 1;

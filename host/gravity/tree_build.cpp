@@ -185,6 +185,16 @@ void TreeBuilder::build_nodes(unsigned leaf_size, DeviceTree& tree) {
   }
 }
 
+void enqueue_levels_bottom_up(::cl::CommandQueue& queue, ::cl::Kernel& kernel, const DeviceTree& tree) {
+  for (std::size_t l = tree.level_first.size(); l-- > 0;) {
+    const std::size_t count = tree.level_count[l];
+    if (count == 0) continue;
+    kernel.setArg(0, static_cast<cl_uint>(tree.level_first[l]));
+    kernel.setArg(1, static_cast<cl_uint>(count));
+    queue.enqueueNDRangeKernel(kernel, ::cl::NullRange, ::cl::NDRange(groups_of(count, 64)), ::cl::NullRange);
+  }
+}
+
 void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta, bool bmax_opening, bool refit,
                                   DeviceTree& tree) {
   const std::size_t cap = tree.node.size();
@@ -205,12 +215,7 @@ void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta,
     moments_.setArg(6, tree.second.buffer());
     moments_.setArg(7, tree.h_max.buffer());
     moments_.setArg(8, tree.b_max.buffer());
-    for (std::size_t l = tree.level_first.size(); l-- > 0;) {
-      moments_.setArg(0, static_cast<cl_uint>(tree.level_first[l]));
-      moments_.setArg(1, static_cast<cl_uint>(tree.level_count[l]));
-      rt_->queue().enqueueNDRangeKernel(moments_, ::cl::NullRange, ::cl::NDRange(groups_of(tree.level_count[l], 64)),
-                                        ::cl::NullRange);
-    }
+    enqueue_levels_bottom_up(rt_->queue(), moments_, tree);
     const double inv_theta = theta > 0 ? 1.0 / theta : std::numeric_limits<double>::infinity();
     cl::set_args(pack_, static_cast<cl_uint>(tree.n_nodes), tree.node.buffer(), tree.keys.buffer(), tree.com_m.buffer(),
                  tree.second.buffer(), tree.h_max.buffer(), tree.b_max.buffer(), cl_int(bmax_opening ? 1 : 0),

@@ -43,6 +43,10 @@ struct DeviceTree {
   cl::DeviceArray<cl_float8> cell_quad;  // (G S, <h>, <h^2>)
 };
 
+// Enqueues kernel once per tree level, the deepest first, so that children are done
+// before their parents: args 0 and 1 are the level's first node and its node count.
+void enqueue_levels_bottom_up(::cl::CommandQueue& queue, ::cl::Kernel& kernel, const DeviceTree& tree);
+
 // Builds the tree from scratch: bounding box (input validation), Morton keys, radix
 // sort, nodes level by level, moments bottom-up, walk records. Everything runs on the
 // device; the host reads a few numbers per level (the bounding box, node counts).
