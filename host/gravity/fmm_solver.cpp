@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cl/error.h"
+#include "cl/kernel_args.h"
 #include "cl/kernel_profile.h"
 
 namespace gcstream {
@@ -141,20 +142,10 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
   const std::size_t nodes = tree_.n_nodes;
   auto& q = rt_->queue();
   cl::checked("preparing the fmm cells", [&] {
-    cells_.setArg(2, G);
-    cells_.setArg(3, tree_.node.buffer());
-    cells_.setArg(4, tree_.com_m.buffer());
-    cells_.setArg(5, tree_.second.buffer());
-    cells_.setArg(6, tree_.b_max.buffer());
-    cells_.setArg(7, tree_.src_double.buffer());
-    cells_.setArg(8, tree_.src_half_eps.buffer());
-    cells_.setArg(9, cell_.buffer());
-    cells_.setArg(10, quad_.buffer());
-    cells_.setArg(11, oct_.buffer());
-    cells_.setArg(12, size_.buffer());
-    cells_.setArg(13, parent_.buffer());
-    cells_.setArg(14, rec_.buffer());
-    cells_.setArg(15, quad_f_.buffer());
+    // Args 0 and 1 (a level's nodes) are set per level.
+    cl::set_args(cells_, cl_uint(0), cl_uint(0), G, tree_.node.buffer(), tree_.com_m.buffer(), tree_.second.buffer(),
+                 tree_.b_max.buffer(), tree_.src_double.buffer(), tree_.src_half_eps.buffer(), cell_.buffer(),
+                 quad_.buffer(), oct_.buffer(), size_.buffer(), parent_.buffer(), rec_.buffer(), quad_f_.buffer());
     enqueue_levels_bottom_up(q, cells_, tree_);  // children before parents
     q.enqueueFillBuffer(stats_.buffer(), cl_uint4{{0, 0, 0, 0}}, 0, nodes * sizeof(cl_uint4));
   });

@@ -208,13 +208,10 @@ void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta,
     tree.cell_quad = cl::DeviceArray<cl_float8>(*rt_, cap, "tree cells (quadrupole)");
   }
   cl::checked("computing the tree moments", [&] {
-    moments_.setArg(2, tree.node.buffer());
-    moments_.setArg(3, tree.src_double.buffer());
-    moments_.setArg(4, tree.src_half_eps.buffer());
-    moments_.setArg(5, tree.com_m.buffer());
-    moments_.setArg(6, tree.second.buffer());
-    moments_.setArg(7, tree.h_max.buffer());
-    moments_.setArg(8, tree.b_max.buffer());
+    // Args 0 and 1 (a level's nodes) are set per level.
+    cl::set_args(moments_, cl_uint(0), cl_uint(0), tree.node.buffer(), tree.src_double.buffer(),
+                 tree.src_half_eps.buffer(), tree.com_m.buffer(), tree.second.buffer(), tree.h_max.buffer(),
+                 tree.b_max.buffer());
     enqueue_levels_bottom_up(rt_->queue(), moments_, tree);
     const double inv_theta = theta > 0 ? 1.0 / theta : std::numeric_limits<double>::infinity();
     cl::set_args(pack_, static_cast<cl_uint>(tree.n_nodes), tree.node.buffer(), tree.keys.buffer(), tree.com_m.buffer(),
