@@ -45,11 +45,14 @@ bool same_state(const fs::path& a, const fs::path& b) {
 }
 
 
-// Starts the test cluster; stops it (only its own processes) when it goes out of scope.
+// Starts the test cluster; stops it (only its own processes) when it goes out of scope,
+// or, through the script's watcher, when this process dies.
 struct TestCluster {
   fs::path dir;
   explicit TestCluster(fs::path d) : dir(std::move(d)) {
-    const std::string cmd = kSource + "/tools/slurm-test-cluster start " + dir.string() + " > /dev/null";
+    // With this process's id: the cluster is stopped also when a signal ends the test.
+    const std::string cmd =
+        kSource + "/tools/slurm-test-cluster start " + dir.string() + " " + std::to_string(::getpid()) + " > /dev/null";
     // tools/setup installs slurm-wlm and munge: a missing Slurm is a failure, not a skip.
     REQUIRE(std::system(cmd.c_str()) == 0);
     ::setenv("SLURM_CONF", (dir / "etc" / "slurm.conf").c_str(), 1);
