@@ -103,7 +103,7 @@ FMM_INLINE void fmm_l2l(const double* L, const double3 d, double* out) {
 // from the slot its mask selects (slot1: lanes whose targets take the second softening's
 // expansion, L + FMM_NL). Float rounding (~1e-7) stays far below the expansion's
 // truncation (>= 1e-5), and VW targets at once cost what one did in double.
-FMM_INLINE void fmm_l2p_vectors(const double* L, const intv slot1, const floatv yx, const floatv yy, const floatv yz,
+FMM_INLINE void fmm_l2p_vectors(const float* L, const intv slot1, const floatv yx, const floatv yy, const floatv yz,
                                 floatv* ax, floatv* ay, floatv* az, floatv* phi) {
   floatv yk[FMM_NL];
   fmm_powers_v(yx, yy, yz, yk);
@@ -115,7 +115,7 @@ FMM_INLINE void fmm_l2p_vectors(const double* L, const intv slot1, const floatv 
       #pragma unroll
       for (int kz = 0; kz <= t; ++kz) {
         const int ky = t - kz, kx = o - t, k = fmm_index(kx, ky, kz);
-        const floatv l = select((floatv)((float)L[k]), (floatv)((float)L[FMM_NL + k]), slot1);
+        const floatv l = select((floatv)(L[k]), (floatv)(L[FMM_NL + k]), slot1);
         p = fma(l, yk[k], p);
         if (kx > 0) gx = fma((float)kx * l, yk[fmm_index(kx - 1, ky, kz)], gx);
         if (ky > 0) gy = fma((float)ky * l, yk[fmm_index(kx, ky - 1, kz)], gy);

@@ -119,6 +119,7 @@ __kernel void fmm_cells(const uint first, const uint count, const double G, __gl
   if (k == 0) parent[0] = 0;
 }
 
+// active[k] = 1 when node k holds an active particle (prefix: exclusive scan of the flags).
 __kernel void fmm_mark_nodes(const uint n_nodes, const uint n, __global const uint4* node,
                              __global const uint* prefix, __global const uint* total, __global uint* active) {
   const uint k = get_global_id(0);
@@ -529,11 +530,13 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     // holds none).
     if (st.w != 0.0) {
       const float cx = (float)ct.x, cy = (float)ct.y, cz = (float)ct.z, h_max = (float)st.y;
+      float Lf[2 * FMM_NL];  // converted once for all the leaf's vectors
+      for (int k = 0; k < 2 * FMM_NL; ++k) Lf[k] = (float)L[k];
       #pragma unroll
       for (uint v = 0; v < FMM_TV; ++v) {
         if (v >= n_vectors) continue;
         floatv ax, ay, az, ph;
-        fmm_l2p_vectors(L, hi[v] != h_max, xi[v] - cx, yi[v] - cy, zi[v] - cz, &ax, &ay, &az, &ph);
+        fmm_l2p_vectors(Lf, hi[v] != h_max, xi[v] - cx, yi[v] - cy, zi[v] - cz, &ax, &ay, &az, &ph);
         float lx[VW], ly[VW], lz[VW], lp[VW];
         vstorev(ax, 0, lx);
         vstorev(ay, 0, ly);
