@@ -9,24 +9,43 @@ namespace gcstream::analysis {
 
 Vec3 shrinking_sphere_centre(const Particles& p, double shrink, std::size_t min_particles) {
   if (p.size() == 0) throw std::invalid_argument("shrinking spheres: no particles");
+  if (!(shrink > 0 && shrink < 1)) throw std::invalid_argument("shrinking spheres: the shrink factor must lie in (0, 1)");
+  // The sphere's members kept contiguous, in index order (the sums' order, so the centre
+  // is the one the plain loop over members finds), with their distances from the
+  // current centre: a step that drops nobody leaves the centre where it is, so the
+  // radius shrinks past the farthest member without another pass (the run diagnostics
+  // find a subhalo's centre every row, over ~1e5 particles spread to hundreds of kpc).
+  const std::size_t n = p.size();
+  std::vector<double> x(n), y(n), z(n), m(n), d(n);
   Vec3 c;
-  double m = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) c += p.mass[i] * p.pos[i], m += p.mass[i];
-  c *= 1 / m;
+  double mass = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = p.pos[i].x, y[i] = p.pos[i].y, z[i] = p.pos[i].z, m[i] = p.mass[i];
+    c += p.mass[i] * p.pos[i], mass += p.mass[i];
+  }
+  c *= 1 / mass;
   double radius = 0;
   for (const auto& x : p.pos) radius = std::max(radius, norm(x - c));
-  std::vector<std::size_t> inside(p.size());
-  std::iota(inside.begin(), inside.end(), 0);
-  while (inside.size() > min_particles) {
-    radius *= shrink;
-    std::vector<std::size_t> next;
+  std::size_t members = n;
+  while (members > min_particles) {
+    double farthest = 0;
+    for (std::size_t k = 0; k < members; ++k) {
+      d[k] = norm(Vec3{x[k], y[k], z[k]} - c);
+      farthest = std::max(farthest, d[k]);
+    }
+    do radius *= shrink;
+    while (farthest < radius && radius > 0);
+    std::size_t kept = 0;
     Vec3 s;
     double ms = 0;
-    for (std::size_t i : inside)
-      if (norm(p.pos[i] - c) < radius) next.push_back(i), s += p.mass[i] * p.pos[i], ms += p.mass[i];
-    if (next.size() < min_particles || ms == 0) break;
+    for (std::size_t k = 0; k < members; ++k)
+      if (d[k] < radius) {
+        s += m[k] * Vec3{x[k], y[k], z[k]}, ms += m[k];
+        x[kept] = x[k], y[kept] = y[k], z[kept] = z[k], m[kept] = m[k], ++kept;
+      }
+    if (kept < min_particles || ms == 0) break;
     c = (1 / ms) * s;
-    inside.swap(next);
+    members = kept;
   }
   return c;
 }

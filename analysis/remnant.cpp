@@ -97,6 +97,17 @@ std::vector<std::size_t> bound_set(const Particles& p, const std::vector<std::si
   for (std::size_t i : candidates) by_r.emplace_back(norm(p.pos[i] - centre), i);
   std::sort(by_r.begin(), by_r.end());
   const std::size_t n = by_r.size();
+  // Radius, mass and velocity in radius order, contiguous: each of up to 50 passes reads
+  // them in sequence (the run diagnostics unbind a whole subhalo's ~1e5 DM every row).
+  std::vector<double> r(n), mass(n), m_over_r(n);
+  std::vector<Vec3> vel(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = by_r[k].second;
+    r[k] = std::max(by_r[k].first, 1e-6);
+    mass[k] = p.mass[i];
+    m_over_r[k] = p.mass[i] / r[k];
+    vel[k] = p.vel[i];
+  }
   std::vector<char> bound(n, 1);
   std::vector<double> outer(n + 1);
   for (int iteration = 0; iteration < 50; ++iteration) {
@@ -108,24 +119,19 @@ std::vector<std::size_t> bound_set(const Particles& p, const std::vector<std::si
     Vec3 v;
     double m = 0;
     for (std::size_t k = 0, seen = 0; k < n && seen < n_core; ++k)
-      if (bound[k]) v += p.mass[by_r[k].second] * p.vel[by_r[k].second], m += p.mass[by_r[k].second], ++seen;
+      if (bound[k]) v += mass[k] * vel[k], m += mass[k], ++seen;
     velocity = (1 / m) * v;
     outer[n] = 0;
-    for (std::size_t k = n; k-- > 0;) {
-      const double r = std::max(by_r[k].first, 1e-6);
-      outer[k] = outer[k + 1] + (bound[k] ? p.mass[by_r[k].second] / r : 0.0);
-    }
+    for (std::size_t k = n; k-- > 0;) outer[k] = outer[k + 1] + (bound[k] ? m_over_r[k] : 0.0);
     std::size_t changed = 0;
     double enclosed = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t i = by_r[k].second;
-      const double r = std::max(by_r[k].first, 1e-6);
       // Phi(r) = -G [M(<r)/r + sum_{outside} m/r'], the particle's own mass excluded.
-      const double phi = -units::G * (enclosed / r + outer[k + 1]);
-      const Vec3 dv = p.vel[i] - velocity;
+      const double phi = -units::G * (enclosed / r[k] + outer[k + 1]);
+      const Vec3 dv = vel[k] - velocity;
       const char now = 0.5 * dot(dv, dv) + phi < 0;
       if (now != bound[k]) ++changed;
-      if (bound[k]) enclosed += p.mass[i];
+      if (bound[k]) enclosed += mass[k];
       bound[k] = now;
     }
     if (changed == 0) break;

@@ -64,6 +64,7 @@ class BlockStepIntegrator {
   // Work done so far: force evaluations (active particles summed over substeps) and substeps.
   std::uint64_t particle_force_evaluations() const { return forces_.evaluations(); }
   std::uint64_t substeps() const { return substeps_; }
+  const ForceTimes& force_times() const { return forces_.times(); }
 
   const cl::DeviceArray<cl_double4>& acc_pot() const { return forces_.acc_pot(); }
   const cl::DeviceArray<cl_double4>& external_acc() const { return forces_.external_acc(); }

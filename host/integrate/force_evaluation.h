@@ -6,6 +6,7 @@
 #include "particles/device_particles.h"
 #include "external/external_field.h"
 #include "gravity/force_solver.h"
+#include "integrate/force_times.h"
 #include "util/vec3.h"
 
 namespace gcstream {
@@ -30,14 +31,18 @@ class ForceEvaluation {
   ExternalField* external() const { return external_; }
   // Active particles summed over every compute() call.
   std::uint64_t evaluations() const { return evaluations_; }
+  // Wall time of every compute() call, split by what it computed.
+  const ForceTimes& times() const { return times_; }
 
  private:
+  cl::Runtime& rt_;
   ForceSolver& solver_;
   DeviceParticles& p_;
   double G_;
   ExternalField* external_;
   cl::DeviceArray<cl_double4> acc_pot_, ext_;
   std::uint64_t evaluations_ = 0;
+  ForceTimes times_;
 };
 
 }  // namespace gcstream

@@ -85,6 +85,7 @@ struct RunDriver::State {
   bool owns_directory = false;  // status.json may be written (the run took the directory over)
   double earlier_wall_s = 0;    // spent by earlier invocations of this run
   double last_drift = 0;
+  double observing_s = 0, checkpoint_s = 0;  // this invocation's, for the summary
 
   // ---- set up
   // Reads the configuration (and, for a restart, the checkpoint); false when a
@@ -210,6 +211,7 @@ void RunDriver::State::step() {
 }
 
 void RunDriver::State::observe(bool diagnostics_row, bool snapshot) {
+  const double t0 = wall_seconds();
   state.time = clock.time();
   particles->download(*rt, state.particles);
   if (!finite_state(state.particles))
@@ -227,9 +229,11 @@ void RunDriver::State::observe(bool diagnostics_row, bool snapshot) {
     last_drift = row.energy_drift;
   }
   if (snapshot) outputs->write_snapshot(state);
+  observing_s += wall_seconds() - t0;
 }
 
 void RunDriver::State::checkpoint() {
+  const double t0 = wall_seconds();
   io::Checkpoint c;
   c.state = state;
   c.state.time = clock.time();
@@ -243,6 +247,7 @@ void RunDriver::State::checkpoint() {
   io::write_checkpoint(dir.path(), c);
   stops->checkpoint_written();
   write_status("running");
+  checkpoint_s += wall_seconds() - t0;
 }
 
 void RunDriver::State::write_status(const char* state_word, const std::string& reason, const std::string& error) const {
@@ -262,6 +267,8 @@ RunSummary RunDriver::State::loop() {
   Progress progress(clock.end_gyr(), req.log, clock.time_gyr());
   const long first_step = clock.step;
   const std::uint64_t substeps0 = integrator->substeps(), evaluations0 = integrator->particle_force_evaluations();
+  const ForceTimes times0 = integrator->force_times();
+  const double loop0 = wall_seconds(), observing0 = observing_s, checkpoint0 = checkpoint_s;
   StopReason stop = StopReason::none;
   while (!clock.done()) {
     step();
@@ -293,6 +300,10 @@ RunSummary RunDriver::State::loop() {
   sum.steps_run = clock.step - first_step;
   sum.substeps = integrator->substeps() - substeps0;
   sum.force_evaluations = integrator->particle_force_evaluations() - evaluations0;
+  sum.force_times = integrator->force_times().since(times0);
+  sum.observing_seconds = observing_s - observing0;
+  sum.checkpoint_seconds = checkpoint_s - checkpoint0;
+  sum.loop_seconds = wall_seconds() - loop0;
   sum.energy_drift = last_drift;
   sum.snapshots = outputs->snapshots();
   sum.end = stop == StopReason::none ? RunEnd::done : RunEnd::interrupted;

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "integrate/force_times.h"
+
 namespace gcstream::run {
 
 struct RunRequest {
@@ -32,6 +34,11 @@ struct RunSummary {
   // full evaluations.
   long steps_run = 0;
   std::uint64_t substeps = 0, force_evaluations = 0;
+  // Where this invocation's wall time went (the forces as ForceTimes counts them).
+  ForceTimes force_times;
+  double observing_seconds = 0;   // diagnostics rows and snapshots
+  double checkpoint_seconds = 0;
+  double loop_seconds = 0;        // the whole time-step loop, the above included
   double energy_drift = 0;
   std::size_t snapshots = 0;
   RunEnd end = RunEnd::done;

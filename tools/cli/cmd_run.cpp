@@ -112,6 +112,33 @@ double full_evaluations_per_step(const run::RunSummary& s) {
   return static_cast<double>(s.force_evaluations) / (static_cast<double>(s.particles) * s.steps_run);
 }
 
+// Where the step loop's wall time went; the rest is drifts, kicks and step choices.
+nlohmann::json time_split(const run::RunSummary& s) {
+  const ForceTimes& f = s.force_times;
+  const double other = s.loop_seconds - f.full - f.subsets - f.external - s.observing_seconds - s.checkpoint_seconds;
+  return {{"loop_s", s.loop_seconds},           {"self_gravity_full_s", f.full},
+          {"full_evaluations", f.full_calls},   {"self_gravity_subsets_s", f.subsets},
+          {"subset_evaluations", f.subset_calls}, {"host_field_s", f.external},
+          {"observing_s", s.observing_seconds}, {"checkpoints_s", s.checkpoint_seconds},
+          {"other_s", other}};
+}
+
+void print_time_split(std::FILE* out, const nlohmann::json& t) {
+  const auto each_ms = [&](const char* seconds, const char* calls) {
+    const double n = t[calls].get<double>();
+    return n > 0 ? 1e3 * t[seconds].get<double>() / n : 0.0;
+  };
+  std::fprintf(out,
+               "time: %.1f s in the step loop: self-gravity of all particles %.1f s (%llu evaluations, %.1f ms each), "
+               "of active subsets %.1f s (%llu, %.1f ms each); host field %.1f s; diagnostics and snapshots %.1f s; "
+               "checkpoints %.1f s; drifts, kicks and step choices %.1f s\n",
+               t["loop_s"].get<double>(), t["self_gravity_full_s"].get<double>(),
+               t["full_evaluations"].get<unsigned long long>(), each_ms("self_gravity_full_s", "full_evaluations"),
+               t["self_gravity_subsets_s"].get<double>(), t["subset_evaluations"].get<unsigned long long>(),
+               each_ms("self_gravity_subsets_s", "subset_evaluations"), t["host_field_s"].get<double>(),
+               t["observing_s"].get<double>(), t["checkpoints_s"].get<double>(), t["other_s"].get<double>());
+}
+
 int run_command(const RunOptions& o) {
   std::FILE* out = table_stream(o.json);
   run::RunRequest request = o.request;
@@ -137,6 +164,8 @@ int run_command(const RunOptions& o) {
   if (s.steps_run > 0)
     std::fprintf(out, "force work: %llu substeps, %.3g particle forces (%.2f full evaluations per step of dt_max)\n",
                  static_cast<unsigned long long>(s.substeps), static_cast<double>(s.force_evaluations), per_step);
+  const nlohmann::json times = time_split(s);
+  if (s.steps_run > 0) print_time_split(out, times);
   // The run ends with the stream statistics of its last snapshot (gcstream analyze).
   nlohmann::json stats, figures;
   if (!interrupted && s.snapshots > 0) {
@@ -156,6 +185,7 @@ int run_command(const RunOptions& o) {
                       {"substeps", s.substeps},
                       {"force_evaluations", s.force_evaluations},
                       {"full_evaluations_per_step", per_step},
+                      {"time_split", times},
                       {"energy_drift", s.energy_drift},
                       {"snapshots", s.snapshots},
                       {"interrupted", interrupted},
