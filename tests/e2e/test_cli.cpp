@@ -93,6 +93,16 @@ TEST_CASE("run (the main job, shortened) writes snapshots, diagnostics, used par
   CHECK(doc["substeps"] == 20);
   CHECK(doc["force_evaluations"] == 20 * 5000);
   CHECK(doc["full_evaluations_per_step"] == Approx(1.0));
+  // The step loop's time, split: 20 full evaluations, no subsets, and parts that add up
+  // to no more than the loop (the rest is drifts and kicks).
+  const auto& t = doc["time_split"];
+  CHECK(t["full_evaluations"] == 20);
+  CHECK(t["subset_evaluations"] == 0);
+  CHECK(t["self_gravity_full_s"].get<double>() > 0);
+  CHECK(t["observing_s"].get<double>() > 0);
+  CHECK(t["other_s"].get<double>() >= 0);
+  CHECK(t["self_gravity_full_s"].get<double>() + t["host_field_s"].get<double>() + t["observing_s"].get<double>() +
+            t["checkpoints_s"].get<double>() <= t["loop_s"].get<double>());
   for (const char* f : {"used_parameters.yaml", "diagnostics.csv", "snapshot_000.hdf5", "snapshot_002.hdf5", "checkpoint.h5"})
     CHECK(fs::exists(dir / f));
   // The main job ends with the figures of `gcstream plot`.
