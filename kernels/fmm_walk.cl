@@ -7,8 +7,9 @@
 // of mass) and its parent's list of pending source cells. Each pending source S, and its
 // descendants as S is split, is either
 //  - accepted (|com_T - com_S| > (b_T + b_S) / theta, and the nearest target farther than
-//    soft_open (h_T + h_S) from com_S): at an internal T its multipoles go into T's
-//    expansion (M2L); at a leaf they are evaluated at each target (M2P). The pair
+//    soft_open (h_T + h_S) from com_S; at an internal T also > b_T / target_theta): at an
+//    internal T its multipoles go into T's expansion (M2L); at a leaf they are evaluated
+//    at each target (M2P). The pair
 //    softening enters the expansion, so T keeps one expansion per softening its targets
 //    have: two slots, for h_max and h_min (a GC's stars inside a subhalo's DM: every cell
 //    there holds both). A cell with a third softening (custom set-ups only) accepts
@@ -130,10 +131,18 @@ __kernel void fmm_mark_nodes(const uint n_nodes, const uint n, __global const ui
   active[k] = after > prefix[nd.x];
 }
 
-inline bool fmm_accept(const float8 rt, const float8 rs, const float inv_theta, const float soft_open) {
-  // d > (b_T + b_S) / theta and d - b_T > soft_open (h_T + h_S), compared squared.
+// Source S is accepted by target T when d > (b_T + b_S) / theta (falcON's criterion), the
+// nearest target is farther than soft_open (h_T + h_S) from com_S, and, for a local
+// expansion (inv_target_theta > 0), d > b_T / target_theta: the expansion's truncation at
+// the targets, ~(b_T / d)^(order + 1) of the source's force, does not shrink with b_S. A
+// large sparse target cell (a halo's outskirts) far from a massive compact source (its
+// centre) otherwise set the 99th percentile (bench tree's cusp, theta 0.9: p99 8.9e-3 ->
+// 5.7e-3 with target_theta 0.5). Compared squared.
+inline bool fmm_accept(const float8 rt, const float8 rs, const float inv_theta, const float inv_target_theta,
+                       const float soft_open) {
   const float3 r = rt.s012 - rs.s012;
-  const float reach = fmax((rt.s4 + rs.s4) * inv_theta, rt.s4 + soft_open * (rt.s5 + rs.s5));
+  const float reach =
+      fmax(fmax((rt.s4 + rs.s4) * inv_theta, rt.s4 * inv_target_theta), rt.s4 + soft_open * (rt.s5 + rs.s5));
   return dot(r, r) > reach * reach;
 }
 
@@ -263,7 +272,7 @@ inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, co
                               __global const uint* pending, const uint n_pending, __global const uint4* node,
                               __global const double4* cell, __global const double8* quad,
                               __global const double16* oct, __global const float8* rec, const float inv_theta,
-                              const float soft_open, double* L, __global uint* out, uint* m2l) {
+                              const float inv_target_theta, const float soft_open, double* L, __global uint* out, uint* m2l) {
   const bool expandable = st.w != 0.0;
   uint deferred = 0;
   fmm_m2l_batch batch;
@@ -272,7 +281,7 @@ inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, co
   uint s;
   while (fmm_walk_next(&walk, pending, n_pending, &s)) {
     const float8 rs = rec[s];
-    if (expandable && fmm_accept(rt, rs, inv_theta, soft_open)) {
+    if (expandable && fmm_accept(rt, rs, inv_theta, inv_target_theta, soft_open)) {
       if (pass > 0) *m2l += fmm_batch_push(&batch, ct, st, cell[s], quad[s], oct[s]);
       continue;
     }
@@ -413,6 +422,7 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
                         __global const double4* size, __global const uint* node_active, __global double* expansion,
                         __global uint2* node_list, __global const uint* items_in, __global uint* items_out,
                         const uint items_cap, __global uint* items_used, const double inv_theta,
+                        const double inv_target_theta,
                         const double soft_open, const double G, __global const float4* src, __global const double4* src_double,
                         __global const float* src_half_eps, __global const uint* order,
                         __global const uint* active_flag, const int use_active, __global double4* acc_pot,
@@ -424,7 +434,8 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
   const uint4 nd = node[t];
   const double4 ct = cell[t], st = size[t];
   const float8 rt = rec[t];
-  const float inv_theta_f = (float)inv_theta, soft_open_f = (float)soft_open;
+  const float inv_theta_f = (float)inv_theta, inv_target_theta_f = (float)inv_target_theta,
+              soft_open_f = (float)soft_open;
   // The parent's expansion and pending sources; the root's pending list is the root
   // itself (items_in[0] = 0 at level 0).
   // Each slot of T continues the parent's slot of the same softening (a parent with a
@@ -454,11 +465,11 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     // items_out and reruns the level when it overflows).
     uint unused = 0;
     const uint n_def = fmm_internal_pass(0, t, ct, st, rt, pending, n_pending, node, cell, quad, oct, rec,
-                                         inv_theta_f, soft_open_f, L, items_out, &unused);
+                                         inv_theta_f, inv_target_theta_f, soft_open_f, L, items_out, &unused);
     const uint offset = atomic_add(items_used, n_def);
     const bool fits = offset + n_def <= items_cap;
     fmm_internal_pass(fits ? 1 : 2, t, ct, st, rt, pending, n_pending, node, cell, quad, oct, rec, inv_theta_f,
-                      soft_open_f, L, items_out + (fits ? offset : 0), &m2l);
+                      inv_target_theta_f, soft_open_f, L, items_out + (fits ? offset : 0), &m2l);
     node_list[t] = (uint2)(offset, n_def);
     for (int k = 0; k < 2 * FMM_NL; ++k) expansion[(size_t)t * 2 * FMM_NL + k] = L[k];
     stats[t] = (uint4)(0, m2l, 0, 0);
@@ -495,7 +506,8 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     uint s;
     while (fmm_walk_next(&walk, pending, n_pending, &s)) {
       const float8 rs = rec[s];
-      if (fmm_accept(rt, rs, inv_theta_f, soft_open_f)) {
+      // (No target condition: M2P has no expansion on the targets' side.)
+      if (fmm_accept(rt, rs, inv_theta_f, 0.0f, soft_open_f)) {
         // At a leaf a source is evaluated at each target (M2P), not expanded: it costs
         // ~5 flops per target and lane against ~200 per source and lane for an M2L, it
         // is exact in each target's own softening, and it has no truncation on the

@@ -12,4 +12,5 @@ Base: ../SCo.yaml
 Grid:
   Gravity:solver: [fmm]
   Gravity:fmm_theta: [0.9]
+  Gravity:fmm_target_theta: [1.0]  # (this check predates the target-side limit)
   Seed:value: [1]

@@ -26,6 +26,8 @@ FmmConfig FmmConfig::resolved(const cl::DeviceInfo& device) const {
     throw std::invalid_argument("fmm theta must lie in (0, 1], not " + std::to_string(c.theta));
   if (c.leaf_size < 1 || c.leaf_size > 256)
     throw std::invalid_argument("fmm leaf size must lie in [1, 256], not " + std::to_string(c.leaf_size));
+  if (!(c.target_theta > 0.0 && c.target_theta <= 1.0))
+    throw std::invalid_argument("fmm target theta must lie in (0, 1], not " + std::to_string(c.target_theta));
   if (!(c.soft_open >= 0.0 && std::isfinite(c.soft_open)))
     throw std::invalid_argument("fmm soft_open must be finite and >= 0");
   if (c.order < 2 || c.order > 6)
@@ -38,7 +40,8 @@ FmmConfig FmmConfig::resolved(const cl::DeviceInfo& device) const {
 
 std::string FmmConfig::describe() const {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "fmm(theta=%.3g, order=%u, sources=%s, leaf=%u, soft_open=%.3g)", theta, order,
+  std::snprintf(buf, sizeof buf, "fmm(theta=%.3g, target_theta=%.3g, order=%u, sources=%s, leaf=%u, soft_open=%.3g)",
+                theta, target_theta, order,
                 source_order == 3 ? "octupole" : "quadrupole", leaf_size, soft_open);
   return buf;
 }
@@ -182,6 +185,7 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
         level_.setArg(a++, static_cast<cl_uint>(out.size()));
         level_.setArg(a++, items_used_.buffer());
         level_.setArg(a++, 1.0 / config_.theta);
+        level_.setArg(a++, 1.0 / config_.target_theta);
         level_.setArg(a++, config_.soft_open);
         level_.setArg(a++, G);
         level_.setArg(a++, tree_.src.buffer());

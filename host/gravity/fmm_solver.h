@@ -20,6 +20,11 @@ struct FmmConfig {
   // gives median 9.4e-4, p99 8.9e-3 there in half the tree's time, and SCo at 0.9 ends
   // within the seed scatter of the tree at theta 0.5 (README, examples/suites/fmm-SCo.yaml).
   double theta = 0.45;
+  // A local expansion also needs d > b_T / target_theta: its truncation at the targets,
+  // ~(b_T / d)^(order + 1), does not shrink with the source. Leaves (M2P) skip it; 1
+  // leaves theta alone in charge. 0.5 lowers bench tree's 99th percentile at theta 0.9
+  // from 8.9e-3 to 5.7e-3 (its worst targets sat in the halo's large outer cells).
+  double target_theta = 0.5;
   // Cells nearer than soft_open * (h_T + h_S) to a target are not expanded (as the tree).
   double soft_open = 2.0;
   // Evaluations for an active subset refit the last tree built for the same particles.

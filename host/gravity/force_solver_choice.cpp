@@ -22,6 +22,7 @@ ForceSolverSettings ForceSolverSettings::from_config(const config::RunConfig& cf
   s.tree.opening = cfg.string("Gravity", "opening");
   s.tree.alpha = cfg.real("Gravity", "alpha");
   s.fmm.theta = cfg.real("Gravity", "fmm_theta");
+  s.fmm.target_theta = cfg.real("Gravity", "fmm_target_theta");
   s.direct_max_particles = static_cast<std::size_t>(cfg.integer("Gravity", "direct_max_particles"));
   return s;
 }

@@ -34,6 +34,32 @@ TEST_CASE("fmm error decreases monotonically with its opening angle", "[tree][fm
   }
 }
 
+TEST_CASE("fmm target_theta lowers the error at a wide opening angle", "[tree][fmm]") {
+  // The local expansion's truncation at the targets, ~(b_T / d)^(order + 1), sets the
+  // 99th percentile at theta 0.9 (large outer target cells, a massive central source);
+  // 1 leaves theta alone in charge. (On this small body the gain is small: bench tree's
+  // 1.43e5 body goes from p99 8.9e-3 to 5.7e-3 at 0.5.)
+  auto rt = test::runtime();
+  const Particles p = test::king_in_subhalo(1000, 10000, 21);
+  const auto sample = test::sample_indices(p.size(), 1500, 3);
+  double last_p99 = INFINITY, last_cells = 0;
+  for (double target_theta : {1.0, 0.5, 0.35}) {
+    FmmConfig c;
+    c.theta = 0.9;
+    c.target_theta = target_theta;
+    FmmSolver solver(rt, c);
+    const auto e = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
+    const auto s = solver.last_stats();
+    std::printf("fmm theta=0.9 target_theta=%.2f %s; %.0f pairs + %.1f cells per particle\n", target_theta,
+                e.summary().c_str(), s.particle_interactions, s.cell_interactions);
+    INFO("target_theta " << target_theta << ": " << e.summary());
+    CHECK(e.p99_acc < last_p99);
+    CHECK(s.cell_interactions > last_cells);  // the criterion defers cells to smaller targets
+    last_p99 = e.p99_acc;
+    last_cells = s.cell_interactions;
+  }
+}
+
 TEST_CASE("fmm error falls with the expansion order", "[tree][fmm]") {
   // At a wide angle, where the local expansions' truncation (theta^(order+1)) dominates;
   // octupole sources, so that the sources' own truncation does not cap it first.

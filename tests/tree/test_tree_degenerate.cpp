@@ -51,6 +51,11 @@ TEST_CASE("tree and fmm refuse degenerate input with a clear error", "[tree][fmm
   FmmConfig bad_sources;
   bad_sources.source_order = 4;
   CHECK_THROWS_WITH(bad_sources.resolved(rt->info()), Contains("source order"));
+  for (double target_theta : {0.0, -0.5, 1.5}) {
+    FmmConfig bad_target;
+    bad_target.target_theta = target_theta;
+    CHECK_THROWS_WITH(bad_target.resolved(rt->info()), Contains("target theta"));
+  }
 }
 
 TEST_CASE("tree and fmm handle a lone particle and massless particles among massive ones", "[tree][fmm]") {

@@ -116,7 +116,7 @@ Percentiles acc_errors(const std::vector<cl_double4>& got, const std::vector<std
 // One solver at one accuracy setting, as the table and JSON report it.
 struct Row {
   std::string solver, config, opening = "geometric";
-  double theta = 0, alpha = 0, full = 0, full_cpu = 0, build = 0, active = 0, active_rebuilt = 0;
+  double theta = 0, alpha = 0, target_theta = 0, full = 0, full_cpu = 0, build = 0, active = 0, active_rebuilt = 0;
   TreeStats stats;
   Percentiles err, gc_err;
 };
@@ -181,8 +181,9 @@ int run_bench_tree(const BenchTreeOptions& o) {
     c.bmax_opening = o.bmax_opening;
     return c;
   };
-  auto fmm_config = [&](double theta) {
+  auto fmm_config = [&](double theta, double target_theta) {
     FmmConfig c = with_shared_options(FmmConfig{}, theta);
+    if (target_theta > 0) c.target_theta = target_theta;
     if (o.fmm_order > 0) c.order = o.fmm_order;
     if (o.fmm_source_order > 0) c.source_order = o.fmm_source_order;
     return c;
@@ -191,13 +192,15 @@ int run_bench_tree(const BenchTreeOptions& o) {
   if (runs("tree"))
     std::fprintf(out, "solver: %s, theta per row\n", TreeSolver(rt, tree_config(0.9, 0)).config().describe().c_str());
   if (runs("fmm"))
-    std::fprintf(out, "solver: %s, theta per row\n", FmmSolver(rt, fmm_config(0.5)).config().describe().c_str());
+    std::fprintf(out, "solver: %s, theta per row\n", FmmSolver(rt, fmm_config(0.5, 0)).config().describe().c_str());
   nlohmann::json records = nlohmann::json::array();
   // Progress in cases (subhalo mass x theta) weighted by particle number.
   std::vector<double> tree_alphas{0};  // 0: geometric
+  std::vector<double> fmm_targets = o.fmm_target_thetas;
+  if (fmm_targets.empty()) fmm_targets.push_back(0);  // 0: the solver's default
   tree_alphas.insert(tree_alphas.end(), o.alphas.begin(), o.alphas.end());
   const double per_body = static_cast<double>((runs("tree") ? o.thetas.size() * tree_alphas.size() : 0) +
-                                              (runs("fmm") ? o.fmm_thetas.size() : 0));
+                                              (runs("fmm") ? o.fmm_thetas.size() * fmm_targets.size() : 0));
   double work = 0, done = 0;
   for (double m0 : o.sizes) work += m0 * per_body;
   run::Progress progress(work);
@@ -219,8 +222,8 @@ int run_bench_tree(const BenchTreeOptions& o) {
     std::fprintf(out, "\nbody: King GC 1e4 x 5 Msun at 0.5 kpc in a Dehnen gamma=%g subhalo M0=%.3g, r0=%.3g kpc: N=%zu "
                       "(reference on %zu particles: %.1f s)\n",
                  o.gamma, m0, scale_radius(m0), n, sample.size(), ref_s);
-    std::fprintf(out, "%6s %6s %6s %10s %10s %10s %12s %8s %8s %10s %10s %10s %11s %8s %11s %10s\n", "solver",
-                 "theta", "alpha", "s/eval", "cpu s/eval", "build [s]", "interact/p", "(pp", "pc)", "median", "p99", "max", "GC 1e4 [s]",
+    std::fprintf(out, "%6s %6s %6s %6s %10s %10s %10s %12s %8s %8s %10s %10s %10s %11s %8s %11s %10s\n", "solver",
+                 "theta", "alpha", "t.th", "s/eval", "cpu s/eval", "build [s]", "interact/p", "(pp", "pc)", "median", "p99", "max", "GC 1e4 [s]",
                  "GC/full", "GC rebuilt", "GC median");
     DeviceParticles dp(*rt, p);
     const ActiveSet all = ActiveSet::everyone(*rt, n);
@@ -234,8 +237,10 @@ int run_bench_tree(const BenchTreeOptions& o) {
       done += m0;
       char alpha[16] = "-";
       if (r.opening == "relative") std::snprintf(alpha, sizeof alpha, "%.4g", r.alpha);
-      std::fprintf(out, "%6s %6.2f %6s %10.4f %10.4f %10.4f %12.0f %8.0f %8.0f %10.2e %10.2e %10.2e %11.4f %8.2f %11.4f %10.2e\n",
-                   r.solver.c_str(), r.theta, alpha, r.full, r.full_cpu, r.build, r.stats.interactions(),
+      char target[16] = "-";
+      if (r.solver == "fmm") std::snprintf(target, sizeof target, "%.2f", r.target_theta);
+      std::fprintf(out, "%6s %6.2f %6s %6s %10.4f %10.4f %10.4f %12.0f %8.0f %8.0f %10.2e %10.2e %10.2e %11.4f %8.2f %11.4f %10.2e\n",
+                   r.solver.c_str(), r.theta, alpha, target, r.full, r.full_cpu, r.build, r.stats.interactions(),
                    r.stats.particle_interactions, r.stats.cell_interactions, r.err.median, r.err.p99, r.err.max,
                    r.active, r.active / r.full, r.active_rebuilt, r.gc_err.median);
       std::fflush(out);
@@ -248,6 +253,7 @@ int run_bench_tree(const BenchTreeOptions& o) {
                          {"theta", r.theta},
                          {"opening", r.opening},
                          {"alpha", r.alpha},
+                         {"target_theta", r.target_theta},
                          {"seconds_per_evaluation", r.full},
                          {"cpu_seconds_per_evaluation", r.full_cpu},
                          {"build_seconds", r.build},
@@ -285,10 +291,14 @@ int run_bench_tree(const BenchTreeOptions& o) {
             report(measure(*rt, o.common, solver, rebuilding, body, theta));
           }
         } else {
-          FmmConfig c = fmm_config(theta), rebuild = c;
-          rebuild.refit_subsets = false;
-          FmmSolver solver(rt, c), rebuilding(rt, rebuild);
-          report(measure(*rt, o.common, solver, rebuilding, body, theta));
+          for (double target_theta : fmm_targets) {
+            FmmConfig c = fmm_config(theta, target_theta), rebuild = c;
+            rebuild.refit_subsets = false;
+            FmmSolver solver(rt, c), rebuilding(rt, rebuild);
+            Row r = measure(*rt, o.common, solver, rebuilding, body, theta);
+            r.target_theta = c.target_theta;
+            report(r);
+          }
         }
       }
     }

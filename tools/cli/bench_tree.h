@@ -18,6 +18,7 @@ struct BenchTreeOptions {
   std::vector<std::string> solvers{"tree", "fmm"};  // run in this order, side by side
   std::vector<double> thetas{0.4, 0.5, 0.6, 0.7, 0.8};  // the tree's (cell side)
   std::vector<double> fmm_thetas{0.6, 0.7, 0.8, 0.9};        // the fmm's (cell extents)
+  std::vector<double> fmm_target_thetas;  // empty: FmmConfig default; else one row per value and theta
   unsigned fmm_order = 0;     // 0: FmmConfig default
   unsigned fmm_source_order = 0;  // 0: FmmConfig default (2: quadrupole sources, 3: octupole)
   std::size_t sample = 2000;  // particles checked against the double direct sum

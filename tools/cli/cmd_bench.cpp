@@ -65,6 +65,9 @@ Action add_bench_command(CLI::App& app) {
   t->add_option("--thetas", tree->thetas, "Tree opening angles (comma-separated)")->delimiter(',')->check(CLI::Range(0.0, 1.0));
   t->add_option("--fmm-thetas", tree->fmm_thetas, "FMM opening angles (comma-separated, > 0)")
       ->delimiter(',')->check(CLI::Range(1e-3, 1.0));
+  t->add_option("--fmm-target-thetas", tree->fmm_target_thetas,
+                "FMM target-side limits b_T/d of the local expansions (comma-separated, (0, 1]; default: the solver's)")
+      ->delimiter(',')->check(CLI::Range(1e-3, 1.0));
   t->add_option("--fmm-order", tree->fmm_order, "FMM expansion order, 2..6 (default: the solver's)");
   t->add_option("--fmm-source-order", tree->fmm_source_order,
                 "FMM source multipoles: 2 (quadrupole) or 3 (octupole; default: the solver's)");
