@@ -98,9 +98,7 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
   });
   std::vector<cl_uchar> desired(active.count);
   desired_buf_.read(*rt_, desired.data(), active.count);
-  // The coarsest level whose step the current tick is a multiple of.
-  unsigned aligned = 0;
-  while (aligned < config_.max_level && tick_ % (ticks_per_step_ >> aligned) != 0) ++aligned;
+  const unsigned aligned = aligned_level();
   for (std::size_t k = 0; k < active.count; ++k) {
     const std::size_t i = active.all ? k : indices[k];
     unsigned level = desired[k];
@@ -108,6 +106,12 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
     levels_[i] = static_cast<std::uint8_t>(std::max(level, aligned));
   }
   level_buf_.write(*rt_, levels_);
+}
+
+unsigned BlockStepIntegrator::aligned_level() const {
+  unsigned aligned = 0;
+  while (aligned < config_.max_level && tick_ % (ticks_per_step_ >> aligned) != 0) ++aligned;
+  return aligned;
 }
 
 void BlockStepIntegrator::start(const Vec3& reference) {
@@ -163,9 +167,12 @@ void BlockStepIntegrator::advance(long steps) {
     leapfrog_.drift(p_, all_, static_cast<double>(next - tick_) * tick_dt_);
     tick_ = next;
     ++substeps_;
+    // Active: the particles whose step the tick is a multiple of, those on the coarsest
+    // such level or finer (one comparison per particle, not a 64-bit modulo).
+    const unsigned aligned = aligned_level();
     indices.clear();
     for (std::uint32_t i = 0; i < p_.n; ++i)
-      if (tick_ % (ticks_per_step_ >> levels_[i]) == 0) indices.push_back(i);
+      if (levels_[i] >= aligned) indices.push_back(i);
     const bool everyone = indices.size() == p_.n;
     if (!everyone) subset_.assign(*rt_, indices);
     const ActiveSet& active = everyone ? all_ : subset_;

@@ -83,6 +83,8 @@ class BlockStepIntegrator {
   void kick(const ActiveSet& active, double factor);
   // free_choice: the first choice, any level; otherwise at most one level coarser than now.
   void choose_levels(const ActiveSet& active, const std::vector<std::uint32_t>& indices, bool free_choice);
+  // The coarsest level whose step the current tick is a multiple of.
+  unsigned aligned_level() const;
   void start(const Vec3& reference);
 
   std::shared_ptr<cl::Runtime> rt_;
