@@ -16,9 +16,9 @@ struct FmmConfig {
   // distance from a cell's centre of mass (falcON's criterion; its values compare with
   // falcON's theta, not with the tree's cell-side theta). Must lie in (0, 1].
   // The library's 0.45 (median ~6e-5, p99 ~1e-3 on the bench body), which the fmm tests
-  // build on, is tighter than a run's Gravity:fmm_theta 0.9: bench tree's 1.43e5 body
-  // gives median 9.4e-4, p99 8.9e-3 there in half the tree's time, and SCo at 0.9 ends
-  // within the seed scatter of the tree at theta 0.5 (README, examples/suites/fmm-SCo.yaml).
+  // build on, is tighter than a run's Gravity:fmm_theta 1.0 (with target_theta 0.5):
+  // bench tree's 1.43e5 body gives median 1.2e-3, p99 8.0e-3 there, and SCo ends within
+  // the seed scatter of the tree at theta 0.5 (README, examples/suites/fmm-defaults-SCo.yaml).
   double theta = 0.45;
   // A local expansion also needs d > b_T / target_theta: its truncation at the targets,
   // ~(b_T / d)^(order + 1), does not shrink with the source. Leaves (M2P) skip it; 1

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <numeric>
 #include <stdexcept>
 
@@ -99,10 +100,15 @@ DiagnosticsRow Diagnostics::measure(const io::Snapshot& s, const std::vector<dou
 
   const Particles gc = select(s, io::Component::cluster);
   const Particles dm = select(s, io::Component::dark_matter);
-  if (gc.size() > 0) {
-    row.gc_centre = analysis::shrinking_sphere_centre(gc, 0.9, std::max<std::size_t>(50, gc.size() / 20));
-    row.gc_bound_fraction = bound_fraction(gc, row.gc_centre, 8);
-  }
+  // The GC's unbinding (on the device) runs beside the subhalo's centre and bound set
+  // (host loops on one core), which would otherwise leave the second core idle; the
+  // subhalo's tree unbinding, the device's again, waits for it. Same results either way.
+  std::future<void> gc_part;
+  if (gc.size() > 0)
+    gc_part = std::async(std::launch::async, [&] {
+      row.gc_centre = analysis::shrinking_sphere_centre(gc, 0.9, std::max<std::size_t>(50, gc.size() / 20));
+      row.gc_bound_fraction = bound_fraction(gc, row.gc_centre, 8);
+    });
   if (dm.size() > 0) {
     row.subhalo_centre = analysis::shrinking_sphere_centre(dm, 0.9, std::max<std::size_t>(100, dm.size() / 100));
     double m3 = 0;
@@ -115,6 +121,7 @@ DiagnosticsRow Diagnostics::measure(const io::Snapshot& s, const std::vector<dou
     row.subhalo_bound_mass = 0;
     for (std::size_t i : analysis::bound_set(dm, all, row.subhalo_centre, v_bound, core_fraction))
       row.subhalo_bound_mass += dm.mass[i];
+    if (gc_part.valid()) gc_part.get();
     if (with_subhalo_unbinding) {
       double m = 0;
       for (double x : dm.mass) m += x;
@@ -122,6 +129,7 @@ DiagnosticsRow Diagnostics::measure(const io::Snapshot& s, const std::vector<dou
     }
     if (gc.size() > 0) row.r_com = norm(row.gc_centre - row.subhalo_centre);
   }
+  if (gc_part.valid()) gc_part.get();
   return row;
 }
 

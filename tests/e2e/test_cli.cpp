@@ -196,17 +196,21 @@ TEST_CASE("a bad GalPot file or points file is one error line naming the file an
 TEST_CASE("bench tree reports every solver side by side as JSON records, on a cusp or a core", "[e2e][tree]") {
   // M0 = 1e6: the King GC and 1327 subhalo particles, small enough for a test.
   const std::string small = "bench tree --sizes 1e6 --thetas 0.9 --sample 200 --repeats 1 --warmup 0 --json - ";
-  const auto r = gcstream(small + "--gamma 0 --solvers tree,fmm --fmm-thetas 0.5 --alphas 0.02");
+  const auto r = gcstream(small + "--gamma 0 --solvers tree,fmm --fmm-thetas 0.5 --fmm-target-thetas 1,0.3 --alphas 0.02");
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.err.find("Dehnen gamma=0 subhalo") != std::string::npos);
   const auto doc = nlohmann::json::parse(r.out);
-  REQUIRE(doc.size() == 3);  // tree geometric, tree relative, fmm
+  REQUIRE(doc.size() == 4);  // tree geometric, tree relative, fmm at two target thetas
   CHECK(doc[0]["solver"] == "tree");
   CHECK(doc[0]["opening"] == "geometric");
   CHECK(doc[1]["opening"] == "relative");
   CHECK(doc[1]["alpha"] == Approx(0.02));
   CHECK(doc[2]["solver"] == "fmm");
+  CHECK(doc[2]["target_theta"] == Approx(1.0));
+  CHECK(doc[3]["target_theta"] == Approx(0.3));
+  // A tighter target theta takes more cell interactions (sources deferred to smaller targets).
+  CHECK(doc[3]["cell_interactions_per_particle"].get<double>() > doc[2]["cell_interactions_per_particle"].get<double>());
   for (const auto& rec : doc) {
     INFO(rec.dump());
     CHECK(rec["subhalo_gamma"] == 0.0);
