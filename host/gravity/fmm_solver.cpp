@@ -49,7 +49,7 @@ std::string FmmConfig::describe() const {
 FmmSolver::FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config)
     : rt_(std::move(runtime)),
       config_(config.resolved(rt_->info())),
-      builder_(rt_, config_.sort_chunks),
+      builder_(rt_, config_.sort_chunks, false),  // the fmm's own walk records (fmm_cells)
       single_item_groups_(cl::kernel_profile(rt_->info()).single_item_groups) {
   if (!rt_->info().fp64)
     throw std::runtime_error("device " + rt_->info().name + " lacks cl_khr_fp64, which gcstream needs for particle state");
@@ -79,7 +79,7 @@ void FmmSolver::compute(const DeviceParticles& p, const ActiveSet& active, const
                         cl::DeviceArray<cl_double4>& acc_pot) {
   if (p.n == 0 || active.count == 0) return;
   if (acc_pot.size() < p.n) throw std::logic_error("FmmSolver: acceleration buffer smaller than the particle set");
-  // The walk records of the tree (theta, b_max opening) are not read here.
+  // The tree's walk records (theta, b_max opening) are not built for the fmm.
   if (config_.refit_subsets && !active.all && built_for_ == &p && tree_.n == p.n) {
     builder_.refit(p, reference, G, 1.0, false, tree_);
   } else {

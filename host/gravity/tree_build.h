@@ -52,7 +52,8 @@ void enqueue_levels_bottom_up(::cl::CommandQueue& queue, ::cl::Kernel& kernel, c
 // device; the host reads a few numbers per level (the bounding box, node counts).
 class TreeBuilder {
  public:
-  TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks);
+  // walk_records false: moments only (the fmm keeps its own records), no tree_pack.
+  TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks, bool walk_records = true);
 
   // Throws std::invalid_argument for NaN/infinite positions or masses, a total mass
   // that is not positive, or more than one particle all at a single point.
@@ -81,6 +82,7 @@ class TreeBuilder {
   std::shared_ptr<cl::Runtime> rt_;
   TreePrimitives primitives_;
   bool single_item_groups_;  // chunked kernels: one item per group (CPU tasks), from the kernel table
+  bool walk_records_;
   ::cl::Kernel bounds_, keys_, gather_, split_, link_, moments_, pack_;
   cl::DeviceArray<cl_double4> part_lo_, part_hi_;
   cl::DeviceArray<cl_double2> part_mass_;
