@@ -113,30 +113,30 @@ double full_evaluations_per_step(const run::RunSummary& s) {
 }
 
 // Where the step loop's wall time went; the rest is drifts, kicks and step choices.
+double other_seconds(const run::RunSummary& s) {
+  const ForceTimes& f = s.force_times;
+  return s.loop_seconds - f.full - f.subsets - f.external - s.observing_seconds - s.checkpoint_seconds;
+}
+
 nlohmann::json time_split(const run::RunSummary& s) {
   const ForceTimes& f = s.force_times;
-  const double other = s.loop_seconds - f.full - f.subsets - f.external - s.observing_seconds - s.checkpoint_seconds;
   return {{"loop_s", s.loop_seconds},           {"self_gravity_full_s", f.full},
           {"full_evaluations", f.full_calls},   {"self_gravity_subsets_s", f.subsets},
           {"subset_evaluations", f.subset_calls}, {"host_field_s", f.external},
           {"observing_s", s.observing_seconds}, {"checkpoints_s", s.checkpoint_seconds},
-          {"other_s", other}};
+          {"other_s", other_seconds(s)}};
 }
 
-void print_time_split(std::FILE* out, const nlohmann::json& t) {
-  const auto each_ms = [&](const char* seconds, const char* calls) {
-    const double n = t[calls].get<double>();
-    return n > 0 ? 1e3 * t[seconds].get<double>() / n : 0.0;
-  };
+void print_time_split(std::FILE* out, const run::RunSummary& s) {
+  const ForceTimes& f = s.force_times;
+  const auto each_ms = [](double seconds, std::uint64_t calls) { return calls > 0 ? 1e3 * seconds / calls : 0.0; };
   std::fprintf(out,
                "time: %.1f s in the step loop: self-gravity of all particles %.1f s (%llu evaluations, %.1f ms each), "
                "of active subsets %.1f s (%llu, %.1f ms each); host field %.1f s; diagnostics and snapshots %.1f s; "
                "checkpoints %.1f s; drifts, kicks and step choices %.1f s\n",
-               t["loop_s"].get<double>(), t["self_gravity_full_s"].get<double>(),
-               t["full_evaluations"].get<unsigned long long>(), each_ms("self_gravity_full_s", "full_evaluations"),
-               t["self_gravity_subsets_s"].get<double>(), t["subset_evaluations"].get<unsigned long long>(),
-               each_ms("self_gravity_subsets_s", "subset_evaluations"), t["host_field_s"].get<double>(),
-               t["observing_s"].get<double>(), t["checkpoints_s"].get<double>(), t["other_s"].get<double>());
+               s.loop_seconds, f.full, static_cast<unsigned long long>(f.full_calls), each_ms(f.full, f.full_calls),
+               f.subsets, static_cast<unsigned long long>(f.subset_calls), each_ms(f.subsets, f.subset_calls),
+               f.external, s.observing_seconds, s.checkpoint_seconds, other_seconds(s));
 }
 
 int run_command(const RunOptions& o) {
@@ -164,8 +164,7 @@ int run_command(const RunOptions& o) {
   if (s.steps_run > 0)
     std::fprintf(out, "force work: %llu substeps, %.3g particle forces (%.2f full evaluations per step of dt_max)\n",
                  static_cast<unsigned long long>(s.substeps), static_cast<double>(s.force_evaluations), per_step);
-  const nlohmann::json times = time_split(s);
-  if (s.steps_run > 0) print_time_split(out, times);
+  if (s.steps_run > 0) print_time_split(out, s);
   // The run ends with the stream statistics of its last snapshot (gcstream analyze).
   nlohmann::json stats, figures;
   if (!interrupted && s.snapshots > 0) {
@@ -185,7 +184,7 @@ int run_command(const RunOptions& o) {
                       {"substeps", s.substeps},
                       {"force_evaluations", s.force_evaluations},
                       {"full_evaluations_per_step", per_step},
-                      {"time_split", times},
+                      {"time_split", time_split(s)},
                       {"energy_drift", s.energy_drift},
                       {"snapshots", s.snapshots},
                       {"interrupted", interrupted},
