@@ -4,7 +4,7 @@
 # on a 60 kpc circular orbit in the DB98 model-1 Milky Way, with the King W0 = 2.5 GC
 # (5e4 Msun, 1e4 stars of 5 Msun, 2 pc) launched at r_p = 1.0 kpc, v_t = 4.9 km/s
 # (prograde; one of Table 1's pairs). 8 Gyr with block steps from 1 Myr down to
-# 0.125 Myr; the tree solver (auto) at this size. Subhalo mass, r0 and gamma come from
+# 0.125 Myr; the fmm solver (auto) at this size. Subhalo mass, r0 and gamma come from
 # the preset; set them here to change them.
 HostGalaxy:
   model: DB98
@@ -31,9 +31,9 @@ Integration:
   levels: 3
   fixed_step: false
 Gravity:
-  solver: auto
-  theta: 1.0          # with the relative opening criterion (alpha 0.02): README, issue 18's study
-  opening: relative
+  solver: auto        # the fmm above direct_max_particles: fmm_theta 1.0, fmm_target_theta 0.5
+  theta: 1.0          # the tree's (solver: tree), with the relative opening criterion
+  opening: relative   # (alpha 0.02): README, issue 18's study
   alpha: 0.02
 Output:
   directory: run-SCo

@@ -11,6 +11,10 @@ Suite:
   name: SCo-seeds
   seed: 2021
 Base: ../SCo.yaml
+# The tree, as these runs were made (auto took it until the fmm became its choice
+# above Gravity:direct_max_particles); Set keeps it out of the run names.
+Set:
+  Gravity:solver: tree
 Grid:
   # As measured (README): geometric theta 0.9, the defaults until issue 18's study.
   Gravity:opening: [geometric]

@@ -13,6 +13,10 @@ Suite:
   name: speed-SCo
   seed: 2021
 Base: ../SCo.yaml
+# The tree, as these runs were made (auto took it until the fmm became its choice
+# above Gravity:direct_max_particles); Set keeps it out of the run names.
+Set:
+  Gravity:solver: tree
 Grid:
   # As measured (README): the geometric criterion, the default until issue 18's study.
   Gravity:opening: [geometric]

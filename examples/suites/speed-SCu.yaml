@@ -11,6 +11,10 @@ Suite:
   name: speed-SCu
   seed: 2021
 Base: ../SCu.yaml
+# The tree, as these runs were made (auto took it until the fmm became its choice
+# above Gravity:direct_max_particles); Set keeps it out of the run names.
+Set:
+  Gravity:solver: tree
 Grid:
   Integration:dt_max: [1.0, 2.0]
   Integration:levels:

@@ -29,7 +29,7 @@ ForceSolverSettings ForceSolverSettings::from_config(const config::RunConfig& cf
 
 SolverKind ForceSolverSettings::choose(std::size_t n) const {
   if (kind != SolverKind::automatic) return kind;
-  return n > direct_max_particles ? SolverKind::tree : SolverKind::direct;
+  return n > direct_max_particles ? above_direct : SolverKind::direct;
 }
 
 std::unique_ptr<ForceSolver> make_force_solver(std::shared_ptr<cl::Runtime> rt, const ForceSolverSettings& settings,

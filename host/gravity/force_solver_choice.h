@@ -19,10 +19,13 @@ enum class SolverKind { automatic, direct, tree, fmm };
 SolverKind parse_solver_kind(const std::string& name);
 
 // The force-solver module's settings (section Gravity) and the one "auto" rule: the
-// O(N^2) direct kernel up to direct_max_particles, the tree above (the run, its
+// O(N^2) direct kernel up to direct_max_particles, the fmm above (the run, its
 // diagnostics' unbinding and every other caller go through choose()).
 struct ForceSolverSettings {
   SolverKind kind = SolverKind::automatic;
+  // auto's solver above direct_max_particles. The diagnostics' unbinding keeps the tree
+  // (the subhalo's bound mass as every earlier run measured it).
+  SolverKind above_direct = SolverKind::fmm;
   TreeConfig tree;
   FmmConfig fmm;
   std::size_t direct_max_particles = 20000;  // the schema's default of Gravity:direct_max_particles

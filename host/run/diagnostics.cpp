@@ -46,6 +46,7 @@ Vec3 core_velocity(const Particles& b, const Vec3& centre) {
 Diagnostics::Diagnostics(std::shared_ptr<cl::Runtime> rt, double G, ForceSolverSettings solvers)
     : rt_(std::move(rt)), G_(G), unbinding_(std::move(solvers)) {
   unbinding_.kind = SolverKind::automatic;
+  unbinding_.above_direct = SolverKind::tree;  // the bound masses of every earlier run
   // Each unbinding pass is a new particle set, with no previous accelerations.
   unbinding_.tree.opening = "geometric";
 }

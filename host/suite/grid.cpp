@@ -86,6 +86,13 @@ config::RunConfig base_config(const SuiteSpec& spec) {
   try {
     auto cfg = config::RunConfig::from_yaml(spec.base_yaml, spec.base_source);
     cfg.validate();
+    if (spec.set.empty()) return cfg;
+    try {
+      for (const auto& [k, v] : spec.set) cfg.apply_override(k + "=" + v);
+      cfg.validate();
+    } catch (const config::ConfigError& e) {
+      throw SuiteError(spec.set_source + ": Set: " + e.what());
+    }
     return cfg;
   } catch (const config::ConfigError& e) {
     throw SuiteError(spec.source + ": base config: " + e.what());

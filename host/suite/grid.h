@@ -28,7 +28,8 @@ struct PlannedRun {
 // Names must be unique. The base config must itself be valid.
 std::vector<PlannedRun> expand_grid(const SuiteSpec& spec);
 
-// The base config alone (validated), for the resolved suite.
+// The base config with the suite's Set values over it (validated), for the runs and
+// the resolved suite.
 config::RunConfig base_config(const SuiteSpec& spec);
 
 }  // namespace gcstream::suite

@@ -133,8 +133,8 @@ SuiteSpec parse_suite(const std::string& text, const std::string& source, const 
   if (!root.IsMap()) throw SuiteError(source + ": expected the sections Suite, Base and Grid");
   for (const auto& s : root) {
     const std::string k = s.first.Scalar();
-    if (k != "Suite" && k != "Base" && k != "Grid")
-      throw SuiteError(at(source, s.first) + ": unknown section '" + k + "' (a suite has Suite, Base and Grid)");
+    if (k != "Suite" && k != "Base" && k != "Set" && k != "Grid")
+      throw SuiteError(at(source, s.first) + ": unknown section '" + k + "' (a suite has Suite, Base, Set and Grid)");
   }
   SuiteSpec spec;
   spec.source = source;
@@ -172,6 +172,19 @@ SuiteSpec parse_suite(const std::string& text, const std::string& source, const 
     throw SuiteError(at(source, base) + ": Base must be a run config path or its sections");
   }
 
+  if (const auto set = root["Set"]) {
+    spec.set_source = at(source, set);
+    if (!set.IsMap()) throw SuiteError(spec.set_source + ": Set must map Section:key names to one value each");
+    std::set<std::string> seen;
+    for (const auto& e : set) {
+      const std::string name = e.first.Scalar(), where = at(source, e.first);
+      check_key(name, where);
+      if (!seen.insert(name).second) throw SuiteError(where + ": Set key " + name + " appears twice");
+      if (!e.second.IsScalar()) throw SuiteError(where + ": Set key " + name + ": expected one value (lists go in Grid)");
+      spec.set.push_back({name, e.second.Scalar()});
+    }
+  }
+
   const auto grid = root["Grid"];
   if (!grid || grid.IsNull() || (grid.IsMap() && grid.size() == 0))
     throw SuiteError(source + ": the grid is empty (Grid: lists of values for Section:key names)");
@@ -180,6 +193,8 @@ SuiteSpec parse_suite(const std::string& text, const std::string& source, const 
   for (const auto& e : grid) {
     const std::string name = e.first.Scalar();
     if (!seen.insert(name).second) throw SuiteError(at(source, e.first) + ": grid key " + name + " appears twice");
+    for (const auto& [k, v] : spec.set)
+      if (k == name) throw SuiteError(at(source, e.first) + ": " + name + " is both in Set and in the Grid");
     spec.grid.push_back(parse_axis(name, e.second, source));
   }
   YAML::Emitter g;

@@ -1,9 +1,11 @@
 #pragma once
 // Suite files (YAML, the conventions of run configs): a base run config, inline or a
-// path, and a grid of values for any Section:key of the run-config schema.
+// path, optional fixed values over it, and a grid of values for any Section:key of the
+// run-config schema.
 //
 //   Suite:   {name: smoke, seed: 7}
 //   Base:    ../SCo.yaml            # or the sections inline
+//   Set:     {Gravity:solver: tree}  # one value per key over the base, not in run names
 //   Grid:
 //     Subhalo:model: [SCu, SCo]    # a list (or one scalar)
 //     Cluster:r_p: {from: 0.5, to: 1.0, step: 0.5}      # a range, both ends included
@@ -34,6 +36,11 @@ struct SuiteSpec {
   std::int64_t seed = 1;
   std::string base_yaml;    // the base run config as YAML text
   std::string base_source;  // its file, or "SUITE.yaml:Base"
+  // Set: fixed values over the base for every run ("Section:key", YAML scalar text), in
+  // file order. Unlike a one-value grid axis they stay out of the run names, so a suite
+  // can pin a default that later changed without renaming its runs.
+  std::vector<std::pair<std::string, std::string>> set;
+  std::string set_source;  // "file:line" of the Set section, for messages
   std::vector<GridAxis> grid;
   std::string grid_yaml;  // the Grid section as written, for the resolved suite
 };

@@ -125,6 +125,37 @@ TEST_CASE("table1 gives each model and r_p its printed launch speeds: 104 runs i
   CHECK(std::count_if(runs.begin(), runs.end(), [](const PlannedRun& r) { return r.name == "LCu_rp1.0_vt41.1"; }) == 0);
 }
 
+TEST_CASE("Set fixes values over the base for every run without entering the run names") {
+  const auto plain = plan_text("Grid:\n  Cluster:v_t: [1, 2]\n");
+  const auto pinned = plan_text("Set:\n  Gravity:solver: tree\n  Gravity:theta: 0.7\nGrid:\n  Cluster:v_t: [1, 2]\n");
+  REQUIRE(plain.size() == 2);
+  REQUIRE(pinned.size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(pinned[i].name == plain[i].name);
+    CHECK(pinned[i].seed == plain[i].seed);  // seeds derive from the names
+    CHECK(plain[i].config.string("Gravity", "solver") == "auto");
+    CHECK(pinned[i].config.string("Gravity", "solver") == "tree");
+    CHECK(pinned[i].config.real("Gravity", "theta") == 0.7);
+    CHECK(pinned[i].parameters.size() == 1);  // only the grid's key
+  }
+  // The resolved suite carries the Set values in its base: planning it again needs no Set.
+  const auto spec = parse_suite("Suite: {name: t}\n" + std::string(kBase) + "Set: {Gravity:solver: tree}\nGrid:\n  Cluster:v_t: [1]\n",
+                                "t.yaml", ".");
+  CHECK(base_config(spec).string("Gravity", "solver") == "tree");
+
+  const std::string head = std::string("Suite: {name: t}\n") + kBase;
+  CHECK_THAT(error_of(head + "Set:\n  Gravity:solvr: tree\nGrid:\n  Cluster:v_t: [1]\n"),
+             Catch::Contains("t.yaml:") && Catch::Contains("'Gravity:solvr' does not exist"));
+  CHECK_THAT(error_of(head + "Set:\n  Gravity:solver: [tree, fmm]\nGrid:\n  Cluster:v_t: [1]\n"),
+             Catch::Contains("expected one value"));
+  CHECK_THAT(error_of(head + "Set:\n  Gravity:solver: falcon\nGrid:\n  Cluster:v_t: [1]\n"),
+             Catch::Contains("Set:") && Catch::Contains("falcon"));
+  CHECK_THAT(error_of(head + "Set:\n  Cluster:v_t: 3\nGrid:\n  Cluster:v_t: [1]\n"),
+             Catch::Contains("Cluster:v_t is both in Set and in the Grid"));
+  CHECK_THAT(error_of(head + "Set: [Gravity:solver]\nGrid:\n  Cluster:v_t: [1]\n"), Catch::Contains("Set must map"));
+  CHECK(error_of(head + "Set:\n  Gravity:solver: falcon\nGrid:\n  Cluster:v_t: [1]\n").find('\n') == std::string::npos);
+}
+
 TEST_CASE("Bad suites are one line naming the key or the run") {
   const std::string head = std::string("Suite: {name: t}\n") + kBase;
   CHECK_THAT(error_of(head + "Grid:\n  Cluster:nope: [1]\n"),

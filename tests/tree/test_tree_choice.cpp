@@ -1,4 +1,4 @@
-// The run configuration's solver choice: direct up to Gravity:direct_max_particles, the tree above.
+// The run configuration's solver choice: direct up to Gravity:direct_max_particles, the fmm above.
 #include <catch2/catch.hpp>
 
 #include "config/run_config.h"
@@ -7,13 +7,16 @@
 
 using namespace gcstream;
 
-TEST_CASE("auto picks the direct solver up to direct_max_particles and the tree above", "[tree]") {
+TEST_CASE("auto picks the direct solver up to direct_max_particles and the fmm above", "[tree]") {
   auto rt = test::runtime();
   ForceSolverSettings s = ForceSolverSettings::from_config(config::RunConfig());
   REQUIRE(s.kind == SolverKind::automatic);
   CHECK(make_force_solver(rt, s, s.direct_max_particles)->name() == "direct");
-  CHECK(make_force_solver(rt, s, s.direct_max_particles + 1)->name() == "tree");
+  CHECK(make_force_solver(rt, s, s.direct_max_particles + 1)->name() == "fmm");
   s = ForceSolverSettings::from_config(config::RunConfig::from_yaml("Gravity:\n  direct_max_particles: 100\n", "t"));
+  CHECK(s.choose(100) == SolverKind::direct);
+  CHECK(s.choose(101) == SolverKind::fmm);
+  s.above_direct = SolverKind::tree;  // as the diagnostics' unbinding sets it
   CHECK(s.choose(100) == SolverKind::direct);
   CHECK(s.choose(101) == SolverKind::tree);
   s.kind = parse_solver_kind("tree");
