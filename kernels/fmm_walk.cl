@@ -265,14 +265,22 @@ inline void fmm_walk_split(fmm_source_walk* w, const uint4 nd) {
   for (uint c = nd.z; c < nd.z + (nd.w >> 8); ++c) w->stack[w->sp++] = c;
 }
 
-// An internal target cell: pass 0 counts the sources it defers; pass 1 sums the
-// accepted ones into L (both slots) and writes the deferred ones to out; pass 2 (no
-// room) only sums.
-inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, const double4 st, const float8 rt,
+// Sources an internal cell defers, kept in private memory while it walks: one walk
+// both sums and lists them (a cell deferring more walks again to write the rest).
+#ifndef FMM_DEFER_CAP
+#define FMM_DEFER_CAP 256
+#endif
+
+// An internal target cell's walk over its pending sources. With sum, the accepted ones
+// go into L (both slots) and the deferred ones into kept (the first FMM_DEFER_CAP);
+// without, the deferred ones are written to out (and nothing is summed). Returns the
+// number deferred; the order is the walk's either way.
+inline uint fmm_internal_pass(const bool sum, const uint t, const double4 ct, const double4 st, const float8 rt,
                               __global const uint* pending, const uint n_pending, __global const uint4* node,
                               __global const double4* cell, __global const double8* quad,
                               __global const double16* oct, __global const float8* rec, const float inv_theta,
-                              const float inv_target_theta, const float soft_open, double* L, __global uint* out, uint* m2l) {
+                              const float inv_target_theta, const float soft_open, double* L, uint* kept,
+                              __global uint* out, uint* m2l) {
   const bool expandable = st.w != 0.0;
   uint deferred = 0;
   fmm_m2l_batch batch;
@@ -282,18 +290,19 @@ inline uint fmm_internal_pass(const int pass, const uint t, const double4 ct, co
   while (fmm_walk_next(&walk, pending, n_pending, &s)) {
     const float8 rs = rec[s];
     if (expandable && fmm_accept(rt, rs, inv_theta, inv_target_theta, soft_open)) {
-      if (pass > 0) *m2l += fmm_batch_push(&batch, ct, st, cell[s], quad[s], oct[s]);
+      if (sum) *m2l += fmm_batch_push(&batch, ct, st, cell[s], quad[s], oct[s]);
       continue;
     }
     const uint4 nd = node[s];
     if ((nd.w >> 8) == 0 || rs.s4 <= rt.s4) {
-      if (pass == 1) out[deferred] = s;
+      if (!sum) out[deferred] = s;
+      else if (deferred < FMM_DEFER_CAP) kept[deferred] = s;
       ++deferred;
     } else {
       fmm_walk_split(&walk, nd);
     }
   }
-  if (pass > 0) fmm_batch_finish(&batch, st, L);
+  if (sum) fmm_batch_finish(&batch, st, L);
   return deferred;
 }
 
@@ -461,15 +470,21 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
   uint m2l = 0, m2p = 0, p2p = 0, stored = 0;
   const uint nchild = nd.w >> 8;
   if (nchild > 0) {
-    // Space for the deferred sources: counted first, then reserved (the host grows
-    // items_out and reruns the level when it overflows).
-    uint unused = 0;
-    const uint n_def = fmm_internal_pass(0, t, ct, st, rt, pending, n_pending, node, cell, quad, oct, rec,
-                                         inv_theta_f, inv_target_theta_f, soft_open_f, L, items_out, &unused);
+    // The deferred sources: listed while summing, then copied into space reserved for
+    // them (the host grows items_out and reruns the level when it overflows).
+    uint kept[FMM_DEFER_CAP];
+    const uint n_def = fmm_internal_pass(true, t, ct, st, rt, pending, n_pending, node, cell, quad, oct, rec,
+                                         inv_theta_f, inv_target_theta_f, soft_open_f, L, kept, items_out, &m2l);
     const uint offset = atomic_add(items_used, n_def);
-    const bool fits = offset + n_def <= items_cap;
-    fmm_internal_pass(fits ? 1 : 2, t, ct, st, rt, pending, n_pending, node, cell, quad, oct, rec, inv_theta_f,
-                      inv_target_theta_f, soft_open_f, L, items_out + (fits ? offset : 0), &m2l);
+    if (offset + n_def <= items_cap) {
+      if (n_def <= FMM_DEFER_CAP) {
+        for (uint k = 0; k < n_def; ++k) items_out[offset + k] = kept[k];
+      } else {
+        uint unused = 0;
+        fmm_internal_pass(false, t, ct, st, rt, pending, n_pending, node, cell, quad, oct, rec, inv_theta_f,
+                          inv_target_theta_f, soft_open_f, L, kept, items_out + offset, &unused);
+      }
+    }
     node_list[t] = (uint2)(offset, n_def);
     for (int k = 0; k < 2 * FMM_NL; ++k) expansion[(size_t)t * 2 * FMM_NL + k] = L[k];
     stats[t] = (uint4)(0, m2l, 0, 0);

@@ -34,6 +34,8 @@ FmmConfig FmmConfig::resolved(const cl::DeviceInfo& device) const {
     throw std::invalid_argument("fmm order must lie in [2, 6], not " + std::to_string(c.order));
   if (c.source_order != 2 && c.source_order != 3)
     throw std::invalid_argument("fmm source order must be 2 or 3, not " + std::to_string(c.source_order));
+  if (c.defer_cap < 1 || c.defer_cap > 4096)
+    throw std::invalid_argument("fmm defer cap must lie in [1, 4096], not " + std::to_string(c.defer_cap));
   if (c.sort_chunks == 0) c.sort_chunks = cl::kernel_profile(device).sort_chunks;
   return c;
 }
@@ -61,7 +63,8 @@ FmmSolver::FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config)
                               " -DFMM_CHUNK=" + std::to_string(config_.leaf_size) +
                               " -DFMM_ORDER=" + std::to_string(config_.order) +
                               " -DFMM_SOURCE_ORDER=" + std::to_string(config_.source_order) +
-                              " -DFMM_LANES=" + std::to_string(profile.fmm_lanes);
+                              " -DFMM_LANES=" + std::to_string(profile.fmm_lanes) +
+                              " -DFMM_DEFER_CAP=" + std::to_string(config_.defer_cap);
   const auto& program = rt_->program(
       {"common.cl", "vector_math.cl", "tree_targets.cl", "fmm_expansion.cl", "fmm_walk.cl"}, options);
   cl::checked("creating the fmm kernels", [&] {

@@ -41,6 +41,9 @@ struct FmmConfig {
   // faster than 16 at theta 0.8 (bench tree).
   unsigned leaf_size = 32;
   unsigned sort_chunks = 0;  // radix sort work items (0: the device's kernel table)
+  // Deferred sources an internal cell lists in private memory during its one walk; a
+  // cell deferring more walks its sources a second time to write them (same lists).
+  unsigned defer_cap = 256;
 
   // Validated, with device defaults filled in; throws std::invalid_argument.
   FmmConfig resolved(const cl::DeviceInfo& device) const;

@@ -1,5 +1,7 @@
 // The cell-cell solver on active subsets computes only the active particles (the
-// bitwise equality with a full evaluation: test_tree_active.cpp), and N = 0 is a no-op.
+// bitwise equality with a full evaluation: test_tree_active.cpp), N = 0 is a no-op, and
+// internal cells that defer more sources than they keep in private memory give the same
+// forces.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -32,4 +34,24 @@ TEST_CASE("fmm subsets run only the nodes of the active particles", "[tree][fmm]
 
   Particles none;
   CHECK(test::device_forces(fmm, none, units::G).empty());
+}
+
+TEST_CASE("fmm cells deferring more sources than their private list give bitwise the same forces", "[tree][fmm]") {
+  // defer_cap 1: nearly every internal cell walks its sources a second time to write
+  // its deferred list; the lists, and so every force, must be those of one walk.
+  auto rt = test::runtime();
+  const Particles p = test::king_in_subhalo(1000, 10000, 33);
+  FmmConfig small;
+  small.defer_cap = 1;
+  FmmSolver one_walk(rt), two_walks(rt, small);
+  const auto a = test::device_forces(one_walk, p, units::G);
+  const auto b = test::device_forces(two_walks, p, units::G);
+  REQUIRE(a.size() == b.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int k = 0; k < 4; ++k) differ += a[i].s[k] != b[i].s[k];
+  CHECK(differ == 0);
+  CHECK(one_walk.last_stats().cell_interactions == two_walks.last_stats().cell_interactions);
+  small.defer_cap = 0;
+  CHECK_THROWS_WITH(FmmSolver(rt, small), Catch::Matchers::Contains("defer cap"));
 }
