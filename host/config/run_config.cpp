@@ -90,7 +90,7 @@ std::vector<ParamSpec> make_schema() {
       on_restart(relevel, bool_param("Integration", "fixed_step", "false", "every particle at dt_max (tests, code comparisons)")),
 
       on_restart(free_key, word_param("Gravity", "solver", "auto", {"auto", "direct", "tree", "fmm"},
-                 "auto: direct up to direct_max_particles, else tree; fmm: cell-cell interactions")),
+                 "auto: direct up to direct_max_particles, else fmm (cell-cell interactions); tree: the particle-cell walk")),
       on_restart(free_key, real_param("Gravity", "fmm_theta", "1.0", Range::between(0, false, 1, true), "",
                  "fmm opening angle on the cells' extents ((b_T + b_S)/theta; 1.0 with fmm_target_theta 0.5: median force error ~1e-3, p99 ~8e-3, SCo within the seed scatter of the tree at theta 0.5)")),
       on_restart(free_key, real_param("Gravity", "fmm_target_theta", "0.5", Range::between(0, false, 1, true), "",

@@ -28,7 +28,9 @@ struct DiagnosticsRow {
 
 // Computes the rows from synchronised particles and their potentials. The GC's bound
 // fraction comes from iterative unbinding on the stars alone. The unbinding's solver
-// follows the run's "auto" rule (ForceSolverSettings::choose) whatever the run's solver.
+// follows the run's "auto" rule (ForceSolverSettings::choose) whatever the run's solver,
+// but with the tree above direct_max_particles (the subhalo's bound mass as every run
+// measured it before auto took the fmm).
 class Diagnostics {
  public:
   Diagnostics(std::shared_ptr<cl::Runtime> rt, double G, ForceSolverSettings solvers = {});
@@ -38,6 +40,8 @@ class Diagnostics {
   void dump(io::Checkpoint& cp) const;
   void restore(const io::Checkpoint& cp);
   double initial_energy() const { return e0_; }
+  // The unbinding's solver settings (auto, the tree above direct_max_particles).
+  const ForceSolverSettings& unbinding_solvers() const { return unbinding_; }
 
   // phi_self / phi_ext: per-particle self-gravity and host potentials.
   DiagnosticsRow measure(const io::Snapshot& state, const std::vector<double>& phi_self,

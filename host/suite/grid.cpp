@@ -86,12 +86,23 @@ config::RunConfig base_config(const SuiteSpec& spec) {
   try {
     auto cfg = config::RunConfig::from_yaml(spec.base_yaml, spec.base_source);
     cfg.validate();
-    if (spec.set.empty()) return cfg;
-    try {
-      for (const auto& [k, v] : spec.set) cfg.apply_override(k + "=" + v);
-      cfg.validate();
-    } catch (const config::ConfigError& e) {
-      throw SuiteError(spec.set_source + ": Set: " + e.what());
+    for (const auto& fixed : spec.set) {
+      try {
+        cfg.apply_override(fixed.key + "=" + fixed.value);
+      } catch (const config::ConfigError& e) {
+        // The message names the value as an override ("-P key=value: ..."): said as Set here.
+        std::string why = e.what();
+        const std::string as_override = "-P " + fixed.key + "=" + fixed.value + ": ";
+        if (why.rfind(as_override, 0) == 0) why = why.substr(as_override.size());
+        throw SuiteError(fixed.source + ": Set " + fixed.key + ": " + why);
+      }
+    }
+    if (!spec.set.empty()) {
+      try {
+        cfg.validate();
+      } catch (const config::ConfigError& e) {
+        throw SuiteError(spec.source + ": the base config with its Set values: " + e.what());
+      }
     }
     return cfg;
   } catch (const config::ConfigError& e) {

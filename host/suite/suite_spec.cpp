@@ -27,18 +27,18 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
   return out;
 }
 
-// "Section:key" must name a key of the run-config schema.
-void check_key(const std::string& name, const std::string& where) {
+// "Section:key" must name a key of the run-config schema (what: "grid key", "Set key").
+void check_key(const std::string& name, const std::string& where, const char* what = "grid key") {
   const auto colon = name.find(':');
   if (colon == std::string::npos)
-    throw SuiteError(where + ": grid key '" + name + "' is not of the form Section:key");
+    throw SuiteError(where + ": " + what + " '" + name + "' is not of the form Section:key");
   const std::string section = name.substr(0, colon), key = name.substr(colon + 1);
   if (config::find_parameter(section, key)) return;
   const auto keys = config::schema_keys(section);
   if (keys.empty())
-    throw SuiteError(where + ": grid key '" + name + "' does not exist: no section '" + section + "' (sections: " +
+    throw SuiteError(where + ": " + what + " '" + name + "' does not exist: no section '" + section + "' (sections: " +
                      join(config::schema_sections(), ", ") + ")");
-  throw SuiteError(where + ": grid key '" + name + "' does not exist (" + section + " has: " + join(keys, ", ") + ")");
+  throw SuiteError(where + ": " + what + " '" + name + "' does not exist (" + section + " has: " + join(keys, ", ") + ")");
 }
 
 std::vector<std::string> scalars(const YAML::Node& n, const std::string& what, const std::string& where) {
@@ -130,7 +130,7 @@ SuiteSpec parse_suite(const std::string& text, const std::string& source, const 
   } catch (const YAML::Exception& e) {
     throw SuiteError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
-  if (!root.IsMap()) throw SuiteError(source + ": expected the sections Suite, Base and Grid");
+  if (!root.IsMap()) throw SuiteError(source + ": expected the sections Suite, Base, Set (optional) and Grid");
   for (const auto& s : root) {
     const std::string k = s.first.Scalar();
     if (k != "Suite" && k != "Base" && k != "Set" && k != "Grid")
@@ -172,16 +172,20 @@ SuiteSpec parse_suite(const std::string& text, const std::string& source, const 
     throw SuiteError(at(source, base) + ": Base must be a run config path or its sections");
   }
 
-  if (const auto set = root["Set"]) {
-    spec.set_source = at(source, set);
-    if (!set.IsMap()) throw SuiteError(spec.set_source + ": Set must map Section:key names to one value each");
+  if (const auto set = root["Set"]; set && !set.IsNull()) {
+    if (!set.IsMap()) throw SuiteError(at(source, set) + ": Set must map Section:key names to one value each");
     std::set<std::string> seen;
     for (const auto& e : set) {
       const std::string name = e.first.Scalar(), where = at(source, e.first);
-      check_key(name, where);
+      check_key(name, where, "Set key");
+      // The plan writes these for every run: a Set value would be overwritten.
+      if (name == "Seed:value")
+        throw SuiteError(where + ": Seed:value cannot be Set (runs get seeds from Suite:seed and their names; a Grid list of Seed:value fixes them)");
+      if (name == "Output:directory")
+        throw SuiteError(where + ": Output:directory cannot be Set (each run writes to runs/NAME of the suite)");
       if (!seen.insert(name).second) throw SuiteError(where + ": Set key " + name + " appears twice");
       if (!e.second.IsScalar()) throw SuiteError(where + ": Set key " + name + ": expected one value (lists go in Grid)");
-      spec.set.push_back({name, e.second.Scalar()});
+      spec.set.push_back({name, e.second.Scalar(), where});
     }
   }
 
@@ -193,8 +197,8 @@ SuiteSpec parse_suite(const std::string& text, const std::string& source, const 
   for (const auto& e : grid) {
     const std::string name = e.first.Scalar();
     if (!seen.insert(name).second) throw SuiteError(at(source, e.first) + ": grid key " + name + " appears twice");
-    for (const auto& [k, v] : spec.set)
-      if (k == name) throw SuiteError(at(source, e.first) + ": " + name + " is both in Set and in the Grid");
+    for (const auto& fixed : spec.set)
+      if (fixed.key == name) throw SuiteError(at(source, e.first) + ": " + name + " is both in Set and in the Grid");
     spec.grid.push_back(parse_axis(name, e.second, source));
   }
   YAML::Emitter g;

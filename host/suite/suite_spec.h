@@ -30,17 +30,23 @@ struct GridAxis {
   std::string source;   // "file:line" for messages
 };
 
+struct SetValue {
+  std::string key;     // "Section:key", checked against config::parameter_schema()
+  std::string value;   // YAML scalar text
+  std::string source;  // "file:line" for messages
+};
+
 struct SuiteSpec {
   std::string source;  // the suite file
   std::string name;
   std::int64_t seed = 1;
   std::string base_yaml;    // the base run config as YAML text
   std::string base_source;  // its file, or "SUITE.yaml:Base"
-  // Set: fixed values over the base for every run ("Section:key", YAML scalar text), in
-  // file order. Unlike a one-value grid axis they stay out of the run names, so a suite
-  // can pin a default that later changed without renaming its runs.
-  std::vector<std::pair<std::string, std::string>> set;
-  std::string set_source;  // "file:line" of the Set section, for messages
+  // Set: fixed values over the base for every run, in file order. Unlike a one-value
+  // grid axis they stay out of the run names, so a suite can pin a default that later
+  // changed without renaming its runs. (Not Seed:value or Output:directory, which the
+  // plan sets per run.)
+  std::vector<SetValue> set;
   std::vector<GridAxis> grid;
   std::string grid_yaml;  // the Grid section as written, for the resolved suite
 };

@@ -294,4 +294,12 @@ TEST_CASE("a tree-gravity block-step run stopped at t_end and extended ends bitw
   std::printf("tree restart (%s opening): %zu of %zu particles differ from the uninterrupted run\n", opening.c_str(),
               differ, a.particles.size());
   CHECK(differ == 0);
+  CHECK(r.log.find("self-gravity by") == std::string::npos);  // the same solver: nothing to say
+  // Another solver from the checkpoint on is said, with the one the run had so far.
+  const auto f = run_gcstream("run --restart " + cut.string() + " -P Integration:t_end=0.022 -P Gravity:solver=fmm",
+                              d.base / "f.log");
+  INFO(f.log);
+  REQUIRE(f.status == 0);
+  CHECK(f.log.find("restart: self-gravity by the fmm from here on (the run so far: tree; Gravity:solver fmm)") !=
+        std::string::npos);
 }

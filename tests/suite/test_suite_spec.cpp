@@ -138,18 +138,34 @@ TEST_CASE("Set fixes values over the base for every run without entering the run
     CHECK(pinned[i].config.real("Gravity", "theta") == 0.7);
     CHECK(pinned[i].parameters.size() == 1);  // only the grid's key
   }
-  // The resolved suite carries the Set values in its base: planning it again needs no Set.
-  const auto spec = parse_suite("Suite: {name: t}\n" + std::string(kBase) + "Set: {Gravity:solver: tree}\nGrid:\n  Cluster:v_t: [1]\n",
+  // The resolved suite carries the Set values in its base: planning it gives the same runs.
+  const auto spec = parse_suite("Suite: {name: t, seed: 3}\n" + std::string(kBase) +
+                                    "Set: {Gravity:solver: tree, Subhalo:model: SCu}\nGrid:\n  Cluster:v_t: [1, 2]\n",
                                 "t.yaml", ".");
   CHECK(base_config(spec).string("Gravity", "solver") == "tree");
+  const auto runs = expand_grid(spec);
+  CHECK(runs[0].config.string("Subhalo", "model") == "SCu");
+  CHECK(runs[0].config.real("Subhalo", "gamma") == config::subhalo_preset("SCu").gamma);  // the Set model's preset
+  const auto again = expand_grid(parse_suite(resolved_suite_yaml(spec, base_config(spec).to_yaml(false)), "r.yaml", "."));
+  REQUIRE(again.size() == runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    CHECK(again[i].name == runs[i].name);
+    CHECK(again[i].config == runs[i].config);
+  }
 
   const std::string head = std::string("Suite: {name: t}\n") + kBase;
   CHECK_THAT(error_of(head + "Set:\n  Gravity:solvr: tree\nGrid:\n  Cluster:v_t: [1]\n"),
              Catch::Contains("t.yaml:") && Catch::Contains("'Gravity:solvr' does not exist"));
   CHECK_THAT(error_of(head + "Set:\n  Gravity:solver: [tree, fmm]\nGrid:\n  Cluster:v_t: [1]\n"),
              Catch::Contains("expected one value"));
-  CHECK_THAT(error_of(head + "Set:\n  Gravity:solver: falcon\nGrid:\n  Cluster:v_t: [1]\n"),
-             Catch::Contains("Set:") && Catch::Contains("falcon"));
+  const std::string bad_value = error_of(head + "Set:\n  Gravity:theta: 0.5\n  Gravity:solver: falcon\nGrid:\n  Cluster:v_t: [1]\n");
+  CHECK_THAT(bad_value, Catch::Contains("t.yaml:8: Set Gravity:solver") && Catch::Contains("falcon"));
+  CHECK(bad_value.find("-P") == std::string::npos);
+  CHECK_THAT(error_of(head + "Set:\n  Seed:value: 4\nGrid:\n  Cluster:v_t: [1]\n"), Catch::Contains("Seed:value cannot be Set"));
+  CHECK_THAT(error_of(head + "Set:\n  Output:directory: x\nGrid:\n  Cluster:v_t: [1]\n"),
+             Catch::Contains("Output:directory cannot be Set"));
+  CHECK_THAT(error_of(head + "Set:\n  Gravity:solvr: tree\nGrid:\n  Cluster:v_t: [1]\n"), Catch::Contains("Set key 'Gravity:solvr'"));
+  CHECK(error_of(head + "Set:\nGrid:\n  Cluster:v_t: [1]\n").empty());  // an empty Set is no Set
   CHECK_THAT(error_of(head + "Set:\n  Cluster:v_t: 3\nGrid:\n  Cluster:v_t: [1]\n"),
              Catch::Contains("Cluster:v_t is both in Set and in the Grid"));
   CHECK_THAT(error_of(head + "Set: [Gravity:solver]\nGrid:\n  Cluster:v_t: [1]\n"), Catch::Contains("Set must map"));
