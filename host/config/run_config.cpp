@@ -437,8 +437,8 @@ void RunConfig::read_yaml(const std::string& text, const std::string& name) {
   resolve_presets();
 }
 
-void RunConfig::apply_override(const std::string& text) {
-  const std::string where = "-P " + text;
+void RunConfig::apply_override(const std::string& text, const std::string& origin) {
+  const std::string where = origin.empty() ? "-P " + text : origin;
   const auto eq = text.find('=');
   const auto colon = text.find(':');
   if (eq == std::string::npos || colon == std::string::npos || colon > eq)

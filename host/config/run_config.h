@@ -89,7 +89,9 @@ class RunConfig {
   // One `Section:key=value` (the -P syntax; value read as a YAML scalar), checked like a
   // file entry; Subhalo presets are re-resolved. Cross-field checks are left to
   // validate() so that several overrides can change related keys together.
-  void apply_override(const std::string& text);
+  // where names the value's origin in messages and origin records ("-P TEXT" by default;
+  // a suite's Set says its file and line).
+  void apply_override(const std::string& text, const std::string& where = "");
   // All of them in order, then validate().
   void apply_overrides(const std::vector<std::string>& texts);
   // Cross-field checks: HostGalaxy:model galpot needs galpot_file; Cluster:r_p > 0 with

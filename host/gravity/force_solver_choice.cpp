@@ -15,6 +15,16 @@ SolverKind parse_solver_kind(const std::string& name) {
   throw std::invalid_argument("force solver must be auto, direct, tree or fmm, not '" + name + "'");
 }
 
+std::string solver_kind_name(SolverKind kind) {
+  switch (kind) {
+    case SolverKind::automatic: return "auto";
+    case SolverKind::direct: return "direct";
+    case SolverKind::tree: return "tree";
+    case SolverKind::fmm: return "fmm";
+  }
+  return "auto";
+}
+
 ForceSolverSettings ForceSolverSettings::from_config(const config::RunConfig& cfg) {
   ForceSolverSettings s;
   s.kind = parse_solver_kind(cfg.string("Gravity", "solver"));

@@ -17,6 +17,8 @@ enum class SolverKind { automatic, direct, tree, fmm };
 
 // Throws std::invalid_argument naming the allowed values.
 SolverKind parse_solver_kind(const std::string& name);
+// Its inverse: "auto", "direct", "tree" or "fmm" (a solver's name()).
+std::string solver_kind_name(SolverKind kind);
 
 // The force-solver module's settings (section Gravity) and the one "auto" rule: the
 // O(N^2) direct kernel up to direct_max_particles, the fmm above (the run, its

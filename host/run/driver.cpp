@@ -57,17 +57,6 @@ bool finite_state(const Particles& p) {
   return true;
 }
 
-// The self-gravity solver a checkpoint was written with (ForceSolver::name()), as an
-// integer of the checkpoint: Gravity:solver auto may resolve to another one in a later
-// version, and a restart then says so.
-const char* const solver_names[] = {"direct", "tree", "fmm"};
-
-std::int64_t solver_code(const std::string& name) {
-  for (std::int64_t k = 0; k < 3; ++k)
-    if (name == solver_names[k]) return k;
-  return -1;
-}
-
 }  // namespace
 
 struct RunDriver::State {
@@ -202,11 +191,10 @@ void RunDriver::State::set_up_restart() {
     if (cfg.string("Gravity", "solver") == "auto" && solver->name() == "fmm")
       std::fprintf(req.log, "restart: the run goes on with the fmm, Gravity:solver auto's choice at this size since "
                             "2026-12-24 (the tree's before; the checkpoint does not record which it ran with)\n");
-  } else if (cp.integer("ForceSolver") != solver_code(solver->name())) {
-    const std::int64_t before = cp.integer("ForceSolver");
+  } else if (cp.integer("ForceSolver") != static_cast<std::int64_t>(parse_solver_kind(solver->name()))) {
+    const auto before = static_cast<SolverKind>(cp.integer("ForceSolver"));
     std::fprintf(req.log, "restart: self-gravity by the %s from here on (the run so far: %s; Gravity:solver %s)\n",
-                 solver->name().c_str(), before >= 0 && before < 3 ? solver_names[before] : "another solver",
-                 cfg.string("Gravity", "solver").c_str());
+                 solver->name().c_str(), solver_kind_name(before).c_str(), cfg.string("Gravity", "solver").c_str());
   }
   if (plan.relevel) std::fprintf(req.log, "restart: the step hierarchy changed; every block level is chosen afresh\n");
   earlier_wall_s = previous_wall_seconds(dir);
@@ -263,7 +251,9 @@ void RunDriver::State::checkpoint() {
   clock.dump(c);
   integrator->dump(c);
   solver->dump(c);
-  c.integers["ForceSolver"] = solver_code(solver->name());
+  // The solver as its SolverKind: auto may resolve to another one in a later version,
+  // and a restart then says so.
+  c.integers["ForceSolver"] = static_cast<std::int64_t>(parse_solver_kind(solver->name()));
   anchor.dump(c);
   diagnostics->dump(c);
   outputs->dump(c);

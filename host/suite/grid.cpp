@@ -85,28 +85,17 @@ void derive_columns(PlannedRun& r) {
 config::RunConfig base_config(const SuiteSpec& spec) {
   try {
     auto cfg = config::RunConfig::from_yaml(spec.base_yaml, spec.base_source);
-    cfg.validate();
     for (const auto& fixed : spec.set) {
       try {
-        cfg.apply_override(fixed.key + "=" + fixed.value);
+        cfg.apply_override(fixed.key + "=" + fixed.value, fixed.source + ": Set " + fixed.key);
       } catch (const config::ConfigError& e) {
-        // The message names the value as an override ("-P key=value: ..."): said as Set here.
-        std::string why = e.what();
-        const std::string as_override = "-P " + fixed.key + "=" + fixed.value + ": ";
-        if (why.rfind(as_override, 0) == 0) why = why.substr(as_override.size());
-        throw SuiteError(fixed.source + ": Set " + fixed.key + ": " + why);
+        throw SuiteError(e.what());  // it names the Set line
       }
     }
-    if (!spec.set.empty()) {
-      try {
-        cfg.validate();
-      } catch (const config::ConfigError& e) {
-        throw SuiteError(spec.source + ": the base config with its Set values: " + e.what());
-      }
-    }
+    cfg.validate();
     return cfg;
   } catch (const config::ConfigError& e) {
-    throw SuiteError(spec.source + ": base config: " + e.what());
+    throw SuiteError(spec.source + ": base config" + (spec.set.empty() ? "" : " with its Set values") + ": " + e.what());
   }
 }
 

@@ -112,12 +112,14 @@ double full_evaluations_per_step(const run::RunSummary& s) {
   return static_cast<double>(s.force_evaluations) / (static_cast<double>(s.particles) * s.steps_run);
 }
 
-// Where the step loop's wall time went; the rest is drifts, kicks and step choices.
+// The step loop's time outside self-gravity, the host field, observing and checkpoints:
+// drifts, kicks and step choices.
 double other_seconds(const run::RunSummary& s) {
   const ForceTimes& f = s.force_times;
   return s.loop_seconds - f.full - f.subsets - f.external - s.observing_seconds - s.checkpoint_seconds;
 }
 
+// Where the step loop's wall time went.
 nlohmann::json time_split(const run::RunSummary& s) {
   const ForceTimes& f = s.force_times;
   return {{"loop_s", s.loop_seconds},           {"self_gravity_full_s", f.full},
