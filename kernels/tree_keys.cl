@@ -32,8 +32,9 @@ __kernel void tree_bounds_partial(const uint n, const uint chunk, __global const
   mass_bad_out[c] = (double2)(m, bad);
 }
 
-inline ulong tree_spread_bits(uint v) {
-  ulong x = v & 0x1fffffu;
+// The 21 low bits of each lane spread to every third bit (lane-wise: vectorizes).
+inline ulong4 tree_spread_bits(uint4 v) {
+  ulong4 x = convert_ulong4(v & 0x1fffffu);
   x = (x | x << 32) & 0x1f00000000ffffUL;
   x = (x | x << 16) & 0x1f0000ff0000ffUL;
   x = (x | x << 8) & 0x100f00f00f00f00fUL;
@@ -42,19 +43,25 @@ inline ulong tree_spread_bits(uint v) {
   return x;
 }
 
-inline uint tree_cell_coordinate(double x, double lo, double scale) {
-  const double c = floor((x - lo) * scale);
-  return (uint)clamp(c, 0.0, (double)((1u << TREE_KEY_BITS) - 1u));
+inline uint4 tree_cell_coordinate(double4 x, double lo, double scale) {
+  const double4 c = floor((x - lo) * scale);
+  return convert_uint4(clamp(c, 0.0, (double)((1u << TREE_KEY_BITS) - 1u)));
 }
 
 // key = x bit, y bit, z bit per level, most significant level first; value = index.
+// Four particles per item, in vectors (PoCL leaves the scalar form unvectorized);
+// lanes past n repeat the last particle and are not stored.
 __kernel void tree_keys(const uint n, __global const double4* pos, const double4 lo, const double scale,
                         __global ulong* keys, __global uint* values) {
-  const uint i = get_global_id(0);
-  if (i >= n) return;
-  const double4 p = pos[i];
-  keys[i] = tree_spread_bits(tree_cell_coordinate(p.x, lo.x, scale)) << 2 |
-            tree_spread_bits(tree_cell_coordinate(p.y, lo.y, scale)) << 1 |
-            tree_spread_bits(tree_cell_coordinate(p.z, lo.z, scale));
-  values[i] = i;
+  const uint b = 4 * get_global_id(0);
+  if (b >= n) return;
+  const double4 p0 = pos[b], p1 = pos[min(b + 1, n - 1)], p2 = pos[min(b + 2, n - 1)], p3 = pos[min(b + 3, n - 1)];
+  const ulong4 k = tree_spread_bits(tree_cell_coordinate((double4)(p0.x, p1.x, p2.x, p3.x), lo.x, scale)) << 2 |
+                   tree_spread_bits(tree_cell_coordinate((double4)(p0.y, p1.y, p2.y, p3.y), lo.y, scale)) << 1 |
+                   tree_spread_bits(tree_cell_coordinate((double4)(p0.z, p1.z, p2.z, p3.z), lo.z, scale));
+  const ulong kk[4] = {k.s0, k.s1, k.s2, k.s3};
+  for (uint l = 0; l < 4 && b + l < n; ++l) {
+    keys[b + l] = kk[l];
+    values[b + l] = b + l;
+  }
 }

@@ -42,6 +42,7 @@ TreeBuilder::TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks, 
   cl::checked("creating the tree build kernels", [&] {
     bounds_ = ::cl::Kernel(program, "tree_bounds_partial");
     keys_ = ::cl::Kernel(program, "tree_keys");
+    rank_ = ::cl::Kernel(program, "tree_rank");
     gather_ = ::cl::Kernel(program, "tree_gather");
     split_ = ::cl::Kernel(program, "tree_split");
     link_ = ::cl::Kernel(program, "tree_link");
@@ -129,9 +130,15 @@ void TreeBuilder::sort_particles(const DeviceParticles& p, const Vec3& reference
   cl::checked("computing the tree keys", [&] {
     cl::set_args(keys_, static_cast<cl_uint>(n), p.pos.buffer(), to_cl(tree.box_lo),
                  std::ldexp(1.0, key_bits) / tree.box_side, tree.keys.buffer(), tree.order.buffer());
-    rt_->queue().enqueueNDRangeKernel(keys_, ::cl::NullRange, global, ::cl::NullRange);
+    // Four particles per item (tree_keys).
+    rt_->queue().enqueueNDRangeKernel(keys_, ::cl::NullRange, ::cl::NDRange(groups_of((n + 3) / 4, 64)),
+                                      ::cl::NullRange);
   });
   primitives_.sort_pairs(tree.keys, tree.order, n);
+  cl::checked("ranking the sorted particles", [&] {
+    cl::set_args(rank_, static_cast<cl_uint>(n), tree.order.buffer(), tree.rank.buffer());
+    rt_->queue().enqueueNDRangeKernel(rank_, ::cl::NullRange, global, ::cl::NullRange);
+  });
   gather(p, reference, G, tree);
 }
 
@@ -139,9 +146,9 @@ void TreeBuilder::gather(const DeviceParticles& p, const Vec3& reference, double
   const std::size_t n = p.n;
   const ::cl::NDRange global(groups_of(n, 64));
   cl::checked("gathering the particles in key order", [&] {
-    cl::set_args(gather_, static_cast<cl_uint>(n), tree.order.buffer(), p.pos.buffer(), p.mass.buffer(),
+    cl::set_args(gather_, static_cast<cl_uint>(n), tree.rank.buffer(), p.pos.buffer(), p.mass.buffer(),
                  p.softening.buffer(), to_cl(reference), G, tree.src.buffer(), tree.src_half_eps.buffer(),
-                 tree.src_double.buffer(), tree.rank.buffer());
+                 tree.src_double.buffer());
     rt_->queue().enqueueNDRangeKernel(gather_, ::cl::NullRange, global, ::cl::NullRange);
   });
 }

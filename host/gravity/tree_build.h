@@ -83,7 +83,7 @@ class TreeBuilder {
   TreePrimitives primitives_;
   bool single_item_groups_;  // chunked kernels: one item per group (CPU tasks), from the kernel table
   bool walk_records_;
-  ::cl::Kernel bounds_, keys_, gather_, split_, link_, moments_, pack_;
+  ::cl::Kernel bounds_, keys_, rank_, gather_, split_, link_, moments_, pack_;
   cl::DeviceArray<cl_double4> part_lo_, part_hi_;
   cl::DeviceArray<cl_double2> part_mass_;
   cl::DeviceArray<cl_uint> n_children_, level_total_;
