@@ -446,17 +446,20 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
   const float inv_theta_f = (float)inv_theta, inv_target_theta_f = (float)inv_target_theta,
               soft_open_f = (float)soft_open;
   // The parent's expansion and pending sources; the root's pending list is the root
-  // itself (items_in[0] = 0 at level 0).
-  // Each slot of T continues the parent's slot of the same softening (a parent with a
-  // third softening holds zeros in both).
+  // itself (items_in[0] = 0 at level 0). Each slot of an internal T continues the
+  // parent's slot of the same softening (a parent with a third softening holds zeros in
+  // both). A leaf adds nothing to the expansion, so it evaluates the parent's at its
+  // targets itself (L2P about the parent's centre) rather than moving it (L2L: the same
+  // polynomial, ~1e3 double operations per slot).
+  const uint nchild = nd.w >> 8;
   double L[2 * FMM_NL];
   for (int k = 0; k < 2 * FMM_NL; ++k) L[k] = 0.0;
   __global const uint* pending = items_in;
   uint n_pending = 1;
+  const uint up = level > 0 ? parent[t] : t;
   if (level > 0) {
-    const uint up = parent[t];
     const double4 sp = size[up];
-    const int slots = st.w == 0.0 ? 0 : st.y == st.z ? 1 : 2;
+    const int slots = st.w == 0.0 || nchild == 0 ? 0 : st.y == st.z ? 1 : 2;
     for (int slot = 0; slot < slots && sp.w != 0.0; ++slot) {
       double Lp[FMM_NL];
       const size_t from = ((size_t)up * 2 + fmm_slot(sp, slot == 0 ? st.y : st.z)) * FMM_NL;
@@ -468,7 +471,6 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     n_pending = pl.y;
   }
   uint m2l = 0, m2p = 0, p2p = 0, stored = 0;
-  const uint nchild = nd.w >> 8;
   if (nchild > 0) {
     // The deferred sources: listed while summing, then copied into space reserved for
     // them (the host grows items_out and reruns the level when it overflows).
@@ -553,12 +555,14 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
     }
     fmm_m2p_batch(batch, n_batch, rec, quad_f, oct, n_vectors, xi, yi, zi, hi, bx, by, bz, bp);
     fmm_p2p_flush(bx, by, bz, bp, nt, acc);
-    // The expansion from above at the target vectors (a cell with a third softening
-    // holds none).
-    if (st.w != 0.0) {
-      const float cx = (float)ct.x, cy = (float)ct.y, cz = (float)ct.z, h_max = (float)st.y;
+    // The parent's expansion at the target vectors, each from the slot of its softening
+    // (a parent with a third softening holds none; the root leaf has no parent).
+    const double4 sp = size[up];
+    if (level > 0 && sp.w != 0.0) {
+      const double4 cp = cell[up];
+      const float cx = (float)cp.x, cy = (float)cp.y, cz = (float)cp.z, h_max = (float)sp.y;
       float Lf[2 * FMM_NL];  // converted once for all the leaf's vectors
-      for (int k = 0; k < 2 * FMM_NL; ++k) Lf[k] = (float)L[k];
+      for (int k = 0; k < 2 * FMM_NL; ++k) Lf[k] = (float)expansion[(size_t)up * 2 * FMM_NL + k];
       #pragma unroll
       for (uint v = 0; v < FMM_TV; ++v) {
         if (v >= n_vectors) continue;
