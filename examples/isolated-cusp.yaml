@@ -29,7 +29,7 @@ Integration:
   levels: 3
   fixed_step: false
 Gravity:
-  solver: auto        # the fmm above direct_max_particles: fmm_theta 1.0, fmm_target_theta 0.5
+  solver: auto        # the fmm above direct_max_particles: fmm_theta 1.0, fmm_target_theta 0.7
   theta: 1.0          # the tree's (solver: tree), with the relative opening criterion
   opening: relative   # (alpha 0.02): README, issue 18's study
   alpha: 0.02

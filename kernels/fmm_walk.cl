@@ -131,19 +131,31 @@ __kernel void fmm_mark_nodes(const uint n_nodes, const uint n, __global const ui
   active[k] = after > prefix[nd.x];
 }
 
-// Source S is accepted by target T when d > (b_T + b_S) / theta (falcON's criterion), the
-// nearest target is farther than soft_open (h_T + h_S) from com_S, and, for a local
-// expansion (inv_target_theta > 0), d > b_T / target_theta: the expansion's truncation at
-// the targets, ~(b_T / d)^(order + 1) of the source's force, does not shrink with b_S. A
-// large sparse target cell (a halo's outskirts) far from a massive compact source (its
-// centre) otherwise set the 99th percentile (bench tree's cusp, theta 0.9: p99 8.9e-3 ->
-// 5.7e-3 with target_theta 0.5). Compared squared.
+// Source S is accepted by target T when d > (b_T + b_S) / theta (falcON's criterion) and
+// the nearest target is farther than soft_open (h_T + h_S) from com_S. A local expansion
+// (inv_target_theta > 0: internal T) also needs b_T / d <= target_theta (M_T / M_S)^(1/5):
+// its truncation at the targets, ~(b_T / d)^order of the source's pull, does not shrink
+// with b_S, and it matters in proportion to that pull against the target's own force,
+// whose scale in a self-gravitating body is set by the mass around it, ~G M_T / b_T^2.
+// So a source of the target cell's own mass takes target_theta, a lighter one more, a
+// heavier one less: large sparse cells in a halo's outskirts, whose force is the massive
+// compact centre's, keep a tight limit (they set the 99th percentile under a plain
+// b_T / d <= target_theta), while dense cells expand their many light neighbours. On
+// bench tree's cusp body at theta 1.0 this took M2P per particle 102 -> 65 at lower
+// errors (median 1.16e-3 -> 1.02e-3, p99 8.0e-3 -> 6.4e-3: the plain limit 0.5 against
+// this one at 0.7); exponents 1/4-1/7 gave the same M2P, 1/5 the lowest errors.
+// Compared squared: (b_T / (target_theta d))^10 (M_S / M_T)^2 <= 1; a massless target
+// cell expands nothing (its sources go to its leaves' M2P).
 inline bool fmm_accept(const float8 rt, const float8 rs, const float inv_theta, const float inv_target_theta,
                        const float soft_open) {
   const float3 r = rt.s012 - rs.s012;
-  const float reach =
-      fmax(fmax((rt.s4 + rs.s4) * inv_theta, rt.s4 * inv_target_theta), rt.s4 + soft_open * (rt.s5 + rs.s5));
-  return dot(r, r) > reach * reach;
+  const float d2 = dot(r, r);
+  const float reach = fmax((rt.s4 + rs.s4) * inv_theta, rt.s4 + soft_open * (rt.s5 + rs.s5));
+  if (!(d2 > reach * reach)) return false;
+  if (inv_target_theta == 0.0f) return true;
+  const float u = rt.s4 * rt.s4 * (inv_target_theta * inv_target_theta) / d2, u2 = u * u;
+  const float m = rs.s3 / rt.s3;
+  return u2 * u2 * u * m * m <= 1.0f;
 }
 
 inline void fmm_source_terms(const double4 c, const double8 q, const double16 o, double* Q) {

@@ -92,9 +92,9 @@ std::vector<ParamSpec> make_schema() {
       on_restart(free_key, word_param("Gravity", "solver", "auto", {"auto", "direct", "tree", "fmm"},
                  "auto: direct up to direct_max_particles, else fmm (cell-cell interactions); tree: the particle-cell walk")),
       on_restart(free_key, real_param("Gravity", "fmm_theta", "1.0", Range::between(0, false, 1, true), "",
-                 "fmm opening angle on the cells' extents ((b_T + b_S)/theta; 1.0 with fmm_target_theta 0.5: median force error ~1e-3, p99 ~8e-3, SCo within the seed scatter of the tree at theta 0.5)")),
-      on_restart(free_key, real_param("Gravity", "fmm_target_theta", "0.5", Range::between(0, false, 1, true), "",
-                 "fmm: a local expansion also needs b_T/d below this (its truncation at the targets); 1: fmm_theta alone")),
+                 "fmm opening angle on the cells' extents ((b_T + b_S)/theta; 1.0 with fmm_target_theta 0.7: median force error ~1e-3, p99 ~6e-3)")),
+      on_restart(free_key, real_param("Gravity", "fmm_target_theta", "0.7", Range::between(0, false, 1, true), "",
+                 "fmm: a local expansion also needs b_T/d below this times (M_T/M_S)^(1/5) (its truncation at the targets, weighed by the source's mass against the target cell's); 1: fmm_theta alone for sources no heavier than the target cell")),
       // The defaults are issue 18's convergence study (README): relative at theta 1.0,
       // alpha 0.02 is within the seed scatter of theta 0.5 on SCo, 13% faster than the
       // earlier geometric theta 0.9 and with 0.6x its median force error.

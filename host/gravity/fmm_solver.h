@@ -16,15 +16,17 @@ struct FmmConfig {
   // distance from a cell's centre of mass (falcON's criterion; its values compare with
   // falcON's theta, not with the tree's cell-side theta). Must lie in (0, 1].
   // The library's 0.45 (median ~6e-5, p99 ~1e-3 on the bench body), which the fmm tests
-  // build on, is tighter than a run's Gravity:fmm_theta 1.0 (with target_theta 0.5):
-  // bench tree's 1.43e5 body gives median 1.2e-3, p99 8.0e-3 there, and SCo ends within
-  // the seed scatter of the tree at theta 0.5 (README, examples/suites/fmm-defaults-SCo.yaml).
+  // build on, is tighter than a run's Gravity:fmm_theta 1.0 (with target_theta 0.7):
+  // bench tree's 1.43e5 body gives median 1.0e-3, p99 6.4e-3 there (README).
   double theta = 0.45;
-  // A local expansion also needs d > b_T / target_theta: its truncation at the targets,
-  // ~(b_T / d)^(order + 1), does not shrink with the source. Leaves (M2P) skip it; 1
-  // leaves theta alone in charge. 0.5 lowers bench tree's 99th percentile at theta 0.9
-  // from 8.9e-3 to 5.7e-3 (its worst targets sat in the halo's large outer cells).
-  double target_theta = 0.5;
+  // A local expansion also needs b_T / d <= target_theta (M_T / M_S)^(1/5) (fmm_accept in
+  // kernels/fmm_walk.cl): its truncation at the targets does not shrink with the source,
+  // and weighs in proportion to the source's mass against the target cell's. Leaves
+  // (M2P) skip it. The plain limit b_T / d <= 0.5 it replaced lowered bench tree's 99th
+  // percentile at theta 0.9 from 8.9e-3 to 5.7e-3 (its worst targets sat in the halo's
+  // large outer cells); at theta 1.0 the mass-weighted 0.7 takes 0.64x the plain 0.5's
+  // M2P at lower errors.
+  double target_theta = 0.7;
   // Cells nearer than soft_open * (h_T + h_S) to a target are not expanded (as the tree).
   double soft_open = 2.0;
   // Evaluations for an active subset refit the last tree built for the same particles.

@@ -37,8 +37,7 @@ TEST_CASE("fmm error decreases monotonically with its opening angle", "[tree][fm
 TEST_CASE("fmm target_theta lowers the error at a wide opening angle", "[tree][fmm]") {
   // The local expansion's truncation at the targets, ~(b_T / d)^(order + 1), sets the
   // 99th percentile at theta 0.9 (large outer target cells, a massive central source);
-  // 1 leaves theta alone in charge. (On this small body the gain is small: bench tree's
-  // 1.43e5 body goes from p99 8.9e-3 to 5.7e-3 at 0.5.)
+  // 1 leaves theta alone in charge of sources no heavier than the target cell.
   auto rt = test::runtime();
   const Particles p = test::king_in_subhalo(1000, 10000, 21);
   const auto sample = test::sample_indices(p.size(), 1500, 3);
@@ -60,9 +59,37 @@ TEST_CASE("fmm target_theta lowers the error at a wide opening angle", "[tree][f
   }
 }
 
+TEST_CASE("fmm holds a massive source to a tighter target limit: sparse outskirts stay accurate", "[tree][fmm]") {
+  // A compact clump of 1e6 Msun and a sparse shell of 1 Msun particles 0.5-1.5 kpc out:
+  // the shell's force is the clump's. Its large target cells see the clump at b_T / d
+  // ~0.3-0.5, where an expansion's truncation costs percents of that force; the limit
+  // target_theta (M_T / M_S)^(1/5) (~0.1 for a shell cell) leaves the clump to the
+  // leaves' M2P. (A plain b_T / d <= target_theta gave the shell p99 4.9e-3 here, this
+  // limit 5.2e-4.)
+  auto rt = test::runtime();
+  Particles p = test::plummer_body(4000, 41);
+  std::vector<std::uint32_t> shell;
+  for (std::size_t i = 0; i < 600; ++i) {
+    const double u = (i + 0.5) / 600, z = 1 - 2 * u, phi = 2.39996323 * i, r = 0.5 + std::fmod(0.618034 * i, 1.0);
+    const double s = std::sqrt(1 - z * z);
+    shell.push_back(static_cast<std::uint32_t>(p.size()));
+    p.push_back({r * s * std::cos(phi), r * s * std::sin(phi), r * z}, {}, 1.0, 0.001);
+  }
+  FmmConfig c;
+  c.theta = 1.0;
+  c.target_theta = 0.7;
+  FmmSolver solver(rt, c);
+  const auto e = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, shell);
+  std::printf("fmm theta=1 target_theta=0.7, shell around a clump: %s\n", e.summary().c_str());
+  INFO(e.summary());
+  CHECK(e.p99_acc < 1.5e-3);
+}
+
 TEST_CASE("fmm error falls with the expansion order", "[tree][fmm]") {
   // At a wide angle, where the local expansions' truncation (theta^(order+1)) dominates;
-  // octupole sources, so that the sources' own truncation does not cap it first.
+  // octupole sources, so that the sources' own truncation does not cap it first. The
+  // median falls at every order; the 99th percentile up to order 5, where it meets the
+  // floor of the sources the target limit leaves to the leaves (M2P: order 6 within 5%).
   auto rt = test::runtime();
   const Particles p = test::king_in_subhalo(1000, 10000, 23);
   const auto sample = test::sample_indices(p.size(), 1000, 4);
@@ -71,13 +98,17 @@ TEST_CASE("fmm error falls with the expansion order", "[tree][fmm]") {
     FmmConfig c;
     c.order = order;
     c.theta = 0.8;
+    c.target_theta = 1.0;
     c.source_order = 3;
     FmmSolver solver(rt, c);
     const auto e = test::errors_on_sample(test::device_forces(solver, p, units::G), p, units::G, sample);
     std::printf("fmm order=%u theta=%.2f %s\n", order, c.theta, e.summary().c_str());
     INFO("order " << order << ": " << e.summary());
     CHECK(e.median_acc < last_median);
-    CHECK(e.p99_acc < last_p99);
+    if (order <= 5)
+      CHECK(e.p99_acc < last_p99);
+    else
+      CHECK(e.p99_acc < 1.05 * last_p99);
     last_median = e.median_acc;
     last_p99 = e.p99_acc;
   }
