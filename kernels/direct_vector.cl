@@ -16,6 +16,14 @@
 
 // VW, floatv and friends, gc_load_target() and gc_softened_pair() come from vector_math.cl.
 
+// Built with GC_POTENTIAL_ONLY the kernel sums potentials alone (accelerations 0): the
+// same potentials, bitwise, at ~0.6x the operations per pair.
+#ifdef GC_POTENTIAL_ONLY
+#define GC_DIRECT_PAIR(s, hj, skip) gc_softened_potential(s, hj, xi, yi, zi, hi, skip, &bp)
+#else
+#define GC_DIRECT_PAIR(s, hj, skip) gc_softened_pair(s, hj, xi, yi, zi, hi, skip, &bx, &by, &bz, &bp)
+#endif
+
 __kernel void direct_vector(const uint n_targets, __global const uint* target_index, const int use_index,
                             const uint n_sources, __global const float4* src, __global const float* src_half_eps,
                             __global double4* acc_pot) {
@@ -41,11 +49,9 @@ __kernel void direct_vector(const uint n_targets, __global const uint* target_in
     const uint j1 = min(j0 + BLOCK, n_sources);
     floatv bx = 0.0f, by = 0.0f, bz = 0.0f, bp = 0.0f;
     if (j1 <= self_lo || j0 >= self_hi) {
-      for (uint j = j0; j < j1; ++j)
-        gc_softened_pair(src[j], src_half_eps[j], xi, yi, zi, hi, (intv)(0), &bx, &by, &bz, &bp);
+      for (uint j = j0; j < j1; ++j) GC_DIRECT_PAIR(src[j], src_half_eps[j], (intv)(0));
     } else {
-      for (uint j = j0; j < j1; ++j)
-        gc_softened_pair(src[j], src_half_eps[j], xi, yi, zi, hi, ti == (uintv)(j), &bx, &by, &bz, &bp);
+      for (uint j = j0; j < j1; ++j) GC_DIRECT_PAIR(src[j], src_half_eps[j], ti == (uintv)(j));
     }
     ax += convert_doublev(0.125f * bx);
     ay += convert_doublev(0.125f * by);

@@ -82,21 +82,41 @@ inline void gc_target_vectors(const uint nv, const float* tx, const float* ty, c
 
 // One source s (G m in .w, half softening hj) against VW targets at (xi, yi, zi) with
 // half softenings hi: pair softening e = hi + hj (Plummer, eps_ij = (eps_i + eps_j) / 2).
-// Adds 8 x the acceleration to (bx, by, bz) and 2 x the potential to bp (sums in the
-// units of 2/r). A pair at r = 0 (coincident, unsoftened) adds nothing, as in the host
-// reference (1/sqrt(0) * 0 would be NaN); so do the lanes set in skip (the self pair).
-inline void gc_softened_pair(const float4 s, const float hj, const floatv xi, const floatv yi, const floatv zi,
-                             const floatv hi, const intv skip, floatv* bx, floatv* by, floatv* bz, floatv* bp) {
-  const floatv dx = s.x - xi, dy = s.y - yi, dz = s.z - zi;
+// Returns 2/r and the separation (dx, dy, dz); a pair at r = 0 (coincident,
+// unsoftened) gets 0, as in the host reference (1/sqrt(0) * 0 would be NaN), and so do
+// the lanes set in skip (the self pair).
+inline floatv gc_pair_twice_inv_r(const float4 s, const float hj, const floatv xi, const floatv yi, const floatv zi,
+                                  const floatv hi, const intv skip, floatv* dx, floatv* dy, floatv* dz) {
+  *dx = s.x - xi;
+  *dy = s.y - yi;
+  *dz = s.z - zi;
   const floatv e = hi + hj;
-  const floatv r2 = fma(dx, dx, fma(dy, dy, fma(dz, dz, e * e)));
+  const floatv r2 = fma(*dx, *dx, fma(*dy, *dy, fma(*dz, *dz, e * e)));
   floatv w = gc_twice_inv_r(r2);               /* 2/r */
   w = select(w, (floatv)(0.0f), r2 == 0.0f);   /* r = 0: no force */
-  w = select(w, (floatv)(0.0f), skip);
+  return select(w, (floatv)(0.0f), skip);
+}
+
+// The pair's 8 x acceleration into (bx, by, bz) and 2 x potential into bp (sums in the
+// units of 2/r).
+inline void gc_softened_pair(const float4 s, const float hj, const floatv xi, const floatv yi, const floatv zi,
+                             const floatv hi, const intv skip, floatv* bx, floatv* by, floatv* bz, floatv* bp) {
+  floatv dx, dy, dz;
+  const floatv w = gc_pair_twice_inv_r(s, hj, xi, yi, zi, hi, skip, &dx, &dy, &dz);
   const floatv mw = s.w * w;                   /* 2 m/r */
   const floatv mw3 = mw * w * w;               /* 8 m/r^3 */
   *bx = fma(mw3, dx, *bx);
   *by = fma(mw3, dy, *by);
   *bz = fma(mw3, dz, *bz);
+  *bp -= mw;
+}
+
+// The pair's 2 x potential alone, as gc_softened_pair sums it (for callers that need
+// potentials only: the diagnostics' unbinding).
+inline void gc_softened_potential(const float4 s, const float hj, const floatv xi, const floatv yi,
+                                  const floatv zi, const floatv hi, const intv skip, floatv* bp) {
+  floatv dx, dy, dz;
+  const floatv w = gc_pair_twice_inv_r(s, hj, xi, yi, zi, hi, skip, &dx, &dy, &dz);
+  const floatv mw = s.w * w;                   /* 2 m/r */
   *bp -= mw;
 }

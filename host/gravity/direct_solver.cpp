@@ -94,6 +94,23 @@ void DirectSolver::ensure_capacity(std::size_t n) {
 
 void DirectSolver::compute(const DeviceParticles& p, const ActiveSet& active, const Vec3& reference, double G,
                            cl::DeviceArray<cl_double4>& acc_pot) {
+  run(force_, p, active, reference, G, acc_pot);
+}
+
+void DirectSolver::compute_potentials(const DeviceParticles& p, const ActiveSet& active, const Vec3& reference,
+                                      double G, cl::DeviceArray<cl_double4>& acc_pot) {
+  if (config_.variant != DirectKernelConfig::Variant::vector) return compute(p, active, reference, G, acc_pot);
+  if (!potential_()) {
+    // The force kernel's options (its resolved 1/sqrt), so the potentials are its own.
+    const auto& program = rt_->program({"common.cl", "vector_math.cl", "sources.cl", "direct_vector.cl"},
+                                       options(config_.rsqrt == "x86") + " -DGC_POTENTIAL_ONLY");
+    cl::checked("creating the direct potential kernel", [&] { potential_ = ::cl::Kernel(program, "direct_vector"); });
+  }
+  run(potential_, p, active, reference, G, acc_pot);
+}
+
+void DirectSolver::run(::cl::Kernel& kernel, const DeviceParticles& p, const ActiveSet& active, const Vec3& reference,
+                       double G, cl::DeviceArray<cl_double4>& acc_pot) {
   if (p.n == 0 || active.count == 0) return;
   if (acc_pot.size() < p.n) throw std::logic_error("DirectSolver: acceleration buffer smaller than the particle set");
   ensure_capacity(p.n);
@@ -112,21 +129,21 @@ void DirectSolver::compute(const DeviceParticles& p, const ActiveSet& active, co
     pack_.setArg(7, src_half_eps_.buffer());
     q.enqueueNDRangeKernel(pack_, ::cl::NullRange, ::cl::NDRange(round_up(n, 64)), ::cl::NullRange);
 
-    force_.setArg(0, n_targets);
-    force_.setArg(1, active.index.buffer());
-    force_.setArg(2, use_index);
-    force_.setArg(3, n);
-    force_.setArg(4, src_.buffer());
-    force_.setArg(5, src_half_eps_.buffer());
-    force_.setArg(6, acc_pot.buffer());
+    kernel.setArg(0, n_targets);
+    kernel.setArg(1, active.index.buffer());
+    kernel.setArg(2, use_index);
+    kernel.setArg(3, n);
+    kernel.setArg(4, src_.buffer());
+    kernel.setArg(5, src_half_eps_.buffer());
+    kernel.setArg(6, acc_pot.buffer());
     if (config_.variant == DirectKernelConfig::Variant::vector) {
       // One work item per VW targets, one item per group: each group is one task for
       // PoCL's thread pool and there are no barriers to schedule.
       const std::size_t items = (n_targets + config_.vector_width - 1) / config_.vector_width;
-      q.enqueueNDRangeKernel(force_, ::cl::NullRange, ::cl::NDRange(items), ::cl::NDRange(1), nullptr, &last_force_);
+      q.enqueueNDRangeKernel(kernel, ::cl::NullRange, ::cl::NDRange(items), ::cl::NDRange(1), nullptr, &last_force_);
     } else {
       const std::size_t wgs = config_.work_group_size;
-      q.enqueueNDRangeKernel(force_, ::cl::NullRange, ::cl::NDRange(round_up(n_targets, wgs)), ::cl::NDRange(wgs),
+      q.enqueueNDRangeKernel(kernel, ::cl::NullRange, ::cl::NDRange(round_up(n_targets, wgs)), ::cl::NDRange(wgs),
                              nullptr, &last_force_);
     }
   });

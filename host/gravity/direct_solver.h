@@ -36,6 +36,9 @@ class DirectSolver final : public ForceSolver {
 
   void compute(const DeviceParticles& particles, const ActiveSet& active, const Vec3& reference, double G,
                cl::DeviceArray<cl_double4>& acc_pot) override;
+  // The vector variant sums potentials alone (GC_POTENTIAL_ONLY: ~0.6x the operations).
+  void compute_potentials(const DeviceParticles& particles, const ActiveSet& active, const Vec3& reference, double G,
+                          cl::DeviceArray<cl_double4>& acc_pot) override;
 
   // Device time of the last force kernel alone (seconds, from event profiling);
   // waits for it to finish.
@@ -45,12 +48,15 @@ class DirectSolver final : public ForceSolver {
   void ensure_capacity(std::size_t n);
   void build_kernels();
   void build_program(bool request_x86);
+  void run(::cl::Kernel& kernel, const DeviceParticles& p, const ActiveSet& active, const Vec3& reference, double G,
+           cl::DeviceArray<cl_double4>& acc_pot);
   std::string options(bool request_x86) const;
 
   std::shared_ptr<cl::Runtime> rt_;
   DirectKernelConfig config_;
   ::cl::Kernel pack_;
   ::cl::Kernel force_;
+  ::cl::Kernel potential_;  // built on first use
   cl::DeviceArray<cl_float4> src_;
   cl::DeviceArray<cl_float> src_half_eps_;
   ::cl::Event last_force_;

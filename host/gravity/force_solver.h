@@ -20,6 +20,13 @@ class ForceSolver {
   virtual std::string name() const = 0;
   virtual void compute(const DeviceParticles& particles, const ActiveSet& active, const Vec3& reference, double G,
                        cl::DeviceArray<cl_double4>& acc_pot) = 0;
+  // The same potentials, bitwise, where only they are needed (the diagnostics'
+  // unbinding); the acceleration entries are unspecified. A solver with no cheaper
+  // path computes everything.
+  virtual void compute_potentials(const DeviceParticles& particles, const ActiveSet& active, const Vec3& reference,
+                                  double G, cl::DeviceArray<cl_double4>& acc_pot) {
+    compute(particles, active, reference, G, acc_pot);
+  }
   // What the next evaluation depends on besides the particles (a solver that keeps the
   // previous accelerations), so that a restart continues bitwise; none by default.
   virtual void dump(io::Checkpoint&) const {}

@@ -70,7 +70,7 @@ double Diagnostics::bound_fraction(const Particles& p, const Vec3& centre, int i
     for (auto i : bound) b.push_back(p.pos[i], p.vel[i], p.mass[i], p.softening[i]);
     DeviceParticles dp(*rt_, b);
     cl::DeviceArray<cl_double4> acc(*rt_, b.size(), "unbinding potentials");
-    solver->compute(dp, ActiveSet::everyone(*rt_, b.size()), centre, G_, acc);
+    solver->compute_potentials(dp, ActiveSet::everyone(*rt_, b.size()), centre, G_, acc);
     const auto phi = acc.read(*rt_);
     const Vec3 v0 = core_velocity(b, centre);
     std::vector<std::uint32_t> next;

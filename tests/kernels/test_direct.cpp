@@ -5,6 +5,7 @@
 
 #include "gravity/direct_reference.h"
 #include "gravity/direct_solver.h"
+#include "particles/device_particles.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "units.h"
@@ -59,6 +60,38 @@ TEST_CASE("direct kernels match the double-precision host sum (acc < 1e-4, pot <
         INFO(solver.config().describe() << " N=" << n << (subset ? " subset " : " all ") << e.summary());
         CHECK(e.max_acc < 1e-4);
         CHECK(e.max_pot < 1e-5);
+      }
+    }
+  }
+}
+
+TEST_CASE("direct potentials alone are bitwise the potentials of a full evaluation", "[kernels][direct]") {
+  // The diagnostics' unbinding needs potentials only (compute_potentials: the vector
+  // variant's GC_POTENTIAL_ONLY build, the tiled one's full kernel).
+  auto rt = test::runtime();
+  for (const auto& config : variants()) {
+    DirectSolver solver(rt, config);
+    for (std::size_t n : {1, 7, 1000, 4099}) {
+      const Particles p = test::mixed_particles(n, 300 + n);
+      DeviceParticles dp(*rt, p);
+      for (bool subset : {false, true}) {
+        const auto targets = subset ? some_targets(n, n + 1) : std::vector<std::uint32_t>{};
+        const ActiveSet active = subset ? ActiveSet::subset(*rt, targets) : ActiveSet::everyone(*rt, n);
+        gcl::DeviceArray<cl_double4> full(*rt, n, "test forces"), pot(*rt, n, "test potentials");
+        const std::vector<cl_double4> zero(n, cl_double4{{0, 0, 0, 0}});
+        full.write(*rt, zero);
+        pot.write(*rt, zero);
+        solver.compute(dp, active, Vec3{0.1, 0, 0}, units::G, full);
+        solver.compute_potentials(dp, active, Vec3{0.1, 0, 0}, units::G, pot);
+        const auto a = full.read(*rt), b = pot.read(*rt);
+        std::size_t differ = 0, nonzero = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          differ += a[i].s[3] != b[i].s[3];
+          nonzero += b[i].s[3] != 0;
+        }
+        INFO(solver.config().describe() << " N=" << n << (subset ? " subset" : " all"));
+        CHECK(differ == 0);
+        CHECK(nonzero == (n == 1 ? 0 : subset ? targets.size() : n));
       }
     }
   }
