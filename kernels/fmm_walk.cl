@@ -464,8 +464,9 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
   // targets itself (L2P about the parent's centre) rather than moving it (L2L: the same
   // polynomial, ~1e3 double operations per slot).
   const uint nchild = nd.w >> 8;
-  double L[2 * FMM_NL];
-  for (int k = 0; k < 2 * FMM_NL; ++k) L[k] = 0.0;
+  double L[2 * FMM_NL];  // (an internal T's only)
+  if (nchild > 0)
+    for (int k = 0; k < 2 * FMM_NL; ++k) L[k] = 0.0;
   __global const uint* pending = items_in;
   uint n_pending = 1;
   const uint up = level > 0 ? parent[t] : t;
