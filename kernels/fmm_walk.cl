@@ -111,7 +111,7 @@ __kernel void fmm_cells(const uint first, const uint count, const double G, __gl
       }
     }
   }
-  oct[k] = o;
+  if (FMM_SOURCE_ORDER == 3) oct[k] = o;  // (unread with quadrupole sources)
   size[k] = (double4)(b_max[k], hi, lo, two_valued ? 1.0 : 0.0);
   rec[k] = (float8)((float)cm.x, (float)cm.y, (float)cm.z, (float)(G * cm.w), (float)b_max[k], (float)hi, (float)lo,
                     two_valued ? 1.0f : 0.0f);
