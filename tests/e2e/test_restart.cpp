@@ -15,6 +15,7 @@
 #include <hdf5.h>
 #include <vector>
 
+#include "io/checkpoint.h"
 #include "io/snapshot.h"
 
 namespace fs = std::filesystem;
@@ -302,4 +303,23 @@ TEST_CASE("a tree-gravity block-step run stopped at t_end and extended ends bitw
   REQUIRE(f.status == 0);
   CHECK(f.log.find("restart: self-gravity by the fmm from here on (the run so far: tree; Gravity:solver fmm)") !=
         std::string::npos);
+  // A checkpoint written before the solver was recorded: auto's choice of the fmm (here
+  // below its usual size) is said as such; the same restart onto the direct sum is not.
+  auto cp = gcstream::io::read_checkpoint((cut / "checkpoint.h5").string());
+  REQUIRE(cp.integers.erase("ForceSolver") == 1);
+  gcstream::io::write_checkpoint(cut.string(), cp);
+  const fs::path older = d.base / "older";
+  fs::copy(cut, older, fs::copy_options::recursive);
+  const auto o = run_gcstream("run --restart " + cut.string() +
+                                  " -P Integration:t_end=0.024 -P Gravity:solver=auto -P Gravity:direct_max_particles=10",
+                              d.base / "o.log");
+  INFO(o.log);
+  REQUIRE(o.status == 0);
+  CHECK(o.log.find("restart: the run goes on with the fmm, Gravity:solver auto's choice") != std::string::npos);
+  CHECK(o.log.find("self-gravity by") == std::string::npos);
+  const auto direct =
+      run_gcstream("run --restart " + older.string() + " -P Integration:t_end=0.024 -P Gravity:solver=auto", d.base / "d.log");
+  INFO(direct.log);
+  REQUIRE(direct.status == 0);
+  CHECK(direct.log.find("goes on with") == std::string::npos);
 }
