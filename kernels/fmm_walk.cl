@@ -441,8 +441,9 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
                         __global const uint* parent, __global const double4* cell, __global const double8* quad,
                         __global const double16* oct,
                         __global const double4* size, __global const uint* node_active, __global double* expansion,
-                        __global uint2* node_list, __global const uint* items_in, __global uint* items_out,
-                        const uint items_cap, __global uint* items_used, const double inv_theta,
+                        __global uint2* node_list, __global const uint* items_in, const uint items_in_cap,
+                        __global uint* items_out, const uint items_cap, __global uint* items_used,
+                        const double inv_theta,
                         const double inv_target_theta,
                         const double soft_open, const double G, __global const float4* src, __global const double4* src_double,
                         __global const float* src_half_eps, __global const uint* order,
@@ -479,18 +480,19 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
       for (int k = 0; k < FMM_NL; ++k) Lp[k] = expansion[from + k];
       fmm_l2l(Lp, ct.xyz - cell[up].xyz, L + slot * FMM_NL);
     }
+    // A parent whose list overflowed wrote none: the host runs the walk again.
     const uint2 pl = node_list[up];
     pending = items_in + pl.x;
-    n_pending = pl.y;
+    n_pending = pl.x + pl.y <= items_in_cap ? pl.y : 0;
   }
   uint m2l = 0, m2p = 0, p2p = 0, stored = 0;
   if (nchild > 0) {
     // The deferred sources: listed while summing, then copied into space reserved for
-    // them (the host grows items_out and reruns the level when it overflows).
+    // them (the host grows the lists and runs the walk again when one overflows).
     uint kept[FMM_DEFER_CAP];
     const uint n_def = fmm_internal_pass(true, t, ct, st, rt, pending, n_pending, node, cell, quad, oct, rec,
                                          inv_theta_f, inv_target_theta_f, soft_open_f, L, kept, items_out, &m2l);
-    const uint offset = atomic_add(items_used, n_def);
+    const uint offset = atomic_add(items_used + level, n_def);
     if (offset + n_def <= items_cap) {
       if (n_def <= FMM_DEFER_CAP) {
         for (uint k = 0; k < n_def; ++k) items_out[offset + k] = kept[k];

@@ -159,17 +159,22 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
   for (std::size_t c : tree_.level_count) widest = std::max(widest, c);
   for (auto& items : items_)
     if (items.size() < 1024) items = cl::DeviceArray<cl_uint>(*rt_, std::max<std::size_t>(1024, 32 * widest), "fmm pending sources");
-  const cl_uint root = 0;
-  items_[0].write(*rt_, &root, 1);
+  const std::size_t levels = tree_.level_first.size();
+  if (items_used_.size() < levels) items_used_ = cl::DeviceArray<cl_uint>(*rt_, levels, "fmm pending list fills");
   const ::cl::NDRange local = single_item_groups_ ? ::cl::NDRange(1) : ::cl::NullRange;
-  for (std::size_t l = 0; l < tree_.level_first.size(); ++l) {
-    const std::size_t count = tree_.level_count[l];
-    auto& in = items_[l % 2];
-    auto& out = items_[(l + 1) % 2];
-    for (;;) {
-      cl_uint used = 0;
-      cl::checked("running the fmm walk", [&] {
-        q.enqueueFillBuffer(items_used_.buffer(), cl_uint(0), 0, sizeof(cl_uint));
+  // The levels run back to back and their list fills are read once at the end: a level
+  // whose deferred sources overflowed its list writes none (its children then take none
+  // either), and the walk runs again whole, with the lists grown; each level's results
+  // are rewritten from unchanged inputs, so a rerun changes nothing else.
+  for (;;) {
+    std::vector<cl_uint> used(levels);
+    cl::checked("running the fmm walk", [&] {
+      q.enqueueFillBuffer(items_used_.buffer(), cl_uint(0), 0, levels * sizeof(cl_uint));
+      q.enqueueFillBuffer(items_[0].buffer(), cl_uint(0), 0, sizeof(cl_uint));  // level 0's list: the root
+      for (std::size_t l = 0; l < levels; ++l) {
+        const std::size_t count = tree_.level_count[l];
+        auto& in = items_[l % 2];
+        auto& out = items_[(l + 1) % 2];
         cl_uint a = 0;
         level_.setArg(a++, static_cast<cl_uint>(l));
         level_.setArg(a++, static_cast<cl_uint>(tree_.level_first[l]));
@@ -184,6 +189,7 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
         level_.setArg(a++, local_.buffer());
         level_.setArg(a++, node_list_.buffer());
         level_.setArg(a++, in.buffer());
+        level_.setArg(a++, static_cast<cl_uint>(in.size()));
         level_.setArg(a++, out.buffer());
         level_.setArg(a++, static_cast<cl_uint>(out.size()));
         level_.setArg(a++, items_used_.buffer());
@@ -203,13 +209,18 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
         level_.setArg(a++, quad_f_.buffer());
         const std::size_t global = single_item_groups_ ? count : round_to(count, 64);
         q.enqueueNDRangeKernel(level_, ::cl::NullRange, ::cl::NDRange(global), local);
-      });
-      items_used_.read(*rt_, &used, 1);
-      if (used <= out.size()) break;
-      // Deferred sources overflowed: grow the list and run the level again (its
-      // results are rewritten whole, from unchanged inputs).
-      out = cl::DeviceArray<cl_uint>(*rt_, used + used / 4, "fmm pending sources");
+      }
+    });
+    items_used_.read(*rt_, used.data(), levels);
+    std::size_t needed = 0;
+    bool overflowed = false;
+    for (std::size_t l = 0; l < levels; ++l) {
+      needed = std::max<std::size_t>(needed, used[l]);
+      overflowed = overflowed || used[l] > items_[(l + 1) % 2].size();
     }
+    if (!overflowed) break;
+    for (auto& items : items_)
+      if (items.size() < needed) items = cl::DeviceArray<cl_uint>(*rt_, needed + needed / 4, "fmm pending sources");
   }
 }
 
