@@ -3,13 +3,14 @@
 // in double; M2L runs on float lanes of source cells (fmm_expansion.cl), particle pairs
 // on float target vectors (vector_math.cl).
 //
-// Every node T (a target cell) inherits its parent's local expansion (moved to T's centre
-// of mass) and its parent's list of pending source cells. Each pending source S, and its
-// descendants as S is split, is either
+// Every node T (a target cell) inherits its parent's local expansion (an internal T moves
+// it to its centre of mass; a leaf evaluates the parent's at its targets) and its parent's
+// list of pending source cells. Each pending source S, and its descendants as S is split,
+// is either
 //  - accepted (|com_T - com_S| > (b_T + b_S) / theta, and the nearest target farther than
-//    soft_open (h_T + h_S) from com_S; at an internal T also > b_T / target_theta): at an
-//    internal T its multipoles go into T's expansion (M2L); at a leaf they are evaluated
-//    at each target (M2P). The pair
+//    soft_open (h_T + h_S) from com_S; at an internal T also b_T / d <= target_theta
+//    (M_T / M_S)^(1/5), fmm_accept): at an internal T its multipoles go into T's
+//    expansion (M2L); at a leaf they are evaluated at each target (M2P). The pair
 //    softening enters the expansion, so T keeps one expansion per softening its targets
 //    have: two slots, for h_max and h_min (a GC's stars inside a subhalo's DM: every cell
 //    there holds both). A cell with a third softening (custom set-ups only) accepts
@@ -302,7 +303,8 @@ inline uint fmm_internal_pass(const bool sum, const uint t, const double4 ct, co
   while (fmm_walk_next(&walk, pending, n_pending, &s)) {
     const float8 rs = rec[s];
     if (expandable && fmm_accept(rt, rs, inv_theta, inv_target_theta, soft_open)) {
-      if (sum) *m2l += fmm_batch_push(&batch, ct, st, cell[s], quad[s], oct[s]);
+      if (sum)
+        *m2l += fmm_batch_push(&batch, ct, st, cell[s], quad[s], FMM_SOURCE_ORDER == 3 ? oct[s] : (double16)(0.0));
       continue;
     }
     const uint4 nd = node[s];

@@ -36,6 +36,8 @@ FmmConfig FmmConfig::resolved(const cl::DeviceInfo& device) const {
     throw std::invalid_argument("fmm source order must be 2 or 3, not " + std::to_string(c.source_order));
   if (c.defer_cap < 1 || c.defer_cap > 4096)
     throw std::invalid_argument("fmm defer cap must lie in [1, 4096], not " + std::to_string(c.defer_cap));
+  if (c.list_per_node < 1)
+    throw std::invalid_argument("fmm list_per_node must be at least 1");
   if (c.sort_chunks == 0) c.sort_chunks = cl::kernel_profile(device).sort_chunks;
   return c;
 }
@@ -158,7 +160,9 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
   std::size_t widest = 1;
   for (std::size_t c : tree_.level_count) widest = std::max(widest, c);
   for (auto& items : items_)
-    if (items.size() < 1024) items = cl::DeviceArray<cl_uint>(*rt_, std::max<std::size_t>(1024, 32 * widest), "fmm pending sources");
+    if (items.size() < 1024)
+      items = cl::DeviceArray<cl_uint>(*rt_, std::max<std::size_t>(1024, config_.list_per_node * widest),
+                                       "fmm pending sources");
   const std::size_t levels = tree_.level_first.size();
   if (items_used_.size() < levels) items_used_ = cl::DeviceArray<cl_uint>(*rt_, levels, "fmm pending list fills");
   const ::cl::NDRange local = single_item_groups_ ? ::cl::NDRange(1) : ::cl::NullRange;
@@ -166,7 +170,7 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
   // whose deferred sources overflowed its list writes none (its children then take none
   // either), and the walk runs again whole, with the lists grown; each level's results
   // are rewritten from unchanged inputs, so a rerun changes nothing else.
-  for (;;) {
+  for (walk_passes_ = 1;; ++walk_passes_) {
     std::vector<cl_uint> used(levels);
     cl::checked("running the fmm walk", [&] {
       q.enqueueFillBuffer(items_used_.buffer(), cl_uint(0), 0, levels * sizeof(cl_uint));
@@ -219,8 +223,11 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
       overflowed = overflowed || used[l] > items_[(l + 1) % 2].size();
     }
     if (!overflowed) break;
+    // Below an overflowed level the counts are short (its children took no sources):
+    // at least doubling keeps the passes few.
     for (auto& items : items_)
-      if (items.size() < needed) items = cl::DeviceArray<cl_uint>(*rt_, needed + needed / 4, "fmm pending sources");
+      if (items.size() < needed)
+        items = cl::DeviceArray<cl_uint>(*rt_, std::max(needed + needed / 4, 2 * items.size()), "fmm pending sources");
   }
 }
 

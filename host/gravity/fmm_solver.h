@@ -46,6 +46,9 @@ struct FmmConfig {
   // Deferred sources an internal cell lists in private memory during its one walk; a
   // cell deferring more walks its sources a second time to write them (same lists).
   unsigned defer_cap = 256;
+  // The walk's pending-source lists start at this many entries per node of the widest
+  // level (at least 1024); a walk that overflows them runs again with them grown.
+  unsigned list_per_node = 32;
 
   // Validated, with device defaults filled in; throws std::invalid_argument.
   FmmConfig resolved(const cl::DeviceInfo& device) const;
@@ -74,6 +77,8 @@ class FmmSolver final : public ForceSolver {
   // target_expansions the M2P alone.
   TreeStats last_stats();
   const DeviceTree& tree() const { return tree_; }
+  // Walks the last evaluation took: 1, or more when its pending-source lists overflowed.
+  unsigned last_walk_passes() const { return walk_passes_; }
 
  private:
   void mark_active(const ActiveSet& active);
@@ -97,6 +102,7 @@ class FmmSolver final : public ForceSolver {
   cl::DeviceArray<cl_uint2> node_list_;
   cl::DeviceArray<cl_uint4> stats_;
   const DeviceParticles* built_for_ = nullptr;
+  unsigned walk_passes_ = 0;
 };
 
 }  // namespace gcstream

@@ -55,3 +55,38 @@ TEST_CASE("fmm cells deferring more sources than their private list give bitwise
   small.defer_cap = 0;
   CHECK_THROWS_WITH(FmmSolver(rt, small), Catch::Matchers::Contains("defer cap"));
 }
+
+TEST_CASE("fmm walks whose pending-source lists overflow run again to bitwise the forces of one that fits",
+          "[tree][fmm]") {
+  // list_per_node 1: the first walk overflows its lists (and its children's counts come
+  // up short), so it runs again with them grown until every level fits.
+  auto rt = test::runtime();
+  const Particles p = test::king_in_subhalo(1000, 10000, 35);
+  FmmConfig tight, ample;
+  tight.list_per_node = 1;
+  ample.list_per_node = 1000;
+  FmmSolver roomy(rt, ample), cramped(rt, tight);
+  const auto a = test::device_forces(roomy, p, units::G);
+  CHECK(roomy.last_walk_passes() == 1);
+  const auto b = test::device_forces(cramped, p, units::G);
+  std::printf("fmm with lists of 1 entry per node: %u walks\n", cramped.last_walk_passes());
+  CHECK(cramped.last_walk_passes() >= 2);
+  REQUIRE(a.size() == b.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int k = 0; k < 4; ++k) differ += a[i].s[k] != b[i].s[k];
+  CHECK(differ == 0);
+  CHECK(roomy.last_stats().cell_interactions == cramped.last_stats().cell_interactions);
+  // A subset after a fresh overflow: the forces of its targets in the full evaluation.
+  std::vector<std::uint32_t> gc(1000);
+  for (std::uint32_t i = 0; i < gc.size(); ++i) gc[i] = i;
+  FmmSolver cramped_subset(rt, tight);
+  const auto c = test::device_forces(cramped_subset, p, units::G, gc);
+  CHECK(cramped_subset.last_walk_passes() >= 2);
+  differ = 0;
+  for (std::uint32_t i : gc)
+    for (int k = 0; k < 4; ++k) differ += a[i].s[k] != c[i].s[k];
+  CHECK(differ == 0);
+  tight.list_per_node = 0;
+  CHECK_THROWS_WITH(FmmSolver(rt, tight), Catch::Matchers::Contains("list_per_node"));
+}
