@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "gravity/direct_reference.h"
 #include "support/test_runtime.h"
@@ -60,6 +61,18 @@ ForceErrors errors_on_sample(const std::vector<cl_double4>& got, const Particles
 ForceErrors compare_with_reference(ForceSolver& solver, const Particles& p, double G,
                                    const std::vector<std::uint32_t>& targets) {
   return errors_on_sample(device_forces(solver, p, G, targets), p, G, targets);
+}
+
+std::size_t bitwise_differences(const std::vector<cl_double4>& a, const std::vector<cl_double4>& b,
+                                const std::vector<std::uint32_t>& among) {
+  if (a.size() != b.size() && among.empty()) return std::max(a.size(), b.size());
+  std::size_t differ = 0;
+  const auto differs = [&](std::size_t i) { return std::memcmp(&a[i], &b[i], sizeof(cl_double4)) != 0; };
+  if (among.empty())
+    for (std::size_t i = 0; i < a.size(); ++i) differ += differs(i);
+  else
+    for (auto i : among) differ += differs(i);
+  return differ;
 }
 
 Particles mixed_particles(std::size_t n, std::uint64_t seed) {

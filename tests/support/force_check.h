@@ -32,6 +32,10 @@ std::vector<cl_double4> device_forces(ForceSolver& solver, const Particles& p, d
 std::vector<cl_double4> device_forces(cl::Runtime& rt, ForceSolver& solver, const Particles& p, double G,
                                       const std::vector<std::uint32_t>& targets);
 
+// Entries of a and b (all, or those listed in among) that differ in any bit.
+std::size_t bitwise_differences(const std::vector<cl_double4>& a, const std::vector<cl_double4>& b,
+                                const std::vector<std::uint32_t>& among = {});
+
 // N particles in a clumpy, mixed-species configuration: random masses (1-1000),
 // softening 2 pc or 20 pc, positions from a few overlapping Plummer-like clumps.
 Particles mixed_particles(std::size_t n, std::uint64_t seed);

@@ -47,10 +47,7 @@ TEST_CASE("fmm cells deferring more sources than their private list give bitwise
   const auto a = test::device_forces(one_walk, p, units::G);
   const auto b = test::device_forces(two_walks, p, units::G);
   REQUIRE(a.size() == b.size());
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (int k = 0; k < 4; ++k) differ += a[i].s[k] != b[i].s[k];
-  CHECK(differ == 0);
+  CHECK(test::bitwise_differences(a, b) == 0);
   CHECK(one_walk.last_stats().cell_interactions == two_walks.last_stats().cell_interactions);
   small.defer_cap = 0;
   CHECK_THROWS_WITH(FmmSolver(rt, small), Catch::Matchers::Contains("defer cap"));
@@ -72,10 +69,7 @@ TEST_CASE("fmm walks whose pending-source lists overflow run again to bitwise th
   std::printf("fmm with lists of 1 entry per node: %u walks\n", cramped.last_walk_passes());
   CHECK(cramped.last_walk_passes() >= 2);
   REQUIRE(a.size() == b.size());
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (int k = 0; k < 4; ++k) differ += a[i].s[k] != b[i].s[k];
-  CHECK(differ == 0);
+  CHECK(test::bitwise_differences(a, b) == 0);
   CHECK(roomy.last_stats().cell_interactions == cramped.last_stats().cell_interactions);
   // A subset after a fresh overflow: the forces of its targets in the full evaluation.
   std::vector<std::uint32_t> gc(1000);
@@ -83,10 +77,7 @@ TEST_CASE("fmm walks whose pending-source lists overflow run again to bitwise th
   FmmSolver cramped_subset(rt, tight);
   const auto c = test::device_forces(cramped_subset, p, units::G, gc);
   CHECK(cramped_subset.last_walk_passes() >= 2);
-  differ = 0;
-  for (std::uint32_t i : gc)
-    for (int k = 0; k < 4; ++k) differ += a[i].s[k] != c[i].s[k];
-  CHECK(differ == 0);
+  CHECK(test::bitwise_differences(a, c, gc) == 0);
   tight.list_per_node = 0;
   CHECK_THROWS_WITH(FmmSolver(rt, tight), Catch::Matchers::Contains("list_per_node"));
 }

@@ -4,7 +4,6 @@
 // evaluation bitwise.
 #include <catch2/catch.hpp>
 #include <cstdio>
-#include <cstring>
 
 #include "gravity/tree_solver.h"
 #include "io/checkpoint.h"
@@ -42,13 +41,6 @@ struct Evaluations {
   }
 };
 
-std::size_t bitwise_differences(const std::vector<cl_double4>& a, const std::vector<cl_double4>& b,
-                                const std::vector<std::uint32_t>& among) {
-  std::size_t differ = 0;
-  for (auto i : among) differ += std::memcmp(&a[i], &b[i], sizeof(cl_double4)) != 0;
-  return differ;
-}
-
 std::vector<std::uint32_t> first_n(std::size_t n) {
   std::vector<std::uint32_t> v(n);
   for (std::uint32_t i = 0; i < n; ++i) v[i] = i;
@@ -74,13 +66,13 @@ TEST_CASE("relative opening starts geometric, then its error falls with alpha", 
   {
     TreeSolver loose(eval.rt, relative_config(0.9, 1e6));
     eval(loose);
-    CHECK(bitwise_differences(eval(loose), g, everyone) == 0);
+    CHECK(test::bitwise_differences(eval(loose), g, everyone) == 0);
   }
   double last_median = INFINITY, last_p99 = INFINITY, last_interactions = 0;
   for (double alpha : {0.02, 0.01, 0.005, 0.0025, 0.00125}) {
     TreeSolver rel(eval.rt, relative_config(0.9, alpha));
     // Without a previous acceleration the walk is the geometric one.
-    CHECK(bitwise_differences(eval(rel), g, everyone) == 0);
+    CHECK(test::bitwise_differences(eval(rel), g, everyone) == 0);
     const auto e = test::errors_on_sample(eval(rel), p, units::G, sample);
     const double interactions = rel.last_stats().interactions();
     std::printf("tree theta=0.9 relative alpha=%.5f: %s; %.0f interactions per particle\n", alpha, e.summary().c_str(),
@@ -105,7 +97,7 @@ TEST_CASE("relative opening: subsets and restored states reproduce a full evalua
   TreeSolver tree(eval.rt, c);
   const auto first = eval(tree);
   const auto full = eval(tree);  // with the first evaluation's |a|
-  REQUIRE(bitwise_differences(first, full, first_n(p.size())) > 0);
+  REQUIRE(test::bitwise_differences(first, full, first_n(p.size())) > 0);
   // A checkpoint taken now holds the state the last full evaluation read.
   io::Checkpoint cp;
   tree.dump(cp);
@@ -121,7 +113,7 @@ TEST_CASE("relative opening: subsets and restored states reproduce a full evalua
     for (auto i : list) active[i] = true;
     std::size_t touched = 0;
     for (std::size_t i = 0; i < p.size(); ++i) touched += !active[i] && (part[i].s[0] != 7 || part[i].s[3] != 7);
-    const std::size_t differ = bitwise_differences(part, full, list);
+    const std::size_t differ = test::bitwise_differences(part, full, list);
     std::printf("tree relative subset of %zu: %zu differ bitwise from the full evaluation, %zu inactive written\n",
                 list.size(), differ, touched);
     CHECK(differ == 0);
@@ -130,7 +122,7 @@ TEST_CASE("relative opening: subsets and restored states reproduce a full evalua
   // A new solver (a restarted run) restored from the checkpoint.
   TreeSolver restarted(eval.rt, c);
   restarted.restore(cp);
-  CHECK(bitwise_differences(eval(restarted), full, first_n(p.size())) == 0);
+  CHECK(test::bitwise_differences(eval(restarted), full, first_n(p.size())) == 0);
   // A geometric solver neither writes nor reads the state.
   TreeSolver geo(eval.rt);
   io::Checkpoint none;
