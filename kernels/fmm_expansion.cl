@@ -9,7 +9,8 @@
 // a target centre z gives the local expansion Phi(z + y) = sum_k L_k y^k (|k| <= FMM_ORDER)
 //   L_k = -sum_n Q_n C(n+k, k) a_{n+k}(z - c),   Q_n = (-1)^|n| G sum m d^n (d = x - c):
 // Q_0 = G M, Q_{e_i+e_j} = G S_ij, Q_n = -G O_n at |n| = 3, with
-// C(n+k, k) = prod_i binom(n_i + k_i, k_i) (the dipole vanishes about the centre of mass).
+// C(n+k, k) = prod_i binom(n_i + k_i, k_i) (the dipole vanishes about the centre of mass),
+// summed over |n| + |k| <= FMM_ORDER (fmm_m2l_lanes).
 // Coefficients are stored by total order, then by (ny + nz), then nz (fmm_index).
 // Every loop has constant bounds once inlined: fully unrolled, the indices and
 // binomials fold into constants (the looped code was ~10x slower on PoCL).
@@ -28,7 +29,6 @@
 #define FMM_SOURCE_ORDER 3
 #endif
 #define FMM_SRC_TERMS (FMM_SOURCE_ORDER == 3 ? 17 : 7)
-#define FMM_NA FMM_COEFFS(FMM_ORDER + FMM_SOURCE_ORDER)  // derivatives of f the M2L needs
 
 inline int fmm_index(int nx, int ny, int nz) {
   const int o = nx + ny + nz, t = ny + nz;
@@ -146,39 +146,64 @@ typedef FMM_CAT(float, FMM_LANES) fmm_vec;
 #define FMM_VSTORE(v, p) FMM_CAT(vstore, FMM_LANES)(v, 0, p)
 #endif
 
-// a[idx(n)] for |n| <= FMM_ORDER + FMM_SOURCE_ORDER at X = (x, y, z), lane by lane (with
-// e^2 in R^2 = X^2 + e^2).
+// The derivatives A_n = D^n f = n! a_n for |n| <= FMM_ORDER at X = (x, y, z), lane by
+// lane (e^2 in R^2 = X^2 + e^2). With a_n = A_n / n! the recurrence above reads
+//   |n| R^2 A_n = -(2|n| - 1) sum_i n_i X_i A_{n-e_i} - (|n| - 1) sum_i n_i (n_i - 1) A_{n-2e_i}
+// (the n_i fold into constants), and the M2L's binomials drop out (fmm_m2l_lanes).
 FMM_INLINE void fmm_derivatives_lanes(const fmm_vec x, const fmm_vec y, const fmm_vec z, const fmm_vec e2,
-                                      fmm_vec* a) {
+                                      fmm_vec* A) {
   const fmm_vec inv_R2 = 1.0f / (x * x + y * y + z * z + e2);
-  a[0] = sqrt(inv_R2);
+  A[0] = sqrt(inv_R2);
   #pragma unroll
-  for (int o = 1; o <= FMM_ORDER + FMM_SOURCE_ORDER; ++o) {
+  for (int o = 1; o <= FMM_ORDER; ++o) {
+    const fmm_vec scale = inv_R2 * (-1.0f / o);
     #pragma unroll
     for (int t = 0; t <= o; ++t) {
       #pragma unroll
       for (int nz = 0; nz <= t; ++nz) {
         const int ny = t - nz, nx = o - t;
-        fmm_vec s1 = 0.0f, s2 = 0.0f;
-        if (nx > 0) s1 += x * a[fmm_index(nx - 1, ny, nz)];
-        if (ny > 0) s1 += y * a[fmm_index(nx, ny - 1, nz)];
-        if (nz > 0) s1 += z * a[fmm_index(nx, ny, nz - 1)];
-        if (nx > 1) s2 += a[fmm_index(nx - 2, ny, nz)];
-        if (ny > 1) s2 += a[fmm_index(nx, ny - 2, nz)];
-        if (nz > 1) s2 += a[fmm_index(nx, ny, nz - 2)];
-        a[fmm_index(nx, ny, nz)] = -((float)(2 * o - 1) * s1 + (float)(o - 1) * s2) * inv_R2 * (1.0f / o);
+        fmm_vec s = 0.0f;
+        if (nx > 0) s = fma((float)((2 * o - 1) * nx) * x, A[fmm_index(nx - 1, ny, nz)], s);
+        if (ny > 0) s = fma((float)((2 * o - 1) * ny) * y, A[fmm_index(nx, ny - 1, nz)], s);
+        if (nz > 0) s = fma((float)((2 * o - 1) * nz) * z, A[fmm_index(nx, ny, nz - 1)], s);
+        if (nx > 1) s = fma((fmm_vec)((float)((o - 1) * nx * (nx - 1))), A[fmm_index(nx - 2, ny, nz)], s);
+        if (ny > 1) s = fma((fmm_vec)((float)((o - 1) * ny * (ny - 1))), A[fmm_index(nx, ny - 2, nz)], s);
+        if (nz > 1) s = fma((fmm_vec)((float)((o - 1) * nz * (nz - 1))), A[fmm_index(nx, ny, nz - 2)], s);
+        A[fmm_index(nx, ny, nz)] = s * scale;
       }
     }
   }
 }
 
+// n! for n <= 9, folded to a constant where n is one.
+FMM_INLINE float fmm_factorial(const int n) {
+  float f = 1.0f;
+  #pragma unroll
+  for (int i = 2; i <= 9; ++i) f *= i <= n ? (float)i : 1.0f;
+  return f;
+}
+
 // Adds to the lanes' accumulators L (orders <= FMM_ORDER) the expansion about the target
 // centre of a source with terms Q (Q_n = (-1)^|n| G sum m d^n, d = x - c: G M, G S_ij,
-// -G O_ijk) at X = z - c, softening e2.
+// -G O_ijk) at X = z - c, softening e2. With C(n+k, k) a_{n+k} = A_{n+k} / (n! k!):
+// L_k -= (1 / k!) sum_n (Q_n / n!) A_{n+k}, one fma per term. The terms are kept to total
+// order |n| + |k| <= FMM_ORDER (as falcON's and GADGET-4's Cartesian expansions): a
+// source's quadrupole enters L up to order FMM_ORDER - 2, its octupole to FMM_ORDER - 3.
+// Both truncations, ~(b_S / d)^|n| (b_T / d)^|k|, are of one order in (b_S + b_T) / d;
+// on bench tree's body at order 5 this left the errors within 5% of keeping every
+// quadrupole term (which needed derivatives to order 7: 120 instead of 56) at 0.86x
+// the time of an evaluation.
 FMM_INLINE void fmm_m2l_lanes(const fmm_vec x, const fmm_vec y, const fmm_vec z, const fmm_vec e2,
                               const fmm_vec* Q, fmm_vec* L) {
-  fmm_vec a[FMM_NA];
-  fmm_derivatives_lanes(x, y, z, e2, a);
+  fmm_vec A[FMM_NL];
+  fmm_derivatives_lanes(x, y, z, e2, A);
+  fmm_vec Qn[FMM_SRC_TERMS];
+  #pragma unroll
+  for (int q = 0; q < FMM_SRC_TERMS; ++q) {
+    const float inv_nfact =
+        1.0f / (fmm_factorial(fmm_src_n[q][0]) * fmm_factorial(fmm_src_n[q][1]) * fmm_factorial(fmm_src_n[q][2]));
+    Qn[q] = inv_nfact == 1.0f ? Q[q] : Q[q] * inv_nfact;
+  }
   #pragma unroll
   for (int o = 0; o <= FMM_ORDER; ++o) {
     #pragma unroll
@@ -190,10 +215,10 @@ FMM_INLINE void fmm_m2l_lanes(const fmm_vec x, const fmm_vec y, const fmm_vec z,
         #pragma unroll
         for (int q = 0; q < FMM_SRC_TERMS; ++q) {
           const int nx = fmm_src_n[q][0], ny = fmm_src_n[q][1], nz = fmm_src_n[q][2];
-          const float c = fmm_binom(nx + kx, kx) * fmm_binom(ny + ky, ky) * fmm_binom(nz + kz, kz);
-          s += Q[q] * c * a[fmm_index(nx + kx, ny + ky, nz + kz)];
+          if (nx + ny + nz + o <= FMM_ORDER) s = fma(Qn[q], A[fmm_index(nx + kx, ny + ky, nz + kz)], s);
         }
-        L[fmm_index(kx, ky, kz)] -= s;
+        const float inv_kfact = 1.0f / (fmm_factorial(kx) * fmm_factorial(ky) * fmm_factorial(kz));
+        L[fmm_index(kx, ky, kz)] = fma((fmm_vec)(-inv_kfact), s, L[fmm_index(kx, ky, kz)]);
       }
     }
   }
