@@ -41,7 +41,7 @@
 // octupole by the parallel-axis shift), so a pass costs O(nodes + N), not O(N) per level.
 __kernel void fmm_cells(const uint first, const uint count, const double G, __global const uint4* node,
                         __global const double4* com_m, __global const double8* second, __global const double* b_max,
-                        __global const double4* src_double, __global const float* src_half_eps,
+                        __global const float4* src, __global const float* src_half_eps,
                         __global double4* cell, __global double8* quad, __global double16* oct,
                         __global double4* size, __global uint* parent, __global float8* rec,
                         __global float8* quad_f) {
@@ -62,7 +62,7 @@ __kernel void fmm_cells(const uint first, const uint count, const double G, __gl
       lo = fmin(lo, (double)src_half_eps[i]);
       hi = fmax(hi, (double)src_half_eps[i]);
       if (FMM_SOURCE_ORDER == 3) {
-        const double4 p = src_double[i];
+        const double4 p = tree_source_double(src[i], 1.0 / G);
         const double3 d = p.xyz - cm.xyz;
         const double mx = p.w * d.x, my = p.w * d.y, mz = p.w * d.z;
         o.s0 += mx * d.x * d.x;
@@ -447,7 +447,7 @@ __kernel void fmm_level(const uint level, const uint first, const uint count, __
                         __global uint* items_out, const uint items_cap, __global uint* items_used,
                         const double inv_theta,
                         const double inv_target_theta,
-                        const double soft_open, const double G, __global const float4* src, __global const double4* src_double,
+                        const double soft_open, const double G, __global const float4* src,
                         __global const float* src_half_eps, __global const uint* order,
                         __global const uint* active_flag, const int use_active, __global double4* acc_pot,
                         __global uint4* stats, __global const float8* rec, __global const float8* quad_f) {

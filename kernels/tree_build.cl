@@ -17,24 +17,23 @@ __kernel void tree_rank(const uint n, __global const uint* order, __global uint*
 }
 
 // Sorted copies of the particle state: float32 positions relative to the reference
-// point with G*m in .w and half the softening (what the walk reads), and double
-// positions relative to the reference with the mass in .w (what the moments read).
+// point with G*m in .w (what the walk and the moments read) and half the softening
+// (with_softening: a refit keeps the build's, as a particle's softening is fixed).
 // Each item reads its particle in index order and writes it at its rank: the reads
 // stream and the scattered writes do not wait on memory, where reading in sorted
-// order (random reads) stalled on every particle.
+// order (random reads) stalled on every particle. Every array written costs a cache
+// line per particle: a double copy for the moments took a third of the gather.
 __kernel void tree_gather(const uint n, __global const uint* rank, __global const double4* pos,
                           __global const double* mass, __global const float* softening, const double4 reference,
-                          const double G, __global float4* src, __global float* src_half_eps,
-                          __global double4* src_double) {
+                          const double G, const int with_softening, __global float4* src,
+                          __global float* src_half_eps) {
   const uint i = get_global_id(0);
   if (i >= n) return;
   const uint s = rank[i];
   const double4 p = pos[i];
-  const double m = mass[i];
-  const double4 d = (double4)(p.x - reference.x, p.y - reference.y, p.z - reference.z, m);
-  src[s] = (float4)((float)d.x, (float)d.y, (float)d.z, (float)(G * m));
-  src_half_eps[s] = 0.5f * softening[i];
-  src_double[s] = d;
+  src[s] = (float4)((float)(p.x - reference.x), (float)(p.y - reference.y), (float)(p.z - reference.z),
+                    (float)(G * mass[i]));
+  if (with_softening) src_half_eps[s] = 0.5f * softening[i];
 }
 
 inline uint tree_digit(ulong key, uint level) {  // octant at `level` (1 = below the root)

@@ -1,6 +1,8 @@
 // Tree build, step 3: mass, centre of mass, second moments and softening statistics of
 // every node (double precision, one level at a time from the deepest), then the
-// float32 cell records the walk reads.
+// float32 cell records the walk reads. The leaves sum the walk's float sources in
+// double (positions relative to the reference to float rounding, ~6e-8 of their
+// distance from it, which the walk's float records round to as well; m = (G m) / G).
 //
 // Second moments S_ij = sum m (x - com)_i (x - com)_j are kept in full (not only their
 // traceless part): with Plummer softening the trace contributes at order eps^2.
@@ -13,7 +15,7 @@
 
 // com_m: (com relative to the reference, mass); second: (Sxx, Syy, Szz, Sxy, Sxz, Syz, <h>, <h^2>).
 __kernel void tree_moments(const uint first, const uint count, __global const uint4* node,
-                           __global const double4* src_double, __global const float* src_half_eps,
+                           __global const float4* src, const double inv_G, __global const float* src_half_eps,
                            __global double4* com_m, __global double8* second, __global float* h_max,
                            __global double* b_max) {
   const uint j = get_global_id(0);
@@ -28,13 +30,13 @@ __kernel void tree_moments(const uint first, const uint count, __global const ui
   double b = 0.0;  // the largest distance of a particle from the centre of mass (bound)
   if (nchild == 0) {
     for (uint i = nd.x; i < nd.x + nd.y; ++i) {
-      const double4 p = src_double[i];
+      const double4 p = tree_source_double(src[i], inv_G);
       m += p.w;
       mx += p.w * p.xyz;
     }
-    const double3 c = m > 0.0 ? mx / m : src_double[nd.x].xyz;
+    const double3 c = m > 0.0 ? mx / m : convert_double3(src[nd.x].xyz);
     for (uint i = nd.x; i < nd.x + nd.y; ++i) {
-      const double4 p = src_double[i];
+      const double4 p = tree_source_double(src[i], inv_G);
       const double3 d = p.xyz - c;
       const double h = src_half_eps[i];
       s += p.w * (double8)(d.x * d.x, d.y * d.y, d.z * d.z, d.x * d.y, d.x * d.z, d.y * d.z, h, h * h);

@@ -152,7 +152,7 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
   cl::checked("preparing the fmm cells", [&] {
     // Args 0 and 1 (a level's nodes) are set per level.
     cl::set_args(cells_, cl_uint(0), cl_uint(0), G, tree_.node.buffer(), tree_.com_m.buffer(), tree_.second.buffer(),
-                 tree_.b_max.buffer(), tree_.src_double.buffer(), tree_.src_half_eps.buffer(), cell_.buffer(),
+                 tree_.b_max.buffer(), tree_.src.buffer(), tree_.src_half_eps.buffer(), cell_.buffer(),
                  quad_.buffer(), oct_.buffer(), size_.buffer(), parent_.buffer(), rec_.buffer(), quad_f_.buffer());
     enqueue_levels_bottom_up(q, cells_, tree_);  // children before parents
     q.enqueueFillBuffer(stats_.buffer(), cl_uint4{{0, 0, 0, 0}}, 0, nodes * sizeof(cl_uint4));
@@ -202,7 +202,6 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
         level_.setArg(a++, config_.soft_open);
         level_.setArg(a++, G);
         level_.setArg(a++, tree_.src.buffer());
-        level_.setArg(a++, tree_.src_double.buffer());
         level_.setArg(a++, tree_.src_half_eps.buffer());
         level_.setArg(a++, tree_.order.buffer());
         level_.setArg(a++, use_active ? active_flag_.buffer() : dummy_.buffer());

@@ -58,6 +58,8 @@ TreeBuilder::TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks, 
 void TreeBuilder::build(const DeviceParticles& p, const Vec3& reference, double G, unsigned leaf_size, double theta,
                         bool bmax_opening, DeviceTree& tree) {
   if (p.n == 0) throw std::invalid_argument("tree: no particles");
+  // The moments recover masses from the sources' G m.
+  if (!(G > 0) || !std::isfinite(G)) throw std::invalid_argument("tree: G must be positive and finite");
   // Walk records pack a node's particle count into 28 bits.
   if (p.n >= (std::size_t(1) << 28)) throw std::invalid_argument("tree: more than 2^28 particles are not supported");
   tree.n = p.n;
@@ -70,7 +72,7 @@ void TreeBuilder::build(const DeviceParticles& p, const Vec3& reference, double 
 void TreeBuilder::refit(const DeviceParticles& p, const Vec3& reference, double G, double theta, bool bmax_opening,
                         DeviceTree& tree) {
   if (tree.n != p.n || tree.n_nodes == 0) throw std::logic_error("tree refit: no tree built for these particles");
-  gather(p, reference, G, tree);
+  gather(p, reference, G, false, tree);
   compute_moments(reference, G, theta, bmax_opening, true, tree);
 }
 
@@ -124,7 +126,6 @@ void TreeBuilder::sort_particles(const DeviceParticles& p, const Vec3& reference
     tree.rank = cl::DeviceArray<cl_uint>(*rt_, n, "tree ranks");
     tree.src = cl::DeviceArray<cl_float4>(*rt_, n, "tree sources");
     tree.src_half_eps = cl::DeviceArray<cl_float>(*rt_, n, "tree source softening");
-    tree.src_double = cl::DeviceArray<cl_double4>(*rt_, n, "tree sources (double)");
   }
   const ::cl::NDRange global(groups_of(n, 64));
   cl::checked("computing the tree keys", [&] {
@@ -139,16 +140,17 @@ void TreeBuilder::sort_particles(const DeviceParticles& p, const Vec3& reference
     cl::set_args(rank_, static_cast<cl_uint>(n), tree.order.buffer(), tree.rank.buffer());
     rt_->queue().enqueueNDRangeKernel(rank_, ::cl::NullRange, global, ::cl::NullRange);
   });
-  gather(p, reference, G, tree);
+  gather(p, reference, G, true, tree);
 }
 
-void TreeBuilder::gather(const DeviceParticles& p, const Vec3& reference, double G, DeviceTree& tree) {
+void TreeBuilder::gather(const DeviceParticles& p, const Vec3& reference, double G, bool with_softening,
+                         DeviceTree& tree) {
   const std::size_t n = p.n;
   const ::cl::NDRange global(groups_of(n, 64));
   cl::checked("gathering the particles in key order", [&] {
     cl::set_args(gather_, static_cast<cl_uint>(n), tree.rank.buffer(), p.pos.buffer(), p.mass.buffer(),
-                 p.softening.buffer(), to_cl(reference), G, tree.src.buffer(), tree.src_half_eps.buffer(),
-                 tree.src_double.buffer());
+                 p.softening.buffer(), to_cl(reference), G, cl_int(with_softening ? 1 : 0), tree.src.buffer(),
+                 tree.src_half_eps.buffer());
     rt_->queue().enqueueNDRangeKernel(gather_, ::cl::NullRange, global, ::cl::NullRange);
   });
 }
@@ -219,7 +221,7 @@ void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta,
   }
   cl::checked("computing the tree moments", [&] {
     // Args 0 and 1 (a level's nodes) are set per level.
-    cl::set_args(moments_, cl_uint(0), cl_uint(0), tree.node.buffer(), tree.src_double.buffer(),
+    cl::set_args(moments_, cl_uint(0), cl_uint(0), tree.node.buffer(), tree.src.buffer(), 1.0 / G,
                  tree.src_half_eps.buffer(), tree.com_m.buffer(), tree.second.buffer(), tree.h_max.buffer(),
                  tree.b_max.buffer());
     enqueue_levels_bottom_up(rt_->queue(), moments_, tree);

@@ -19,14 +19,12 @@ struct DeviceTree {
   Vec3 box_lo;              // the root cube (absolute coordinates) and its side
   double box_side = 0;
 
-  // Particles in key order: float32 (x, y, z relative to the reference, G m), half
-  // softening, double (x, y, z relative to the reference, m); order[s] is the original
-  // index of sorted particle s and rank its inverse.
+  // Particles in key order: float32 (x, y, z relative to the reference, G m) and half
+  // softening; order[s] is the original index of sorted particle s and rank its inverse.
   cl::DeviceArray<cl_ulong> keys;
   cl::DeviceArray<cl_uint> order, rank;
   cl::DeviceArray<cl_float4> src;
   cl::DeviceArray<cl_float> src_half_eps;
-  cl::DeviceArray<cl_double4> src_double;
 
   // Nodes: (first particle, count, first child, level | nchild << 8), their double
   // moments and the float32 records of the walk.
@@ -61,7 +59,8 @@ class TreeBuilder {
              bool bmax_opening, DeviceTree& tree);
 
   // Reuses the tree's particle order and nodes (built by build() for these particles)
-  // and recomputes only the moments and walk records from the current positions: for
+  // and recomputes only the moments and walk records from the current positions and
+  // masses (softenings stay the build's: a particle's softening is fixed): for
   // the small active sets between rebuilds, whose particles have moved little. Exact
   // moments plus the b_max bound in the opening radius keep the accuracy whatever the
   // drift; only the walk's efficiency decays as cells overlap.
@@ -73,7 +72,7 @@ class TreeBuilder {
  private:
   void bounding_box(const DeviceParticles& p, DeviceTree& tree);
   void sort_particles(const DeviceParticles& p, const Vec3& reference, double G, DeviceTree& tree);
-  void gather(const DeviceParticles& p, const Vec3& reference, double G, DeviceTree& tree);
+  void gather(const DeviceParticles& p, const Vec3& reference, double G, bool with_softening, DeviceTree& tree);
   void build_nodes(unsigned leaf_size, DeviceTree& tree);
   void compute_moments(const Vec3& reference, double G, double theta, bool bmax_opening, bool refit,
                        DeviceTree& tree);

@@ -38,6 +38,9 @@ TEST_CASE("tree and fmm refuse degenerate input with a clear error", "[tree][fmm
     for (auto& m : massless.mass) m = 0;
     CHECK_THROWS_WITH(test::device_forces(solver, massless, units::G), Contains("total mass"));
 
+    // The moments recover masses from the sources' G m.
+    CHECK_THROWS_WITH(test::device_forces(solver, good, 0.0), Contains("G must be positive"));
+
     // The solver is still usable afterwards.
     const auto e = test::compare_with_reference(solver, good, units::G);
     INFO(e.summary());
