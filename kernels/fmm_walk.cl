@@ -35,12 +35,16 @@
 
 // Per node: cell = (com, G M), quad = (G S, <h>, <h^2>), oct = -G O (the third moments
 // O_n = sum m d^n about the centre of mass, |n| = 3, in fmm_src_n's order from entry 7),
-// size = (b, h_max, h_min, E), with E = 1 when the node's softenings take at most two
-// values (it can hold expansions). One level per launch from the deepest, as
-// tree_moments: leaves from their particles, internal nodes from their children (the
-// octupole by the parallel-axis shift), so a pass costs O(nodes + N), not O(N) per level.
-__kernel void fmm_cells(const uint first, const uint count, const double G, __global const uint4* node,
-                        __global const double4* com_m, __global const double8* second, __global const double* b_max,
+// size = (b, h_max, h_min, E), with b the largest particle distance from the centre of
+// mass and E = 1 when the node's softenings take at most two values (it can hold
+// expansions); <h>, <h^2> are mass-weighted means of the half-softening h = eps/2, so
+// that sum m (h_t + h_j)^2 / M = h_t^2 + 2 h_t <h> + <h^2>; the second moments are kept
+// in full (not traceless): with Plummer softening the trace contributes at order e^2.
+// The moments and the walk's records in one pass (the tree solver's tree_moments
+// computes the same moments in its own units), one level per launch from the deepest:
+// leaves from their particles (the float sources, summed in double, weighted by G m),
+// internal nodes from their children (parallel axes), so a pass costs O(nodes + N).
+__kernel void fmm_cells(const uint first, const uint count, __global const uint4* node,
                         __global const float4* src, __global const float* src_half_eps,
                         __global double4* cell, __global double8* quad, __global double16* oct,
                         __global double4* size, __global uint* parent, __global float8* rec,
@@ -50,74 +54,92 @@ __kernel void fmm_cells(const uint first, const uint count, const double G, __gl
   const uint k = first + j;
   const uint4 nd = node[k];
   const uint nchild = nd.w >> 8;
-  const double4 cm = com_m[k];
-  const double8 s = second[k];
-  cell[k] = (double4)(cm.xyz, G * cm.w);
-  quad[k] = (double8)(G * s.s0, G * s.s1, G * s.s2, G * s.s3, G * s.s4, G * s.s5, s.s6, s.s7);
-  double lo = INFINITY, hi = 0.0;
-  bool two_valued = true;
+  double gm = 0.0, b = 0.0, lo = INFINITY, hi = 0.0;
+  double3 gmx = (double3)(0.0), c;
+  double8 s = (double8)(0.0);  // (G S, sum G m h, sum G m h^2)
   double16 o = (double16)(0.0);  // -G O
+  bool two_valued = true;
   if (nchild == 0) {
     for (uint i = nd.x; i < nd.x + nd.y; ++i) {
-      lo = fmin(lo, (double)src_half_eps[i]);
-      hi = fmax(hi, (double)src_half_eps[i]);
+      const double4 p = convert_double4(src[i]);
+      gm += p.w;
+      gmx += p.w * p.xyz;
+    }
+    c = gm > 0.0 ? gmx / gm : convert_double3(src[nd.x].xyz);
+    for (uint i = nd.x; i < nd.x + nd.y; ++i) {
+      const double4 p = convert_double4(src[i]);
+      const double3 d = p.xyz - c;
+      const double h = src_half_eps[i];
+      s += p.w * (double8)(d.x * d.x, d.y * d.y, d.z * d.z, d.x * d.y, d.x * d.z, d.y * d.z, h, h * h);
+      b = fmax(b, length(d));
+      lo = fmin(lo, h);
+      hi = fmax(hi, h);
       if (FMM_SOURCE_ORDER == 3) {
-        const double4 p = tree_source_double(src[i], 1.0 / G);
-        const double3 d = p.xyz - cm.xyz;
         const double mx = p.w * d.x, my = p.w * d.y, mz = p.w * d.z;
-        o.s0 += mx * d.x * d.x;
-        o.s1 += my * d.y * d.y;
-        o.s2 += mz * d.z * d.z;
-        o.s3 += mx * d.x * d.y;
-        o.s4 += mx * d.x * d.z;
-        o.s5 += mx * d.y * d.y;
-        o.s6 += my * d.y * d.z;
-        o.s7 += mx * d.z * d.z;
-        o.s8 += my * d.z * d.z;
-        o.s9 += mx * d.y * d.z;
+        o.s0 -= mx * d.x * d.x;
+        o.s1 -= my * d.y * d.y;
+        o.s2 -= mz * d.z * d.z;
+        o.s3 -= mx * d.x * d.y;
+        o.s4 -= mx * d.x * d.z;
+        o.s5 -= mx * d.y * d.y;
+        o.s6 -= my * d.y * d.z;
+        o.s7 -= mx * d.z * d.z;
+        o.s8 -= my * d.z * d.z;
+        o.s9 -= mx * d.y * d.z;
       }
     }
-    o *= -G;
     for (uint i = nd.x; i < nd.x + nd.y && two_valued; ++i)
       two_valued = src_half_eps[i] == lo || src_half_eps[i] == hi;
   } else {
-    for (uint c = nd.z; c < nd.z + nchild; ++c) {
-      const double4 sc = size[c];
+    for (uint ch = nd.z; ch < nd.z + nchild; ++ch) {
+      const double4 cc = cell[ch];
+      gm += cc.w;
+      gmx += cc.w * cc.xyz;
+      const double4 sc = size[ch];
       lo = fmin(lo, sc.z);
       hi = fmax(hi, sc.y);
     }
-    for (uint c = nd.z; c < nd.z + nchild; ++c) {
-      const double4 sc = size[c];
+    c = gm > 0.0 ? gmx / gm : cell[nd.z].xyz;
+    for (uint ch = nd.z; ch < nd.z + nchild; ++ch) {
+      const double4 cc = cell[ch];
+      const double8 q = quad[ch];
+      const double4 sc = size[ch];
+      const double3 d = cc.xyz - c;
+      // Parallel axes; the softening means go back to mass-weighted sums.
+      s += (double8)(q.s0123, q.s45, 0.0, 0.0) +
+           cc.w * (double8)(d.x * d.x, d.y * d.y, d.z * d.z, d.x * d.y, d.x * d.z, d.y * d.z, q.s6, q.s7);
+      b = fmax(b, length(d) + sc.x);
       two_valued = two_valued && sc.w != 0.0 && (sc.y == lo || sc.y == hi) && (sc.z == lo || sc.z == hi);
       if (FMM_SOURCE_ORDER == 3) {
         // O = sum over children of O_c + (d_i S_jk + d_j S_ik + d_k S_ij) + M d_i d_j d_k,
         // d = com_c - com (the children's first moments about their own com vanish);
         // in the stored units: oct_c = -G O_c, quad_c = G S_c, cell_c.w = G M_c.
-        const double4 cc = cell[c];
-        const double8 q = quad[c];
-        const double3 d = cc.xyz - cm.xyz;
-        const double gm = cc.w;
+        const double g = cc.w;
         double16 t = (double16)(0.0);
-        t.s0 = 3.0 * d.x * q.s0 + gm * d.x * d.x * d.x;
-        t.s1 = 3.0 * d.y * q.s1 + gm * d.y * d.y * d.y;
-        t.s2 = 3.0 * d.z * q.s2 + gm * d.z * d.z * d.z;
-        t.s3 = 2.0 * d.x * q.s3 + d.y * q.s0 + gm * d.x * d.x * d.y;
-        t.s4 = 2.0 * d.x * q.s4 + d.z * q.s0 + gm * d.x * d.x * d.z;
-        t.s5 = d.x * q.s1 + 2.0 * d.y * q.s3 + gm * d.x * d.y * d.y;
-        t.s6 = 2.0 * d.y * q.s5 + d.z * q.s1 + gm * d.y * d.y * d.z;
-        t.s7 = d.x * q.s2 + 2.0 * d.z * q.s4 + gm * d.x * d.z * d.z;
-        t.s8 = d.y * q.s2 + 2.0 * d.z * q.s5 + gm * d.y * d.z * d.z;
-        t.s9 = d.x * q.s5 + d.y * q.s4 + d.z * q.s3 + gm * d.x * d.y * d.z;
-        o += oct[c] - t;
+        t.s0 = 3.0 * d.x * q.s0 + g * d.x * d.x * d.x;
+        t.s1 = 3.0 * d.y * q.s1 + g * d.y * d.y * d.y;
+        t.s2 = 3.0 * d.z * q.s2 + g * d.z * d.z * d.z;
+        t.s3 = 2.0 * d.x * q.s3 + d.y * q.s0 + g * d.x * d.x * d.y;
+        t.s4 = 2.0 * d.x * q.s4 + d.z * q.s0 + g * d.x * d.x * d.z;
+        t.s5 = d.x * q.s1 + 2.0 * d.y * q.s3 + g * d.x * d.y * d.y;
+        t.s6 = 2.0 * d.y * q.s5 + d.z * q.s1 + g * d.y * d.y * d.z;
+        t.s7 = d.x * q.s2 + 2.0 * d.z * q.s4 + g * d.x * d.z * d.z;
+        t.s8 = d.y * q.s2 + 2.0 * d.z * q.s5 + g * d.y * d.z * d.z;
+        t.s9 = d.x * q.s5 + d.y * q.s4 + d.z * q.s3 + g * d.x * d.y * d.z;
+        o += oct[ch] - t;
       }
     }
   }
+  // A massless node: its softening's extremes stand in for the means.
+  s.s67 = gm > 0.0 ? s.s67 / gm : (double2)(hi, hi * hi);
+  cell[k] = (double4)(c, gm);
+  quad[k] = s;
   if (FMM_SOURCE_ORDER == 3) oct[k] = o;  // (unread with quadrupole sources)
-  size[k] = (double4)(b_max[k], hi, lo, two_valued ? 1.0 : 0.0);
-  rec[k] = (float8)((float)cm.x, (float)cm.y, (float)cm.z, (float)(G * cm.w), (float)b_max[k], (float)hi, (float)lo,
+  size[k] = (double4)(b, hi, lo, two_valued ? 1.0 : 0.0);
+  rec[k] = (float8)((float)c.x, (float)c.y, (float)c.z, (float)gm, (float)b, (float)hi, (float)lo,
                     two_valued ? 1.0f : 0.0f);
-  quad_f[k] = convert_float8(quad[k]);
-  for (uint c = nd.z; c < nd.z + nchild; ++c) parent[c] = k;
+  quad_f[k] = convert_float8(s);
+  for (uint ch = nd.z; ch < nd.z + nchild; ++ch) parent[ch] = k;
   if (k == 0) parent[0] = 0;
 }
 

@@ -53,7 +53,7 @@ std::string FmmConfig::describe() const {
 FmmSolver::FmmSolver(std::shared_ptr<cl::Runtime> runtime, FmmConfig config)
     : rt_(std::move(runtime)),
       config_(config.resolved(rt_->info())),
-      builder_(rt_, config_.sort_chunks, false),  // the fmm's own walk records (fmm_cells)
+      builder_(rt_, config_.sort_chunks, false),  // the fmm's own moments and records (fmm_cells)
       single_item_groups_(cl::kernel_profile(rt_->info()).single_item_groups) {
   if (!rt_->info().fp64)
     throw std::runtime_error("device " + rt_->info().name + " lacks cl_khr_fp64, which gcstream needs for particle state");
@@ -151,8 +151,7 @@ void FmmSolver::walk_levels(bool use_active, double G, cl::DeviceArray<cl_double
   auto& q = rt_->queue();
   cl::checked("preparing the fmm cells", [&] {
     // Args 0 and 1 (a level's nodes) are set per level.
-    cl::set_args(cells_, cl_uint(0), cl_uint(0), G, tree_.node.buffer(), tree_.com_m.buffer(), tree_.second.buffer(),
-                 tree_.b_max.buffer(), tree_.src.buffer(), tree_.src_half_eps.buffer(), cell_.buffer(),
+    cl::set_args(cells_, cl_uint(0), cl_uint(0), tree_.node.buffer(), tree_.src.buffer(), tree_.src_half_eps.buffer(), cell_.buffer(),
                  quad_.buffer(), oct_.buffer(), size_.buffer(), parent_.buffer(), rec_.buffer(), quad_f_.buffer());
     enqueue_levels_bottom_up(q, cells_, tree_);  // children before parents
     q.enqueueFillBuffer(stats_.buffer(), cl_uint4{{0, 0, 0, 0}}, 0, nodes * sizeof(cl_uint4));

@@ -34,10 +34,10 @@ void grow(cl::Runtime& rt, cl::DeviceArray<T>& a, std::size_t n, std::size_t kee
 
 }  // namespace
 
-TreeBuilder::TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks, bool walk_records)
+TreeBuilder::TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks, bool moments)
     : rt_(std::move(rt)), primitives_(rt_, sort_chunks),
       single_item_groups_(cl::kernel_profile(rt_->info()).single_item_groups),
-      walk_records_(walk_records) {
+      moments_wanted_(moments) {
   const auto& program = rt_->program({"common.cl", "tree_keys.cl", "tree_build.cl", "tree_moments.cl"}, "");
   cl::checked("creating the tree build kernels", [&] {
     bounds_ = ::cl::Kernel(program, "tree_bounds_partial");
@@ -207,17 +207,16 @@ void enqueue_levels_bottom_up(::cl::CommandQueue& queue, ::cl::Kernel& kernel, c
 
 void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta, bool bmax_opening, bool refit,
                                   DeviceTree& tree) {
+  if (!moments_wanted_) return;
   const std::size_t cap = tree.node.size();
   if (tree.com_m.size() < tree.n_nodes) {
     tree.com_m = cl::DeviceArray<cl_double4>(*rt_, cap, "tree node moments");
     tree.second = cl::DeviceArray<cl_double8>(*rt_, cap, "tree node second moments");
     tree.h_max = cl::DeviceArray<cl_float>(*rt_, cap, "tree node softening");
     tree.b_max = cl::DeviceArray<cl_double>(*rt_, cap, "tree node sizes");
-    if (walk_records_) {
-      tree.centre_offset = cl::DeviceArray<cl_double>(*rt_, cap, "tree node centre offsets");
-      tree.cell_walk = cl::DeviceArray<cl_uint8>(*rt_, cap, "tree cells (walk records)");
-      tree.cell_quad = cl::DeviceArray<cl_float8>(*rt_, cap, "tree cells (quadrupole)");
-    }
+    tree.centre_offset = cl::DeviceArray<cl_double>(*rt_, cap, "tree node centre offsets");
+    tree.cell_walk = cl::DeviceArray<cl_uint8>(*rt_, cap, "tree cells (walk records)");
+    tree.cell_quad = cl::DeviceArray<cl_float8>(*rt_, cap, "tree cells (quadrupole)");
   }
   cl::checked("computing the tree moments", [&] {
     // Args 0 and 1 (a level's nodes) are set per level.
@@ -225,7 +224,6 @@ void TreeBuilder::compute_moments(const Vec3& reference, double G, double theta,
                  tree.src_half_eps.buffer(), tree.com_m.buffer(), tree.second.buffer(), tree.h_max.buffer(),
                  tree.b_max.buffer());
     enqueue_levels_bottom_up(rt_->queue(), moments_, tree);
-    if (!walk_records_) return;
     const double inv_theta = theta > 0 ? 1.0 / theta : std::numeric_limits<double>::infinity();
     cl::set_args(pack_, static_cast<cl_uint>(tree.n_nodes), tree.node.buffer(), tree.keys.buffer(), tree.com_m.buffer(),
                  tree.second.buffer(), tree.h_max.buffer(), tree.b_max.buffer(), cl_int(bmax_opening ? 1 : 0),

@@ -51,7 +51,9 @@ void enqueue_levels_bottom_up(::cl::CommandQueue& queue, ::cl::Kernel& kernel, c
 class TreeBuilder {
  public:
   // walk_records false: moments only (the fmm keeps its own records), no tree_pack.
-  TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks, bool walk_records = true);
+  // moments: the tree solver's moments and walk records (com_m .. cell_quad); without,
+  // only the sorted sources and the nodes (the fmm computes its own: fmm_cells).
+  TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks, bool moments = true);
 
   // Throws std::invalid_argument for NaN/infinite positions or masses, a total mass
   // that is not positive, or more than one particle all at a single point.
@@ -81,7 +83,7 @@ class TreeBuilder {
   std::shared_ptr<cl::Runtime> rt_;
   TreePrimitives primitives_;
   bool single_item_groups_;  // chunked kernels: one item per group (CPU tasks), from the kernel table
-  bool walk_records_;
+  bool moments_wanted_;  // (see the constructor)
   ::cl::Kernel bounds_, keys_, rank_, gather_, split_, link_, moments_, pack_;
   cl::DeviceArray<cl_double4> part_lo_, part_hi_;
   cl::DeviceArray<cl_double2> part_mass_;
