@@ -17,7 +17,7 @@ struct BenchTreeOptions {
   double gamma = 1;  // the subhalo's inner slope
   std::vector<std::string> solvers{"tree", "fmm"};  // run in this order, side by side
   std::vector<double> thetas{0.4, 0.5, 0.6, 0.7, 0.8};  // the tree's (cell side)
-  std::vector<double> fmm_thetas{0.6, 0.7, 0.8, 0.9};        // the fmm's (cell extents)
+  std::vector<double> fmm_thetas{0.7, 0.8, 0.9, 1.0};        // the fmm's (cell extents; 1.0: a run's default)
   std::vector<double> fmm_target_thetas;  // empty: FmmConfig default; else one row per value and theta
   unsigned fmm_order = 0;     // 0: FmmConfig default
   unsigned fmm_source_order = 0;  // 0: FmmConfig default (2: quadrupole sources, 3: octupole)

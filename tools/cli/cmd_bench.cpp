@@ -63,7 +63,7 @@ Action add_bench_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 2.0));
   t->add_option("--solvers", tree->solvers, "Solvers to compare (comma-separated: tree, fmm)")->delimiter(',');
   t->add_option("--thetas", tree->thetas, "Tree opening angles (comma-separated)")->delimiter(',')->check(CLI::Range(0.0, 1.0));
-  t->add_option("--fmm-thetas", tree->fmm_thetas, "FMM opening angles (comma-separated, > 0)")
+  t->add_option("--fmm-thetas", tree->fmm_thetas, "FMM opening angles (comma-separated, > 0; default 0.7,0.8,0.9,1.0, 1.0 being Gravity:fmm_theta's default)")
       ->delimiter(',')->check(CLI::Range(1e-3, 1.0));
   t->add_option("--fmm-target-thetas", tree->fmm_target_thetas,
                 "FMM target-side limits b_T/d of the local expansions (comma-separated, (0, 1]; default: the solver's)")
