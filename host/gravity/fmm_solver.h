@@ -31,9 +31,10 @@ struct FmmConfig {
   double soft_open = 2.0;
   // Evaluations for an active subset refit the last tree built for the same particles.
   bool refit_subsets = true;
-  // Order of the local Taylor expansions (the sources': source_order). The force
-  // error from the targets' side falls as theta^order: falcON's order 3 gives a 99th
-  // percentile of 5e-2 at theta 0.5 on the GC-in-subhalo test body, order 5 6.5e-3.
+  // Order of the local Taylor expansions (the sources': source_order); the M2L keeps
+  // the terms of total order |n| + |k| <= order (fmm_m2l_lanes). The force error from
+  // the targets' side falls as theta^order: falcON's order 3 gives a 99th percentile of
+  // 5e-2 at theta 0.5 on the GC-in-subhalo test body, order 5 6.5e-3.
   unsigned order = 5;
   // Source multipoles: 2 (monopole + quadrupole) or 3 (and the octupole). Octupoles
   // halve the median error at a given theta on the bench body (theta 0.5-0.8) but leave
