@@ -12,9 +12,3 @@
 inline uint gc_target(__global const uint* index, int use_index, uint k) {
   return use_index ? index[k] : k;
 }
-
-// A tree's sorted source (float x, y, z relative to the reference, G m) as (x, y, z, m)
-// in double, for the moments (tree_moments.cl, fmm_cells).
-inline double4 tree_source_double(const float4 s, const double inv_G) {
-  return (double4)(convert_double3(s.xyz), (double)s.w * inv_G);
-}

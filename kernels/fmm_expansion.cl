@@ -35,7 +35,7 @@ inline int fmm_index(int nx, int ny, int nz) {
   return o * (o + 1) * (o + 2) / 6 + t * (t + 1) / 2 + nz;
 }
 
-// binom(a, b) for a, b <= 9 (orders up to 6 with an octupole source).
+// binom(a, b) for a, b <= 9 (the L2L reads a, b <= FMM_ORDER <= 6).
 __constant double fmm_binom_table[10][10] = {
     {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
     {1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
@@ -190,9 +190,9 @@ FMM_INLINE float fmm_factorial(const int n) {
 // order |n| + |k| <= FMM_ORDER (as falcON's and GADGET-4's Cartesian expansions): a
 // source's quadrupole enters L up to order FMM_ORDER - 2, its octupole to FMM_ORDER - 3.
 // Both truncations, ~(b_S / d)^|n| (b_T / d)^|k|, are of one order in (b_S + b_T) / d;
-// on bench tree's body at order 5 this left the errors within 5% of keeping every
-// quadrupole term (which needed derivatives to order 7: 120 instead of 56) at 0.86x
-// the time of an evaluation.
+// on bench tree's bodies at order 5 this left the errors within 5% of keeping every
+// quadrupole term (which needed derivatives to order 7: 120 instead of 56), at 0.88x
+// (1.43e5 body) and 0.92x (1.34e6) the time of an evaluation (README).
 FMM_INLINE void fmm_m2l_lanes(const fmm_vec x, const fmm_vec y, const fmm_vec z, const fmm_vec e2,
                               const fmm_vec* Q, fmm_vec* L) {
   fmm_vec A[FMM_NL];

@@ -18,7 +18,7 @@
 //  - deferred to T's children (T internal, S a leaf or not larger than T);
 //  - split (S larger than T, or T a leaf);
 //  - summed particle by particle with the exact pair softening (both leaves).
-// b is the largest particle distance from the centre of mass (tree_moments), h the
+// b is the largest particle distance from the centre of mass (fmm_cells), h the
 // half-softening. A target's force depends only on the nodes above it, so an active
 // subset, which runs only the nodes holding active particles, gets bitwise the forces
 // of a full evaluation. The walk tests acceptance on float records (com, G M, b, h_max,

@@ -13,6 +13,11 @@
 #define TREE_KEY_BITS 21
 #endif
 
+// A sorted source (float x, y, z relative to the reference, G m) as (x, y, z, m) in double.
+inline double4 tree_source_double(const float4 s, const double inv_G) {
+  return (double4)(convert_double3(s.xyz), (double)s.w * inv_G);
+}
+
 // com_m: (com relative to the reference, mass); second: (Sxx, Syy, Szz, Sxy, Sxz, Syz, <h>, <h^2>).
 __kernel void tree_moments(const uint first, const uint count, __global const uint4* node,
                            __global const float4* src, const double inv_G, __global const float* src_half_eps,

@@ -17,7 +17,7 @@ struct FmmConfig {
   // falcON's theta, not with the tree's cell-side theta). Must lie in (0, 1].
   // The library's 0.45 (median ~6e-5, p99 ~1e-3 on the bench body), which the fmm tests
   // build on, is tighter than a run's Gravity:fmm_theta 1.0 (with target_theta 0.7):
-  // bench tree's 1.43e5 body gives median 1.0e-3, p99 6.4e-3 there (README).
+  // bench tree's 1.43e5 body gives median 1.04e-3, p99 6.67e-3 there (README).
   double theta = 0.45;
   // A local expansion also needs b_T / d <= target_theta (M_T / M_S)^(1/5) (fmm_accept in
   // kernels/fmm_walk.cl): its truncation at the targets does not shrink with the source,
@@ -36,9 +36,11 @@ struct FmmConfig {
   // the targets' side falls as theta^order: falcON's order 3 gives a 99th percentile of
   // 5e-2 at theta 0.5 on the GC-in-subhalo test body, order 5 6.5e-3.
   unsigned order = 5;
-  // Source multipoles: 2 (monopole + quadrupole) or 3 (and the octupole). Octupoles
-  // halve the median error at a given theta on the bench body (theta 0.5-0.8) but leave
-  // the 99th percentile, which comes from the targets' side, at 1.5x the cost.
+  // Source multipoles: 2 (monopole + quadrupole) or 3 (and the octupole, which enters
+  // the local expansions to order - 3 and the leaves' M2P in full). Octupoles lower the
+  // median error 2.7x at theta 0.6 on the fmm tests' body but not the 99th percentile,
+  // which comes from the targets' side (1.5x the cost before the M2L's total-order
+  // truncation; not measured since).
   unsigned source_order = 2;
   // Larger leaves trade M2L for particle pairs, which run on float vectors: 32 is 1.4x
   // faster than 16 at theta 0.8 (bench tree).
@@ -102,7 +104,7 @@ class FmmSolver final : public ForceSolver {
   cl::DeviceArray<cl_double> local_;
   cl::DeviceArray<cl_uint2> node_list_;
   cl::DeviceArray<cl_uint4> stats_;
-  const DeviceParticles* built_for_ = nullptr;
+  std::uint64_t built_for_ = 0;  // DeviceParticles::upload_id of the tree (0: none)
   unsigned walk_passes_ = 0;
 };
 

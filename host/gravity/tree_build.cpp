@@ -72,6 +72,7 @@ void TreeBuilder::build(const DeviceParticles& p, const Vec3& reference, double 
 void TreeBuilder::refit(const DeviceParticles& p, const Vec3& reference, double G, double theta, bool bmax_opening,
                         DeviceTree& tree) {
   if (tree.n != p.n || tree.n_nodes == 0) throw std::logic_error("tree refit: no tree built for these particles");
+  if (!(G > 0) || !std::isfinite(G)) throw std::invalid_argument("tree: G must be positive and finite");
   gather(p, reference, G, false, tree);
   compute_moments(reference, G, theta, bmax_opening, true, tree);
 }

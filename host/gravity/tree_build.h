@@ -26,8 +26,9 @@ struct DeviceTree {
   cl::DeviceArray<cl_float4> src;
   cl::DeviceArray<cl_float> src_half_eps;
 
-  // Nodes: (first particle, count, first child, level | nchild << 8), their double
-  // moments and the float32 records of the walk.
+  // Nodes: (first particle, count, first child, level | nchild << 8), and for the tree
+  // solver (TreeBuilder with moments) their double moments and the float32 records of
+  // the walk.
   cl::DeviceArray<cl_uint4> node;
   cl::DeviceArray<cl_double4> com_m;
   cl::DeviceArray<cl_double8> second;
@@ -46,17 +47,16 @@ struct DeviceTree {
 void enqueue_levels_bottom_up(::cl::CommandQueue& queue, ::cl::Kernel& kernel, const DeviceTree& tree);
 
 // Builds the tree from scratch: bounding box (input validation), Morton keys, radix
-// sort, nodes level by level, moments bottom-up, walk records. Everything runs on the
+// sort, nodes level by level, moments bottom-up and walk records (when asked for). Everything runs on the
 // device; the host reads a few numbers per level (the bounding box, node counts).
 class TreeBuilder {
  public:
-  // walk_records false: moments only (the fmm keeps its own records), no tree_pack.
   // moments: the tree solver's moments and walk records (com_m .. cell_quad); without,
   // only the sorted sources and the nodes (the fmm computes its own: fmm_cells).
   TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks, bool moments = true);
 
   // Throws std::invalid_argument for NaN/infinite positions or masses, a total mass
-  // that is not positive, or more than one particle all at a single point.
+  // that is not positive, more than one particle all at a single point, or G <= 0.
   void build(const DeviceParticles& particles, const Vec3& reference, double G, unsigned leaf_size, double theta,
              bool bmax_opening, DeviceTree& tree);
 

@@ -59,12 +59,12 @@ void TreeSolver::compute(const DeviceParticles& p, const ActiveSet& active, cons
                          cl::DeviceArray<cl_double4>& acc_pot) {
   if (p.n == 0 || active.count == 0) return;
   if (acc_pot.size() < p.n) throw std::logic_error("TreeSolver: acceleration buffer smaller than the particle set");
-  if (config_.refit_subsets && !active.all && built_for_ == &p && tree_.n == p.n) {
+  if (config_.refit_subsets && !active.all && built_for_ != 0 && built_for_ == p.upload_id && tree_.n == p.n) {
     builder_.refit(p, reference, G, config_.theta, config_.bmax_opening, tree_);
   } else {
-    built_for_ = nullptr;  // a failed build leaves no tree to refit
+    built_for_ = 0;  // a failed build leaves no tree to refit
     builder_.build(p, reference, G, config_.leaf_size, config_.theta, config_.bmax_opening, tree_);
-    built_for_ = &p;
+    built_for_ = p.upload_id;
   }
   if (relative()) {
     size_open_acc(p.n);

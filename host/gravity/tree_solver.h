@@ -73,7 +73,7 @@ class TreeSolver final : public ForceSolver {
   std::size_t last_items_ = 0;
   // The particle set the tree was last built for: a subset evaluation refits it. Another
   // set at the same address only costs walk efficiency, never accuracy.
-  const DeviceParticles* built_for_ = nullptr;
+  std::uint64_t built_for_ = 0;  // DeviceParticles::upload_id of the tree (0: none)
 };
 
 }  // namespace gcstream

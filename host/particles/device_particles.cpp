@@ -1,6 +1,7 @@
 #include "particles/device_particles.h"
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 namespace gcstream {
@@ -34,6 +35,8 @@ void DeviceParticles::upload(cl::Runtime& rt, const Particles& p) {
   vel.write(rt, v);
   mass.write(rt, p.mass);
   softening.write(rt, eps);
+  static std::atomic<std::uint64_t> uploads{0};
+  upload_id = ++uploads;
 }
 
 void DeviceParticles::download(cl::Runtime& rt, Particles& p) const {

@@ -15,6 +15,10 @@ struct DeviceParticles {
   cl::DeviceArray<cl_double4> vel;
   cl::DeviceArray<cl_double> mass;
   cl::DeviceArray<cl_float> softening;
+  // Unique to each upload (never 0 after one): the solvers refit a tree only for the
+  // upload it was built from, whose masses and softenings it keeps (kernels move
+  // particles, they never change those).
+  std::uint64_t upload_id = 0;
 
   DeviceParticles() = default;
   DeviceParticles(cl::Runtime& rt, const Particles& p);

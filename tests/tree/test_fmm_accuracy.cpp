@@ -87,7 +87,8 @@ TEST_CASE("fmm holds a massive source to a tighter target limit: sparse outskirt
 
 TEST_CASE("fmm error falls with the expansion order", "[tree][fmm]") {
   // At a wide angle, where the local expansions' truncation (theta^(order+1)) dominates;
-  // octupole sources, so that the sources' own truncation does not cap it first. The
+  // octupole sources, so that the sources' own truncation does not cap the leaves' M2P
+  // (in the expansions they enter to total order |n| + |k| <= order). The
   // median falls at every order; the 99th percentile up to order 5, where it meets the
   // floor of the sources the target limit leaves to the leaves (M2P: order 6 within 5%).
   auto rt = test::runtime();

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include "gravity/direct_solver.h"
 #include "gravity/fmm_solver.h"
@@ -27,6 +28,14 @@ std::vector<cl_double4> forces_over_sentinel(ForceSolver& solver, const Particle
   solver.compute(dp, targets.empty() ? ActiveSet::everyone(*rt, p.size()) : ActiveSet::subset(*rt, targets), {},
                  units::G, acc);
   return acc.read(*rt);
+}
+
+// New positions written on the device as a drift kernel writes them (an upload is a new
+// particle set to the solvers: DeviceParticles::upload_id).
+void move_on_device(gcstream::cl::Runtime& rt, DeviceParticles& dp, const Particles& p) {
+  std::vector<cl_double4> x(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) x[i] = cl_double4{{p.pos[i].x, p.pos[i].y, p.pos[i].z, 0.0}};
+  dp.pos.write(rt, x);
 }
 
 }  // namespace
@@ -77,7 +86,7 @@ TEST_CASE("a refitted tree keeps its accuracy after the particles drift", "[tree
   // 20 Myr of straight-line drift (1 km/s ~ 1 pc/Myr): GC stars leave their cells and
   // subhalo particles move ~0.2 kpc, far more than between two rebuilds of a run.
   for (std::size_t i = 0; i < p.size(); ++i) p.pos[i] += 0.0204 * p.vel[i];
-  dp.upload(*rt, p);
+  move_on_device(*rt, dp, p);
   const ActiveSet subset = ActiveSet::subset(*rt, gc);
   tree.compute(dp, subset, {}, units::G, acc);
   CHECK(tree.tree().n_nodes == nodes);  // refitted, not rebuilt
@@ -112,7 +121,7 @@ TEST_CASE("a refitted tree that moved with its GC opens no more cells than a reb
   tree.compute(dp, ActiveSet::everyone(*rt, p.size()), {}, units::G, acc);
   const Vec3 bulk{0.1, -0.05, 0.02};  // kpc
   for (std::size_t i = 0; i < p.size(); ++i) p.pos[i] += bulk + 0.0005 * p.vel[i];
-  dp.upload(*rt, p);
+  move_on_device(*rt, dp, p);
   const ActiveSet subset = ActiveSet::subset(*rt, gc);
   tree.compute(dp, subset, {}, units::G, acc);
   const TreeStats refit = tree.last_stats();
@@ -130,4 +139,37 @@ TEST_CASE("a refitted tree that moved with its GC opens no more cells than a reb
   CHECK(refit.particle_interactions <= 1.5 * rebuilt.particle_interactions);
   CHECK(e.median_acc <= 1.5 * f.median_acc);
   CHECK(e.p99_acc <= 1.5 * f.p99_acc);
+}
+
+TEST_CASE("a new upload to the same device particles is rebuilt, not refitted", "[tree][fmm]") {
+  // A refit keeps the build's masses and softenings; an upload may change them (here
+  // the softenings), so the next subset must see them as a fresh solver does.
+  auto rt = test::runtime();
+  Particles p = test::king_in_subhalo(500, 3000, 59);
+  std::vector<std::uint32_t> gc(500);
+  for (std::uint32_t i = 0; i < 500; ++i) gc[i] = i;
+  TreeSolver tree(rt);
+  FmmSolver fmm(rt);
+  for (ForceSolver* s : {static_cast<ForceSolver*>(&tree), static_cast<ForceSolver*>(&fmm)}) {
+    ForceSolver& solver = *s;
+    INFO(solver.name());
+    DeviceParticles dp(*rt, p);
+    gcstream::cl::DeviceArray<cl_double4> acc(*rt, p.size(), "test accelerations");
+    solver.compute(dp, ActiveSet::everyone(*rt, p.size()), {}, units::G, acc);
+    Particles softer = p;
+    for (auto& e : softer.softening) e *= 3;
+    dp.upload(*rt, softer);
+    const ActiveSet subset = ActiveSet::subset(*rt, gc);
+    solver.compute(dp, subset, {}, units::G, acc);
+    const auto got = acc.read(*rt);
+    std::unique_ptr<ForceSolver> fresh;
+    if (solver.name() == "tree") fresh = std::make_unique<TreeSolver>(rt);
+    else fresh = std::make_unique<FmmSolver>(rt);
+    DeviceParticles dq(*rt, softer);
+    fresh->compute(dq, subset, {}, units::G, acc);
+    const auto want = acc.read(*rt);
+    std::size_t differ = 0;
+    for (auto i : gc) differ += std::memcmp(&got[i], &want[i], sizeof(cl_double4)) != 0;
+    CHECK(differ == 0);
+  }
 }
