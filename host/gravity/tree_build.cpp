@@ -32,6 +32,11 @@ void grow(cl::Runtime& rt, cl::DeviceArray<T>& a, std::size_t n, std::size_t kee
   a = std::move(bigger);
 }
 
+// The moments recover masses from the sources' G m.
+void require_positive_G(double G) {
+  if (!(G > 0) || !std::isfinite(G)) throw std::invalid_argument("tree: G must be positive and finite");
+}
+
 }  // namespace
 
 TreeBuilder::TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks, bool moments)
@@ -58,8 +63,7 @@ TreeBuilder::TreeBuilder(std::shared_ptr<cl::Runtime> rt, unsigned sort_chunks, 
 void TreeBuilder::build(const DeviceParticles& p, const Vec3& reference, double G, unsigned leaf_size, double theta,
                         bool bmax_opening, DeviceTree& tree) {
   if (p.n == 0) throw std::invalid_argument("tree: no particles");
-  // The moments recover masses from the sources' G m.
-  if (!(G > 0) || !std::isfinite(G)) throw std::invalid_argument("tree: G must be positive and finite");
+  require_positive_G(G);
   // Walk records pack a node's particle count into 28 bits.
   if (p.n >= (std::size_t(1) << 28)) throw std::invalid_argument("tree: more than 2^28 particles are not supported");
   tree.n = p.n;
@@ -72,7 +76,7 @@ void TreeBuilder::build(const DeviceParticles& p, const Vec3& reference, double 
 void TreeBuilder::refit(const DeviceParticles& p, const Vec3& reference, double G, double theta, bool bmax_opening,
                         DeviceTree& tree) {
   if (tree.n != p.n || tree.n_nodes == 0) throw std::logic_error("tree refit: no tree built for these particles");
-  if (!(G > 0) || !std::isfinite(G)) throw std::invalid_argument("tree: G must be positive and finite");
+  require_positive_G(G);
   gather(p, reference, G, false, tree);
   compute_moments(reference, G, theta, bmax_opening, true, tree);
 }

@@ -63,6 +63,12 @@ ForceErrors compare_with_reference(ForceSolver& solver, const Particles& p, doub
   return errors_on_sample(device_forces(solver, p, G, targets), p, G, targets);
 }
 
+std::vector<std::uint32_t> first_n(std::size_t n) {
+  std::vector<std::uint32_t> v(n);
+  for (std::uint32_t i = 0; i < n; ++i) v[i] = i;
+  return v;
+}
+
 std::size_t bitwise_differences(const std::vector<cl_double4>& a, const std::vector<cl_double4>& b,
                                 const std::vector<std::uint32_t>& among) {
   if (a.size() != b.size() && among.empty()) return std::max(a.size(), b.size());

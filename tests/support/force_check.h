@@ -32,6 +32,9 @@ std::vector<cl_double4> device_forces(ForceSolver& solver, const Particles& p, d
 std::vector<cl_double4> device_forces(cl::Runtime& rt, ForceSolver& solver, const Particles& p, double G,
                                       const std::vector<std::uint32_t>& targets);
 
+// The indices 0 .. n-1 (the GC's stars, which test bodies put first; everyone).
+std::vector<std::uint32_t> first_n(std::size_t n);
+
 // Entries of a and b (all, or those listed in among) that differ in any bit.
 std::size_t bitwise_differences(const std::vector<cl_double4>& a, const std::vector<cl_double4>& b,
                                 const std::vector<std::uint32_t>& among = {});

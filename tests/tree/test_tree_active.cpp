@@ -46,8 +46,7 @@ TEST_CASE("active-subset forces equal those of a full evaluation", "[tree][direc
   TreeSolver tree(rt);
   FmmSolver fmm(rt);
   const Particles p = test::king_in_subhalo(1000, 10000, 31);
-  std::vector<std::uint32_t> gc(1000);
-  for (std::uint32_t i = 0; i < 1000; ++i) gc[i] = i;
+  std::vector<std::uint32_t> gc = test::first_n(1000);
   // A scattered, unsorted list with a repeated entry.
   std::vector<std::uint32_t> scattered = test::sample_indices(p.size(), 300, 5);
   std::reverse(scattered.begin(), scattered.end());
@@ -76,8 +75,7 @@ TEST_CASE("active-subset forces equal those of a full evaluation", "[tree][direc
 TEST_CASE("a refitted tree keeps its accuracy after the particles drift", "[tree]") {
   auto rt = test::runtime();
   Particles p = test::king_in_subhalo(1000, 10000, 47);
-  std::vector<std::uint32_t> gc(1000);
-  for (std::uint32_t i = 0; i < 1000; ++i) gc[i] = i;
+  const std::vector<std::uint32_t> gc = test::first_n(1000);
   TreeSolver tree(rt);
   DeviceParticles dp(*rt, p);
   gcstream::cl::DeviceArray<cl_double4> acc(*rt, p.size(), "test accelerations");
@@ -112,8 +110,8 @@ TEST_CASE("a refitted tree that moved with its GC opens no more cells than a reb
   // opened every cell near the GC, and each GC star summed the whole cluster directly.
   auto rt = test::runtime();
   Particles p = test::king_in_subhalo(8000, 20000, 53);
-  std::vector<std::uint32_t> gc(8000), checked;
-  for (std::uint32_t i = 0; i < 8000; ++i) gc[i] = i;
+  const std::vector<std::uint32_t> gc = test::first_n(8000);
+  std::vector<std::uint32_t> checked;
   for (std::uint32_t i = 0; i < 8000; i += 8) checked.push_back(i);
   TreeSolver tree(rt);
   DeviceParticles dp(*rt, p);
@@ -146,8 +144,7 @@ TEST_CASE("a new upload to the same device particles is rebuilt, not refitted", 
   // the softenings), so the next subset must see them as a fresh solver does.
   auto rt = test::runtime();
   Particles p = test::king_in_subhalo(500, 3000, 59);
-  std::vector<std::uint32_t> gc(500);
-  for (std::uint32_t i = 0; i < 500; ++i) gc[i] = i;
+  const std::vector<std::uint32_t> gc = test::first_n(500);
   TreeSolver tree(rt);
   FmmSolver fmm(rt);
   for (ForceSolver* s : {static_cast<ForceSolver*>(&tree), static_cast<ForceSolver*>(&fmm)}) {
@@ -167,9 +164,6 @@ TEST_CASE("a new upload to the same device particles is rebuilt, not refitted", 
     else fresh = std::make_unique<FmmSolver>(rt);
     DeviceParticles dq(*rt, softer);
     fresh->compute(dq, subset, {}, units::G, acc);
-    const auto want = acc.read(*rt);
-    std::size_t differ = 0;
-    for (auto i : gc) differ += std::memcmp(&got[i], &want[i], sizeof(cl_double4)) != 0;
-    CHECK(differ == 0);
+    CHECK(test::bitwise_differences(got, acc.read(*rt), gc) == 0);
   }
 }

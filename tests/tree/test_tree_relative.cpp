@@ -41,18 +41,12 @@ struct Evaluations {
   }
 };
 
-std::vector<std::uint32_t> first_n(std::size_t n) {
-  std::vector<std::uint32_t> v(n);
-  for (std::uint32_t i = 0; i < n; ++i) v[i] = i;
-  return v;
-}
-
 }  // namespace
 
 TEST_CASE("relative opening starts geometric, then its error falls with alpha", "[tree][relative]") {
   const Particles p = test::king_in_subhalo(2000, 20000, 21);
   const auto sample = test::sample_indices(p.size(), 1500, 3);
-  const auto everyone = first_n(p.size());
+  const auto everyone = test::first_n(p.size());
   Evaluations eval(p);
   TreeConfig geometric;
   geometric.theta = 0.9;
@@ -97,7 +91,7 @@ TEST_CASE("relative opening: subsets and restored states reproduce a full evalua
   TreeSolver tree(eval.rt, c);
   const auto first = eval(tree);
   const auto full = eval(tree);  // with the first evaluation's |a|
-  REQUIRE(test::bitwise_differences(first, full, first_n(p.size())) > 0);
+  REQUIRE(test::bitwise_differences(first, full, test::first_n(p.size())) > 0);
   // A checkpoint taken now holds the state the last full evaluation read.
   io::Checkpoint cp;
   tree.dump(cp);
@@ -106,7 +100,7 @@ TEST_CASE("relative opening: subsets and restored states reproduce a full evalua
 
   std::vector<std::uint32_t> scattered = test::sample_indices(p.size(), 300, 5);
   std::reverse(scattered.begin(), scattered.end());
-  for (const auto& list : {first_n(1000), scattered}) {
+  for (const auto& list : {test::first_n(1000), scattered}) {
     tree.restore(cp);
     const auto part = eval(tree, list);
     std::vector<bool> active(p.size(), false);
@@ -122,7 +116,7 @@ TEST_CASE("relative opening: subsets and restored states reproduce a full evalua
   // A new solver (a restarted run) restored from the checkpoint.
   TreeSolver restarted(eval.rt, c);
   restarted.restore(cp);
-  CHECK(test::bitwise_differences(eval(restarted), full, first_n(p.size())) == 0);
+  CHECK(test::bitwise_differences(eval(restarted), full, test::first_n(p.size())) == 0);
   // A geometric solver neither writes nor reads the state.
   TreeSolver geo(eval.rt);
   io::Checkpoint none;
