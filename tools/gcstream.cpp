@@ -1,11 +1,13 @@
 // gcstream: N-body simulations of globular-cluster streams in dark-matter subhalos.
-// One program, one subcommand per task; errors are one line on stderr and exit 1.
+// One program, one subcommand per task; errors are one line on stderr and exit 1 (73 when
+// another writer holds the directory: io/directory_lock.h).
 #include <cstdio>
 #include <exception>
 #include <map>
 
 #include "cli/commands.h"
 #include "gcstream_version.h"
+#include "io/directory_lock.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"gcstream: GPU N-body engine for globular-cluster streams in dark-matter subhalos"};
@@ -29,6 +31,9 @@ int main(int argc, char** argv) {
     for (auto* sub : app.get_subcommands())
       if (auto it = actions.find(sub); it != actions.end()) return it->second();
     return 0;
+  } catch (const gcstream::io::DirectoryLocked& e) {
+    std::fprintf(stderr, "gcstream: refused: %s\n", e.what());
+    return gcstream::io::kExitLocked;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gcstream: error: %s\n", e.what());
     return 1;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/directory_lock.h"
 
 namespace gcstream::io {
 namespace fs = std::filesystem;
@@ -40,14 +41,35 @@ bool RunDirectory::has_checkpoint() const {
 std::vector<std::string> RunDirectory::snapshots() const {
   std::error_code ec;
   if (!exists()) throw std::runtime_error(path_ + ": not a run directory");
-  std::vector<std::string> files;
+  std::vector<std::pair<unsigned long long, std::string>> numbered;
   for (const auto& e : fs::directory_iterator(path_, ec)) {
     const std::string name = e.path().filename().string();
-    if (name.rfind("snapshot_", 0) == 0 && e.path().extension() == ".hdf5") files.push_back(e.path().string());
+    const auto n = snapshot_number(name);
+    if (n) numbered.push_back({*n, e.path().string()});
   }
-  if (files.empty()) throw std::runtime_error(path_ + ": no snapshot_NNN.hdf5 files in the run directory");
-  std::sort(files.begin(), files.end());  // zero-padded numbers sort as text
+  if (numbered.empty()) throw std::runtime_error(path_ + ": no snapshot_NNN.hdf5 files in the run directory");
+  // By number: the padding is 3 digits, so snapshot_1000 sorts before snapshot_999 as text.
+  std::sort(numbered.begin(), numbered.end());
+  std::vector<std::string> files;
+  for (auto& [n, f] : numbered) files.push_back(std::move(f));
   return files;
+}
+
+std::optional<unsigned long long> snapshot_number(const std::string& name) {
+  static const std::string prefix = "snapshot_", suffix = ".hdf5";
+  if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return std::nullopt;
+  const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  if (digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return std::stoull(digits);
+}
+
+bool RunDirectory::holds_run_files() const {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(path_, ec))
+    if (!is_lock_file(e.path().filename().string())) return true;
+  return false;
 }
 
 void RunDirectory::prepare_new(bool overwrite) const {
@@ -55,7 +77,7 @@ void RunDirectory::prepare_new(bool overwrite) const {
   if (fs::exists(path_, ec)) {
     if (!fs::is_directory(path_, ec))
       throw std::runtime_error("output path '" + path_ + "' exists and is not a directory");
-    if (!fs::is_empty(path_, ec) && !overwrite)
+    if (holds_run_files() && !overwrite)
       throw std::runtime_error("output directory '" + path_ +
                                "' already holds a run; choose another (--out), continue it (--restart " + path_ +
                                ") or set -P Output:overwrite=true");

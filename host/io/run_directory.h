@@ -10,6 +10,7 @@
 //   figures/                `gcstream plot`'s output
 // Every file is written through io::write_file_atomically.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,11 @@ class RunDirectory {
   std::vector<std::string> snapshots() const;
   bool exists() const;
   bool has_checkpoint() const;
+  // Any file but the lock's own (io/directory_lock.h).
+  bool holds_run_files() const;
 
-  // Makes the directory ready for a new run: created if missing; an existing non-empty
-  // directory is refused (one line naming it and what to do) unless overwrite is true.
+  // Makes the directory ready for a new run: created if missing; an existing directory
+  // holding more than the lock's files is refused (one line naming it and what to do) unless overwrite is true.
   void prepare_new(bool overwrite) const;
 
   // Writes one of the directory's text files (a path from above) atomically.
@@ -50,5 +53,8 @@ class RunDirectory {
   std::string file(const char* name) const;
   std::string path_;
 };
+
+// N of "snapshot_N.hdf5" (any number of digits); nothing for other names.
+std::optional<unsigned long long> snapshot_number(const std::string& file_name);
 
 }  // namespace gcstream::io

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <future>
+#include <iterator>
 #include <numeric>
 #include <stdexcept>
 
@@ -10,6 +13,7 @@
 #include "analysis/energy.h"
 #include "analysis/remnant.h"
 #include "gravity/force_solver_choice.h"
+#include "io/atomic_file.h"
 #include "units.h"
 
 namespace gcstream::run {
@@ -132,6 +136,36 @@ DiagnosticsRow Diagnostics::measure(const io::Snapshot& s, const std::vector<dou
   }
   if (gc_part.valid()) gc_part.get();
   return row;
+}
+
+void cut_diagnostics_after(const std::string& path, double t_gyr) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string kept;
+  bool header = true, cut = false;
+  for (std::size_t b = 0; b < text.size();) {
+    const std::size_t nl = text.find('\n', b);
+    if (nl == std::string::npos) {
+      cut = true;  // a row the kill cut short
+      break;
+    }
+    const std::string line = text.substr(b, nl + 1 - b);
+    b = nl + 1;
+    if (header) {
+      kept += line, header = false;
+      continue;
+    }
+    char* end = nullptr;
+    const double t = std::strtod(line.c_str(), &end);
+    // Times are printed with 6 decimals: a row at the checkpoint's own time stays.
+    if (end == line.c_str() || *end != ',' || t > t_gyr + 5e-7) {
+      cut = true;
+      continue;
+    }
+    kept += line;
+  }
+  if (cut) io::write_text_file(path, kept);
 }
 
 DiagnosticsCsv::DiagnosticsCsv(const std::string& path, bool append) {

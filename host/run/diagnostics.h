@@ -67,4 +67,9 @@ class DiagnosticsCsv {
   std::FILE* f_ = nullptr;
 };
 
+// Cuts a diagnostics CSV back to its header and the rows of time <= t_gyr (to the
+// printed precision), dropping a last line cut short by a kill; rewritten atomically.
+// A missing file is left missing.
+void cut_diagnostics_after(const std::string& path, double t_gyr);
+
 }  // namespace gcstream::run

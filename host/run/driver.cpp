@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "cl/runtime.h"
@@ -12,6 +13,7 @@
 #include "gravity/force_solver_choice.h"
 #include "integrate/block_step.h"
 #include "io/checkpoint.h"
+#include "io/directory_lock.h"
 #include "io/run_directory.h"
 #include "potential/device_table.h"
 #include "potential/factory.h"
@@ -65,6 +67,8 @@ struct RunDriver::State {
   bool restart = false;
   config::RunConfig cfg;
   io::RunDirectory dir{""};
+  // Held from before the first read of the directory to the end: one writer per run.
+  std::unique_ptr<io::DirectoryLock> lock;
   io::Checkpoint cp;  // restart only
   config::RestartPlan plan;
   RunClock clock;
@@ -94,6 +98,7 @@ struct RunDriver::State {
   void build_modules(const Scenario& sc);
   void set_up_new();
   void set_up_restart();
+  void lock_directory();
   void take_over_directory(bool append_diagnostics);
   // ---- step, observe, checkpoint
   void step();
@@ -115,6 +120,7 @@ bool RunDriver::State::read_configuration() {
     return true;
   }
   dir = io::RunDirectory(req.restart_dir);
+  if (dir.exists()) lock_directory();  // (a missing one: read_latest_checkpoint says so)
   cp = io::read_latest_checkpoint(dir.path());
   if (!cp.note.empty()) std::fprintf(req.log, "%s\n", cp.note.c_str());
   cfg = config::RunConfig::from_yaml(cp.config_yaml, dir.used_parameters(), req.overrides);
@@ -148,6 +154,9 @@ void RunDriver::State::set_up_new() {
   // The device first: a bad --device or an oversized run must not leave a directory behind.
   rt = cl::Runtime::open(req.device);
   check_fits(cfg, rt->info());
+  std::error_code ec;
+  std::filesystem::create_directories(dir.path(), ec);  // (prepare_new names what stands in the way)
+  if (dir.exists()) lock_directory();
   dir.prepare_new(cfg.boolean("Output", "overwrite"));
   owns_directory = true;
   used_yaml = cfg.to_yaml(true);
@@ -207,11 +216,14 @@ void RunDriver::State::set_up_restart() {
   integrator->prepare();
 }
 
+void RunDriver::State::lock_directory() { lock = io::DirectoryLock::acquire(dir.path(), "gcstream run", true); }
+
 void RunDriver::State::take_over_directory(bool append_diagnostics) {
   std::fprintf(req.log, "device: %s (%s); %zu particles, %s gravity; output in %s\n", rt->info().name.c_str(),
                rt->info().platform.c_str(), state.particles.size(), solver->name().c_str(), dir.path().c_str());
   std::fflush(req.log);
-  outputs->open_diagnostics(append_diagnostics);
+  // A restart cuts the rows written after its checkpoint: they are written again.
+  outputs->open_diagnostics(append_diagnostics, clock.time_gyr());
   stops = std::make_unique<StopConditions>(dir, CheckpointPolicy::from_config(cfg));
 }
 

@@ -15,7 +15,10 @@ OutputSettings OutputSettings::from_config(const config::RunConfig& cfg) {
   return s;
 }
 
-void RunOutputs::open_diagnostics(bool append) { csv_ = std::make_unique<DiagnosticsCsv>(dir_.diagnostics(), append); }
+void RunOutputs::open_diagnostics(bool append, double keep_until_gyr) {
+  if (append) cut_diagnostics_after(dir_.diagnostics(), keep_until_gyr);
+  csv_ = std::make_unique<DiagnosticsCsv>(dir_.diagnostics(), append);
+}
 
 void RunOutputs::write_snapshot(const io::Snapshot& state) { io::write_snapshot(dir_.snapshot(snapshots_++), state); }
 

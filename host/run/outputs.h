@@ -27,8 +27,9 @@ class RunOutputs {
   }
   bool diagnostics_due(long step) const { return step % settings_.diagnostics_every == 0; }
 
-  // Opens diagnostics.csv: a new file with its header, or (restart) appended to.
-  void open_diagnostics(bool append);
+  // Opens diagnostics.csv: a new file with its header, or (restart) appended to after
+  // its rows later than keep_until_gyr (the checkpoint's time) are cut.
+  void open_diagnostics(bool append, double keep_until_gyr);
   void write_diagnostics(const DiagnosticsRow& row) { csv_->write(row); }
   // The next snapshot_NNN.hdf5.
   void write_snapshot(const io::Snapshot& state);

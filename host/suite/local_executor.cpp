@@ -10,12 +10,17 @@
 #include <csignal>
 #include <cstring>
 #include <deque>
+#include <filesystem>
 #include <map>
 
+#include "io/directory_lock.h"
 #include "suite/manifest.h"
 #include "suite/run_command.h"
 #include "suite/run_state.h"
+#include "suite/scheduler_state.h"
 #include "suite/suite_error.h"
+
+extern char** environ;
 
 namespace gcstream::suite {
 namespace {
@@ -38,23 +43,51 @@ struct Child {
   std::chrono::steady_clock::time_point start;
 };
 
-pid_t spawn(const std::vector<std::string>& args, const std::string& run_dir) {
+// This process's environment with GCSTREAM_LOCK_FD=fd: built before the fork, since the
+// child of a process with threads (the suite lock's heartbeat) may only call
+// async-signal-safe functions.
+std::vector<std::string> child_environment(int lock_fd) {
+  std::vector<std::string> env;
+  const std::string key = std::string(io::kLockFdVariable) + "=";
+  for (char** e = environ; *e; ++e)
+    if (std::strncmp(*e, key.c_str(), key.size()) != 0) env.push_back(*e);
+  env.push_back(key + std::to_string(lock_fd));
+  return env;
+}
+
+pid_t spawn(const std::vector<std::string>& args, const std::string& run_dir, int lock_fd) {
+  const std::vector<std::string> env = child_environment(lock_fd);
+  std::vector<char*> argv, envp;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  const std::string out_path = run_dir + "/run.out", err_path = run_dir + "/run.err";
   const pid_t pid = ::fork();
   if (pid < 0) throw SuiteError(std::string("cannot start gcstream run: ") + std::strerror(errno));
   if (pid > 0) return pid;
   // The child: its output to the run's own log files, the default signal dispositions.
   signal(SIGTERM, SIG_DFL);
   signal(SIGINT, SIG_DFL);
-  const int out = ::open((run_dir + "/run.out").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  const int err = ::open((run_dir + "/run.err").c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  const int out = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   if (out >= 0) ::dup2(out, 1);
   if (err >= 0) ::dup2(err, 2);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  ::execv(argv[0], argv.data());
-  std::fprintf(stderr, "gcstream suite run: cannot execute %s: %s\n", argv[0], std::strerror(errno));
+  ::execve(argv[0], argv.data(), envp.data());
+  const char msg[] = "gcstream suite run: cannot execute gcstream\n";
+  if (::write(2, msg, sizeof msg - 1) < 0) ::_exit(127);
   ::_exit(127);
+}
+
+// Why a run is not to be started now ("" when it is): done, held by a live writer (this
+// host's or another's lease, or the scheduler's task) or stale.
+std::string not_to_start(const RunState& s, const SchedulerView& view, const std::string& name) {
+  if (s.state == "done") return "done";
+  if (scheduler_holds(view, name)) return "held by Slurm task " + view.task(name)->job_id + " (" + view.task(name)->state + "), left to it";
+  if (s.state == "running")
+    return "running elsewhere (" + (s.lease ? io::describe_lease(*s.lease, io::unix_now()) : "pid " + std::to_string(s.pid) + " on " + s.hostname) + "), left alone";
+  if (s.state == "stale") return "stale (" + s.reason + "); gcstream suite reset to continue it";
+  return "";
 }
 
 }  // namespace
@@ -62,21 +95,19 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& run_dir) {
 LocalResult run_local(const LocalOptions& o) {
   if (o.jobs < 1) throw SuiteError("--jobs must be at least 1");
   const auto manifest = read_manifest(o.dir);
+  // One executor per suite: a second is refused with one line naming the first.
+  const auto suite_lock = io::DirectoryLock::acquire(o.dir, "gcstream suite run", true);
   const std::string exe = self_executable();
   LocalResult result;
   std::deque<std::pair<std::string, std::string>> queue;  // name, run dir
+  const SchedulerView view = read_scheduler(o.dir, manifest);
   for (const auto& r : manifest["runs"]) {
     const std::string name = r.at("name"), rd = run_directory(o.dir, r);
-    const RunState s = read_run_state(rd);
-    if (s.state == "done") {
-      ++result.skipped_done;
-      continue;
-    }
-    if (s.state == "running") {
-      std::fprintf(o.log, "%s: running elsewhere (pid %ld on %s), left alone\n", name.c_str(), s.pid, s.hostname.c_str());
-      continue;
-    }
-    queue.push_back({name, rd});
+    const RunState s = judged_run_state(rd, name, view);
+    const std::string why = not_to_start(s, view, name);
+    if (why == "done") ++result.skipped_done;
+    else if (!why.empty()) std::fprintf(o.log, "%s: %s\n", name.c_str(), why.c_str()), ++result.skipped_held;
+    else queue.push_back({name, rd});
   }
   std::fprintf(o.log, "suite %s: %zu runs to do, %d done already; %d at a time\n", o.dir.c_str(), queue.size(),
                result.skipped_done, o.jobs);
@@ -92,11 +123,34 @@ LocalResult run_local(const LocalOptions& o) {
       Child c;
       c.name = queue.front().first, c.run_dir = queue.front().second;
       queue.pop_front();
+      // Checked again under the run's lock, just before the start: another writer (a hand-
+      // started run, a Slurm task) may have taken it since the queue was made.
+      const auto lock = io::DirectoryLock::try_flock(c.run_dir);
+      if (!lock) {
+        const auto lease = io::read_lease(c.run_dir);
+        std::fprintf(o.log, "%s: in use by %s, left alone\n", c.name.c_str(),
+                     lease ? io::describe_lease(*lease, io::unix_now()).c_str() : "another process");
+        ++result.skipped_held;
+        continue;
+      }
+      const SchedulerView now = read_scheduler(o.dir, manifest);
+      const RunState s = judged_run_state(c.run_dir, c.name, now);
+      if (const std::string why = not_to_start(s, now, c.name); !why.empty()) {
+        std::fprintf(o.log, "%s: %s\n", c.name.c_str(), why.c_str());
+        ++(why == "done" ? result.skipped_done : result.skipped_held);
+        continue;
+      }
+      // A lease left by a holder judged gone (killed on this host, or its Slurm task ended).
+      if (s.lease) {
+        std::error_code ec;
+        std::filesystem::remove(std::filesystem::path(c.run_dir) / io::kLeaseFileName, ec);
+      }
       while (slot_busy[static_cast<std::size_t>(c.slot)]) ++c.slot;
       slot_busy[static_cast<std::size_t>(c.slot)] = true;
-      const RunState s = read_run_state(c.run_dir);
       const std::string device = o.devices.empty() ? "" : o.devices[static_cast<std::size_t>(c.slot) % o.devices.size()];
-      const pid_t pid = spawn(run_arguments(exe, c.run_dir, s.restartable, device), c.run_dir);
+      // The child inherits the run's flock (and adopts it); this process closes its copy.
+      lock->make_inheritable();
+      const pid_t pid = spawn(run_arguments(exe, c.run_dir, s.restartable, device), c.run_dir, lock->fd());
       c.start = std::chrono::steady_clock::now();
       std::fprintf(o.log, "%s: %s (pid %d%s%s)\n", c.name.c_str(), s.restartable ? "restarting from its checkpoint" : "starting",
                    static_cast<int>(pid), device.empty() ? "" : ", device ", device.c_str());
@@ -128,10 +182,12 @@ LocalResult run_local(const LocalOptions& o) {
     record_attempt(c.run_dir, "local", code, c.run_dir + "/run.err");
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count();
     const RunState s = read_run_state(c.run_dir);
-    if (s.state == "done") ++result.done;
+    if (code == io::kExitLocked) ++result.refused;  // another writer took it first: not an attempt
+    else if (s.state == "done") ++result.done;
     else if (s.state == "interrupted" || s.state == "pending") ++result.interrupted;  // pending: stopped in its set-up
     else ++result.failed;
-    std::fprintf(o.log, "%s: %s after %.1f s (exit %d)%s%s\n", c.name.c_str(), s.state.c_str(), secs, code,
+    std::fprintf(o.log, "%s: %s after %.1f s (exit %d)%s%s\n", c.name.c_str(),
+                 code == io::kExitLocked ? "refused, in use by another writer" : s.state.c_str(), secs, code,
                  s.state == "failed" ? ": " : "", s.state == "failed" ? s.error.c_str() : "");
     std::fflush(o.log);
   }

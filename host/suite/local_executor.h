@@ -3,7 +3,9 @@
 // each a `gcstream run` process of its own (restarted from its checkpoint where it was
 // interrupted); devices assigned round-robin over the N slots. SIGTERM or SIGINT stops
 // the children cleanly (each writes a checkpoint and exits 75) and a later call
-// continues.
+// continues. The suite directory is locked for the executor's life (a second executor is
+// refused); each run is checked again under its own lock just before its start, and the
+// child inherits that lock (io/directory_lock.h).
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -19,6 +21,8 @@ struct LocalOptions {
 
 struct LocalResult {
   int started = 0, done = 0, failed = 0, interrupted = 0, skipped_done = 0;
+  int skipped_held = 0;  // running elsewhere, held by Slurm, stale, or taken since the queue was made
+  int refused = 0;       // a child found the run taken (exit kExitLocked)
   bool stopped = false;  // by a signal
 };
 

@@ -10,6 +10,7 @@
 #include "suite/process.h"
 #include "suite/run_command.h"
 #include "suite/run_state.h"
+#include "suite/scheduler_state.h"
 #include "suite/suite_error.h"
 
 namespace gcstream::suite {
@@ -21,6 +22,12 @@ std::vector<std::string> read_lines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> out;
   for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : " ") + n;
   return out;
 }
 
@@ -38,11 +45,6 @@ std::map<std::string, std::string> fields(const std::string& record) {
   return f;
 }
 
-bool active(const std::string& state) {
-  return state == "PENDING" || state == "RUNNING" || state == "REQUEUED" || state == "CONFIGURING" ||
-         state == "COMPLETING" || state == "SUSPENDED" || state == "REQUEUE_HOLD" || state == "REQUEUE_FED" ||
-         state == "RESIZING" || state == "SIGNALING" || state == "STAGE_OUT";
-}
 
 }  // namespace
 
@@ -86,17 +88,20 @@ std::map<std::string, SlurmTask> slurm_tasks(const std::string& dir, const nlohm
 SubmitResult submit_suite(const std::string& dir_in, const SlurmOptions& o, bool dry_run, std::FILE* log) {
   const std::string dir = fs::absolute(dir_in).lexically_normal().string();
   auto manifest = read_manifest(dir);
-  const auto scheduler = slurm_tasks(dir, manifest);
+  const SchedulerView scheduler = read_scheduler(dir, manifest);
   SubmitResult res;
   std::vector<std::string> names;
   for (const auto& r : manifest["runs"]) {
     const std::string name = r.at("name");
-    const RunState s = read_run_state(run_directory(dir, r));
-    const auto it = scheduler.find(name);
+    const RunState s = judged_run_state(run_directory(dir, r), name, scheduler);
     if (s.state == "done") ++res.skipped_done;
-    else if ((it != scheduler.end() && active(it->second.state)) || s.state == "running") ++res.skipped_active;
+    else if (scheduler_holds(scheduler, name) || s.state == "running") ++res.skipped_active;
+    else if (s.state == "stale") res.stale.push_back(name);
     else names.push_back(name);
   }
+  if (log && !res.stale.empty())
+    std::fprintf(log, "%zu stale runs left out (a holder that stopped beating: gcstream suite reset %s RUN...): %s\n",
+                 res.stale.size(), dir.c_str(), join(res.stale).c_str());
   res.tasks = names.size();
   if (names.empty()) return res;
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15,10 +16,11 @@ namespace gcstream::suite {
 struct SubmitResult {
   std::string script, task_file, job_id;  // job_id empty for a dry run
   std::size_t tasks = 0, skipped_done = 0, skipped_active = 0;
+  std::vector<std::string> stale;  // left out until `suite reset`
 };
 
-// Writes DIR/slurm/array.sbatch for every run that is neither done nor queued/running
-// and, unless dry_run, submits it with sbatch and records the job in the manifest.
+// Writes DIR/slurm/array.sbatch for every run that is neither done, queued/running nor
+// stale (named on `log`) and, unless dry_run, submits it with sbatch and records the job in the manifest.
 SubmitResult submit_suite(const std::string& dir, const SlurmOptions& o, bool dry_run, std::FILE* log);
 
 struct SlurmTask {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <regex>
 
+#include "io/directory_lock.h"
 #include "suite/run_state.h"
 #include "suite/suite_error.h"
 
@@ -88,7 +89,13 @@ child=$!
 wait "$child"
 rc=$?
 if [ "$term" -eq 1 ]; then wait "$child"; rc=$?; fi
-echo "$(date -u +%Y-%m-%dT%H:%M:%SZ) executor=slurm job=${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID} exit=$rc log=$log" >> "$run/attempts.log"
+stamp="$(date -u +%Y-%m-%dT%H:%M:%SZ) executor=slurm job=${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"
+# Another writer held the run ()SH" + std::to_string(io::kExitLocked) + R"SH(): a refusal, not an attempt; the run is left to it.
+if [ "$rc" -eq )SH" + std::to_string(io::kExitLocked) + R"SH( ]; then
+  echo "$stamp refused log=$log" >> "$run/attempts.log"
+  exit "$rc"
+fi
+echo "$stamp exit=$rc log=$log" >> "$run/attempts.log"
 # Stopped with a checkpoint (75), or killed by the forwarded TERM before gcstream held
 # signals (its first milliseconds: 143, nothing lost): run the task again.
 if [ "$rc" -eq )SH" + std::to_string(kExitInterrupted) + R"SH( ] || { [ "$term" -eq 1 ] && [ "$rc" -eq 143 ]; }; then

@@ -7,6 +7,8 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <cstdlib>
+#include <map>
 
 #include "e2e/gcstream_process.h"
 
@@ -20,6 +22,8 @@ Result run_gcstream(const std::string& args, const std::string& env = "") { retu
 namespace {
 
 namespace fs = std::filesystem;
+
+const std::string kSource = GCSTREAM_SOURCE_DIR;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("gcstream-suite-" + name + "-" + std::to_string(::getpid()));
@@ -45,5 +49,24 @@ std::map<std::string, nlohmann::json> by_name(const nlohmann::json& records) {
   for (const auto& r : records) m[r.at("name").get<std::string>()] = r;
   return m;
 }
+
+// Starts the test cluster; stops it (only its own processes) when it goes out of scope,
+// or, through the script's watcher, when this process dies.
+struct TestCluster {
+  fs::path dir;
+  explicit TestCluster(fs::path d) : dir(std::move(d)) {
+    // With this process's id: the cluster is stopped also when a signal ends the test.
+    const std::string cmd =
+        kSource + "/tools/slurm-test-cluster start " + dir.string() + " " + std::to_string(::getpid()) + " > /dev/null";
+    // tools/setup installs slurm-wlm and munge: a missing Slurm is a failure, not a skip.
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    ::setenv("SLURM_CONF", (dir / "etc" / "slurm.conf").c_str(), 1);
+  }
+  ~TestCluster() {
+    const std::string cmd = kSource + "/tools/slurm-test-cluster stop " + dir.string();
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "could not stop the test cluster in %s\n", dir.c_str());
+    ::unsetenv("SLURM_CONF");
+  }
+};
 
 }  // namespace

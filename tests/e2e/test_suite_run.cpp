@@ -20,7 +20,6 @@
 
 namespace {
 
-const std::string kSource = GCSTREAM_SOURCE_DIR;
 const std::string kBadRun = "SCo_rp0.5_vt10.8";
 
 // The last snapshot of a run directory.
@@ -44,25 +43,6 @@ bool same_state(const fs::path& a, const fs::path& b) {
   return true;
 }
 
-
-// Starts the test cluster; stops it (only its own processes) when it goes out of scope,
-// or, through the script's watcher, when this process dies.
-struct TestCluster {
-  fs::path dir;
-  explicit TestCluster(fs::path d) : dir(std::move(d)) {
-    // With this process's id: the cluster is stopped also when a signal ends the test.
-    const std::string cmd =
-        kSource + "/tools/slurm-test-cluster start " + dir.string() + " " + std::to_string(::getpid()) + " > /dev/null";
-    // tools/setup installs slurm-wlm and munge: a missing Slurm is a failure, not a skip.
-    REQUIRE(std::system(cmd.c_str()) == 0);
-    ::setenv("SLURM_CONF", (dir / "etc" / "slurm.conf").c_str(), 1);
-  }
-  ~TestCluster() {
-    const std::string cmd = kSource + "/tools/slurm-test-cluster stop " + dir.string();
-    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "could not stop the test cluster in %s\n", dir.c_str());
-    ::unsetenv("SLURM_CONF");
-  }
-};
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();

@@ -66,6 +66,20 @@ TEST_CASE("a run directory names its files and lists its snapshots in order", "[
   CHECK(d.has_checkpoint());
 }
 
+TEST_CASE("1002 snapshots are listed by number: snapshot_1001 is the last, not snapshot_999", "[run][rundir]") {
+  TempDir t;
+  const io::RunDirectory d(t.path.string());
+  for (std::size_t k = 0; k < 1002; ++k) std::ofstream(d.snapshot(k)) << "";
+  const auto snaps = d.snapshots();
+  REQUIRE(snaps.size() == 1002);
+  CHECK(snaps.back() == d.snapshot(1001));
+  CHECK(snaps[999] == d.snapshot(999));
+  CHECK(snaps[1000] == d.snapshot(1000));
+  CHECK(io::snapshot_number("snapshot_1001.hdf5") == 1001ULL);
+  CHECK(!io::snapshot_number("snapshot_x1.hdf5"));
+  CHECK(!io::snapshot_number("snapshot_.hdf5"));
+}
+
 TEST_CASE("a new run refuses a directory that holds one, unless overwrite", "[run][rundir]") {
   TempDir t;
   const io::RunDirectory fresh((t.path / "a" / "b").string());

@@ -1,5 +1,5 @@
-// gcstream suite plan|run|submit|status|collect|compare: a grid of runs (examples/suites/) on
-// this machine or a Slurm cluster.
+// gcstream suite plan|run|submit|status|collect|compare|reset: a grid of runs
+// (examples/suites/) on this machine or a Slurm cluster.
 #include <cstdio>
 #include <memory>
 
@@ -7,6 +7,7 @@
 #include "cli/suite_commands.h"
 #include "suite/local_executor.h"
 #include "suite/plan.h"
+#include "suite/reset.h"
 #include "suite/run_state.h"
 #include "suite/slurm.h"
 
@@ -23,6 +24,7 @@ struct SuiteOptions {
   SuiteStatusOptions status;
   SuiteCollectOptions collect;
   SuiteCompareOptions compare;
+  std::vector<std::string> reset_runs;
 };
 
 int plan(const SuiteOptions& o) {
@@ -41,8 +43,10 @@ int run_here(const SuiteOptions& o) {
   auto l = o.local;
   l.dir = o.dir;
   const auto r = suite::run_local(l);
-  std::printf("suite run %s: %d started, %d done, %d failed, %d interrupted (%d were done already)\n", o.dir.c_str(),
-              r.started, r.done, r.failed, r.interrupted, r.skipped_done);
+  std::printf("suite run %s: %d started, %d done, %d failed, %d interrupted (%d were done already", o.dir.c_str(), r.started,
+              r.done, r.failed, r.interrupted, r.skipped_done);
+  if (r.skipped_held + r.refused > 0) std::printf("; %d held by another writer or stale, left alone", r.skipped_held + r.refused);
+  std::printf(")\n");
   if (r.stopped) return suite::kExitInterrupted;
   return r.failed > 0 ? 1 : 0;
 }
@@ -51,7 +55,8 @@ int submit(const SuiteOptions& o) {
   if (o.scheduler != "slurm") throw std::runtime_error("--scheduler must be slurm, not '" + o.scheduler + "'");
   const auto r = suite::submit_suite(o.dir, o.slurm, o.dry_run, stdout);
   if (r.tasks == 0) {
-    std::printf("nothing to submit: %zu runs done, %zu queued or running\n", r.skipped_done, r.skipped_active);
+    std::printf("nothing to submit: %zu runs done, %zu queued or running, %zu stale\n", r.skipped_done, r.skipped_active,
+                r.stale.size());
     return 0;
   }
   if (o.dry_run)
@@ -63,11 +68,20 @@ int submit(const SuiteOptions& o) {
   return 0;
 }
 
+int reset(const SuiteOptions& o) {
+  bool refused = false;
+  for (const auto& r : suite::reset_runs(o.dir, o.reset_runs)) {
+    std::printf("%s: %s\n", r.run.c_str(), r.message.c_str());
+    refused = refused || r.refused;
+  }
+  return refused ? 1 : 0;
+}
+
 }  // namespace
 
 Action add_suite_command(CLI::App& app) {
   auto o = std::make_shared<SuiteOptions>();
-  auto* sub = app.add_subcommand("suite", "Suites of runs over a grid (the paper's Table 1): plan, run, submit, status, collect, compare");
+  auto* sub = app.add_subcommand("suite", "Suites of runs over a grid (the paper's Table 1): plan, run, submit, status, collect, compare, reset");
   sub->require_subcommand(1);
 
   auto* p = sub->add_subcommand("plan", "Resolve a suite file into DIR: suite.yaml, runs/NAME/config.yaml, manifest.json");
@@ -107,6 +121,12 @@ Action add_suite_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   c->add_option("--json", o->collect.json, "Also write the results as JSON to FILE ('-' for stdout)");
 
+  auto* rs = sub->add_subcommand("reset",
+                                 "Make stale runs (a holder that stopped beating, or whose Slurm task ended or is "
+                                 "unknown) restartable from their last checkpoint");
+  rs->add_option("dir", o->dir, "Suite directory")->required();
+  rs->add_option("runs", o->reset_runs, "Run names (as suite status lists them)")->required();
+
   auto* cmp = sub->add_subcommand("compare",
                                   "Each collected run against a reference run, differences read against the seed scatter");
   cmp->add_option("dir", o->compare.dir, "Suite directory (collected: results.csv)")->required();
@@ -117,7 +137,8 @@ Action add_suite_command(CLI::App& app) {
                   "A collected suite of seeds of one grid point (its directory or seed_scatter.json)");
   cmp->add_option("--json", o->compare.json, "Also write the comparison as JSON to FILE ('-' for stdout)");
 
-  return [o, p, r, s, st, c, cmp] {
+  return [o, p, r, s, st, c, cmp, rs] {
+    if (rs->parsed()) return reset(*o);
     if (p->parsed()) return plan(*o);
     if (r->parsed()) return run_here(*o);
     if (s->parsed()) return submit(*o);

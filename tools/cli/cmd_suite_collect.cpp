@@ -1,4 +1,6 @@
-// gcstream suite collect DIR: every finished run's final snapshot through the code of
+// gcstream suite collect DIR: every finished run's final snapshot (verified: the last by
+// number, at the t_end of the run's current configuration; suite/run_completion.h)
+// through the code of
 // `gcstream analyze` (cli/analyze_report), cached in RUN_DIR/analysis.json under the
 // snapshot's size and time stamp and the options, into DIR/results.csv and
 // DIR/results.json. Runs without a stream are listed with the reason. Grid points run
@@ -23,6 +25,7 @@
 #include "io/snapshot.h"
 #include "io/atomic_file.h"
 #include "suite/manifest.h"
+#include "suite/run_completion.h"
 #include "suite/run_state.h"
 
 namespace gcstream::cli {
@@ -159,6 +162,7 @@ int run_suite_collect(const SuiteCollectOptions& o) {
   AnalyzeOptions a;
   a.segment_deg = o.segment_deg;
   json results = json::array();
+  std::vector<std::string> unfinished;  // not done, or said done without reaching t_end
   std::size_t analyzed = 0, cached = 0, streams = 0;
   for (const auto& r : manifest["runs"]) {
     const std::string name = r.at("name"), rd = suite::run_directory(o.dir, r);
@@ -170,10 +174,20 @@ int run_suite_collect(const SuiteCollectOptions& o) {
     if (state.state != "done") {
       rec["reason"] = "not finished (" + state.state + ")";
       results.push_back(rec);
+      unfinished.push_back(name);
       std::fprintf(out, "%-24s %s\n", name.c_str(), rec["reason"].get<std::string>().c_str());
       continue;
     }
-    const std::string snapshot = io::RunDirectory(rd).snapshots().back();
+    const suite::RunCompletion completion = suite::verify_completion(rd);
+    if (!completion.complete) {
+      rec["state"] = "incomplete";
+      rec["reason"] = "said done, but " + completion.reason;
+      results.push_back(rec);
+      unfinished.push_back(name);
+      std::fprintf(out, "%-24s incomplete: %s\n", name.c_str(), completion.reason.c_str());
+      continue;
+    }
+    const std::string snapshot = completion.last_snapshot;
     a.input = snapshot;
     const json key = cache_key(snapshot, a);
     const std::string cache_path = rd + "/analysis.json";
@@ -244,8 +258,13 @@ int run_suite_collect(const SuiteCollectOptions& o) {
   const fs::path seeds_path = fs::path(o.dir) / "seed_scatter.json";
   if (!seeds.empty()) io::write_text_file(seeds_path.string(), seeds.dump(2) + "\n");
   else fs::remove(seeds_path);  // (a suite re-planned without seeds)
-  std::fprintf(out, "collected %zu runs (%zu with a stream; %zu analyzed, %zu from the cache) into %s/results.csv and results.json\n",
-               results.size(), streams, analyzed, cached, o.dir.c_str());
+  std::fprintf(out, "collected %zu finished runs of %zu (%zu with a stream; %zu analyzed, %zu from the cache) into %s/results.csv and results.json\n",
+               results.size() - unfinished.size(), results.size(), streams, analyzed, cached, o.dir.c_str());
+  if (!unfinished.empty()) {
+    std::fprintf(out, "not collected (%zu, listed with their reason):", unfinished.size());
+    for (const auto& n : unfinished) std::fprintf(out, " %s", n.c_str());
+    std::fprintf(out, "\n");
+  }
   write_json(o.json, results);
   return 0;
 }

@@ -1,6 +1,7 @@
 // gcstream suite status DIR: one line per run from the manifest, the run directories
-// and, for recorded Slurm jobs, the scheduler (squeue/scontrol); counts and the device
-// time still to spend, estimated from the finished runs.
+// and, for recorded Slurm jobs, the scheduler (scontrol; suite/scheduler_state.h, the
+// judgement suite run and submit share); counts and the device time still to spend,
+// estimated from the finished runs.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,7 +11,7 @@
 #include "cli/suite_commands.h"
 #include "suite/manifest.h"
 #include "suite/run_state.h"
-#include "suite/slurm.h"
+#include "suite/scheduler_state.h"
 
 namespace gcstream::cli {
 namespace {
@@ -27,24 +28,11 @@ json grid_value(const std::string& text) {
 
 json num_or_null(double x) { return x >= 0 ? json(x) : json(nullptr); }
 
-// The scheduler's word where it knows more than the run directory.
-void overlay(suite::RunState& s, const suite::SlurmTask& t, std::string& detail) {
-  detail = "slurm " + t.job_id + " " + t.state + (t.restarts ? ", requeued " + std::to_string(t.restarts) + "x" : "");
-  if (s.state == "done") return;
-  if (t.state == "PENDING" || t.state == "REQUEUED" || t.state == "REQUEUE_HOLD") s.state = "pending";
-  else if (t.state == "RUNNING" || t.state == "COMPLETING" || t.state == "CONFIGURING") s.state = "running";
-  else if (t.state == "FAILED" || t.state == "TIMEOUT" || t.state == "CANCELLED" || t.state == "NODE_FAIL" ||
-           t.state == "OUT_OF_MEMORY" || t.state == "PREEMPTED" || t.state == "BOOT_FAIL" || t.state == "DEADLINE") {
-    if (s.state == "running" || s.state == "pending") s.state = s.restartable ? "interrupted" : "failed";
-    if (s.state == "failed" && s.error.empty()) s.error = "slurm " + t.state + " (exit " + t.exit_code + ")";
-  }
-}
-
 }  // namespace
 
 int run_suite_status(const SuiteStatusOptions& o) {
   const auto manifest = suite::read_manifest(o.dir);
-  const auto tasks = suite::slurm_tasks(o.dir, manifest);
+  const auto view = suite::read_scheduler(o.dir, manifest);
   std::FILE* out = table_stream(o.json);
   json records = json::array();
   std::map<std::string, int> counts;
@@ -54,10 +42,10 @@ int run_suite_status(const SuiteStatusOptions& o) {
                "t [Gyr]", "wall [s]", "detail");
   for (const auto& r : manifest["runs"]) {
     const std::string name = r.at("name");
-    auto s = suite::read_run_state(suite::run_directory(o.dir, r));
     std::string detail;
-    if (const auto it = tasks.find(name); it != tasks.end()) overlay(s, it->second, detail);
+    const auto s = suite::judged_run_state(suite::run_directory(o.dir, r), name, view, &detail);
     if (s.state == "failed") detail = s.error + (detail.empty() ? "" : " [" + detail + "]");
+    if (s.state == "stale") detail = s.reason + "; gcstream suite reset " + o.dir + " " + name + (detail.empty() ? "" : " [" + detail + "]");
     if (s.state == "interrupted" && !s.reason.empty()) detail = "stopped (" + s.reason + ")" + (detail.empty() ? "" : "; " + detail);
     ++counts[s.state];
     if (s.state == "done" && s.wall_s > 0) done_wall += s.wall_s, ++done_with_wall;
@@ -86,6 +74,7 @@ int run_suite_status(const SuiteStatusOptions& o) {
   const int total = static_cast<int>(manifest["runs"].size()), done = counts["done"];
   std::fprintf(out, "%d runs: %d done, %d running, %d pending, %d interrupted, %d failed", total, done, counts["running"],
                counts["pending"], counts["interrupted"], counts["failed"]);
+  if (counts["stale"] > 0) std::fprintf(out, ", %d stale", counts["stale"]);
   if (done_with_wall > 0 && total > done) {
     const double mean = done_wall / done_with_wall;
     std::fprintf(out, "; about %.2f device-hours left (%d runs x %.0f s, the mean of the finished runs; one device each)",
