@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -20,6 +21,30 @@ std::string population_kind(const std::string& group) {
   if (g == "sco" || g == "lco" || g.rfind("core", 0) == 0) return "cored";
   if (g == "in_situ" || g == "insitu") return "in_situ";
   return "";
+}
+
+namespace {
+
+void check_statistic(const std::string& where, const std::string& what, double mean, double dispersion) {
+  if (!std::isfinite(mean)) throw std::invalid_argument(where + ": <x> of " + what + " is not finite");
+  if (std::isfinite(dispersion) && dispersion > 0) return;
+  char value[32];
+  std::snprintf(value, sizeof value, "%g", dispersion);
+  throw std::invalid_argument(where + ": sigma_x of " + what + " is " + value +
+                              "; a population of zero variance cannot be compared with (refit it)");
+}
+
+}  // namespace
+
+void check_population(const Population& p) {
+  const std::string where = "population '" + p.name + "'";
+  for (const auto& [stat, s] : p.statistics) {
+    check_statistic(where, stat, s.mean, s.dispersion);
+    if (s.mean_samples.size() != s.dispersion_samples.size())
+      throw std::invalid_argument(where + ": samples of " + stat + "'s mean and dispersion differ in number");
+    for (std::size_t i = 0; i < s.mean_samples.size(); ++i)
+      check_statistic(where, stat + " (sample " + std::to_string(i + 1) + ")", s.mean_samples[i], s.dispersion_samples[i]);
+  }
 }
 
 namespace {
@@ -58,6 +83,7 @@ double log_normal(double x, double mean, double var) {
 
 Classification classify(const Observation& obs, const std::vector<Population>& pops, const ClassifyOptions& o) {
   if (pops.empty()) throw std::invalid_argument("no populations to compare with");
+  for (const auto& p : pops) check_population(p);
   Classification c;
   for (const auto& [name, meas] : obs.values) {
     if (!std::isfinite(meas.value) || !std::isfinite(meas.err) || meas.err < 0)

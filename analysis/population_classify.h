@@ -33,6 +33,12 @@ struct Population {
 };
 std::string population_kind(const std::string& group_name);  // SCu/LCu -> cuspy, SCo/LCo -> cored, in_situ...
 
+// Throws std::invalid_argument naming the population and statistic when a mean is not
+// finite or a sigma_x (median or sample) is not a finite number > 0: a population of zero
+// variance is a failed fit (every stream but one at its mean would be impossible), not a
+// population to compare with.
+void check_population(const Population& p);
+
 struct Measurement {
   double value = 0, err = 0;  // err 0: exact
 };
@@ -54,6 +60,7 @@ struct Classification {
   std::size_t best = 0;  // index of the most probable population
 };
 
+// Throws for a population check_population refuses, or an observation without a usable statistic.
 Classification classify(const Observation& obs, const std::vector<Population>& pops, const ClassifyOptions& o);
 
 }  // namespace gcstream::analysis

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -35,7 +36,49 @@ double integrated_autocorrelation_time(const std::vector<std::vector<double>>& c
   return tau;
 }
 
+namespace {
+
+// Where the walkers start: centres and spreads in <x> and u = ln sigma_x.
+struct Ball {
+  double mu, mu_spread, u, u_spread;
+};
+
+// An interval with a finite median and p84 > p16: an estimate with a scale.
+bool has_scale(const Interval& i) { return std::isfinite(i.median) && std::isfinite(i.p84 - i.p16) && i.p84 > i.p16; }
+
+// Around the estimate's medians, spread by a tenth of its 16-84 half-widths. Where the estimate has no
+// scale the data give one that is never zero: <x> at the values' mean to rms delta /
+// sqrt(n), sigma_x at rms delta within a factor e^0.1.
+Ball start_ball(const Measurements& m, const PosteriorSummary& s) {
+  double err2 = 0;
+  for (double e : m.err) err2 += e * e;
+  const double rms = std::sqrt(err2 / m.size());
+  Ball b{std::accumulate(m.x.begin(), m.x.end(), 0.0) / m.size(), 0.1 * rms / std::sqrt(double(m.size())), std::log(rms), 0.1};
+  if (has_scale(s.mean)) b.mu = s.mean.median, b.mu_spread = 0.05 * (s.mean.p84 - s.mean.p16);
+  const Interval& d = s.dispersion;
+  if (has_scale(d) && d.p16 > 0 && d.median > 0) b.u = std::log(d.median), b.u_spread = 0.05 * std::log(d.p84 / d.p16);
+  return b;
+}
+
+void check_acceptance(double acceptance, double minimum) {
+  if (acceptance >= minimum) return;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "ensemble sampler: acceptance %.3g after burn-in is below %.3g: the walkers did not explore the posterior",
+                acceptance, minimum);
+  throw std::runtime_error(text);
+}
+
+}  // namespace
+
 SamplerResult sample_posterior(const Measurements& m, const SamplerOptions& o) {
+  GridOptions go;
+  go.prior = o.prior;
+  go.cells = 64;  // a starting point needs no fine grid
+  return sample_posterior(m, o, posterior_grid(m, go).summary);
+}
+
+SamplerResult sample_posterior(const Measurements& m, const SamplerOptions& o, const PosteriorSummary& start) {
   check_measurements(m);
   if (o.walkers < 4) throw std::invalid_argument("the ensemble sampler needs at least 4 walkers");
   if (!(o.stretch > 1)) throw std::invalid_argument("the stretch parameter a must exceed 1");
@@ -52,17 +95,12 @@ SamplerResult sample_posterior(const Measurements& m, const SamplerOptions& o) {
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> uniform;
-  const double mu0 = std::accumulate(m.x.begin(), m.x.end(), 0.0) / m.size();
-  double var = 0, err2 = 0;
-  for (std::size_t i = 0; i < m.size(); ++i) var += (m.x[i] - mu0) * (m.x[i] - mu0), err2 += m.err[i] * m.err[i];
-  const double sd = std::sqrt(var / (m.size() - 1));
-  const double s0 = std::sqrt(std::max(var / (m.size() - 1) - err2 / m.size(), 0.01 * sd * sd));
-
+  const Ball ball = start_ball(m, start);
   const std::size_t nw = o.walkers;
   std::vector<double> mu(nw), u(nw), lp(nw);
   for (std::size_t k = 0; k < nw; ++k) {
-    mu[k] = mu0 + 0.1 * sd / std::sqrt(double(m.size())) * normal(rng);
-    u[k] = std::log(s0) + 0.1 * normal(rng);
+    mu[k] = ball.mu + ball.mu_spread * normal(rng);
+    u[k] = ball.u + ball.u_spread * normal(rng);
     lp[k] = target(mu[k], u[k]);
   }
 
@@ -90,6 +128,7 @@ SamplerResult sample_posterior(const Measurements& m, const SamplerOptions& o) {
   SamplerResult r;
   r.steps_kept = kept;
   r.acceptance = double(accepted) / (nw * kept);
+  check_acceptance(r.acceptance, o.min_acceptance);
   // The autocorrelation sum costs steps x window x walkers: on long chains estimate it on
   // every k-th step (at most 5000) and scale back by k, which overestimates tau only when
   // tau < k (then the chain is hundreds of tau long anyway).

@@ -9,6 +9,13 @@
 // The integrated autocorrelation time tau follows emcee (walker-averaged autocorrelation,
 // Sokal's automatic window M >= 5 tau; on every k-th step of chains longer than 5000 steps);
 // a chain shorter than 50 tau is flagged.
+//
+// The walkers start in a small ball at the posterior's own scale: the grid's estimate
+// (posterior_grid) of <x> and sigma_x, spread by a tenth of its 16-84 half-widths. Moments
+// would fail where the grid does not: identical values give a sample variance of 0, so
+// every walker would start at sigma_x = 0 with one <x>, and none could ever move.
+// A chain whose acceptance after burn-in is below min_acceptance did not explore the
+// posterior: an error, not a result.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -25,6 +32,7 @@ struct SamplerOptions {
   double stretch = 2.0;            // a
   std::uint64_t seed = 1;
   DispersionPrior prior = DispersionPrior::flat;
+  double min_acceptance = 0.05;  // below: std::runtime_error
 };
 
 struct SamplerResult {
@@ -37,6 +45,10 @@ struct SamplerResult {
   bool long_enough = false;               // steps_kept >= 50 max tau
 };
 
+// Starts at `start`, the grid's summary of the same posterior (a parameter whose interval
+// has no width starts at the data's scale instead: the values' mean, the rms error).
+SamplerResult sample_posterior(const Measurements& m, const SamplerOptions& options, const PosteriorSummary& start);
+// Starts at the estimate of a coarse posterior_grid of the same prior.
 SamplerResult sample_posterior(const Measurements& m, const SamplerOptions& options);
 
 // chains[w][t]: one parameter of walker w at step t.

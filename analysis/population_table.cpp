@@ -147,10 +147,9 @@ void gather_seeds(const CsvTable& t, const std::vector<std::size_t>& rows, bool 
   }
 }
 
-}  // namespace
-
-std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column,
-                                      SeedHandling seeds) {
+// The groups of the table, each with all its streams (seeds merged with `separate`).
+std::vector<Group> all_groups(const CsvTable& t, const std::string& group_column, const std::string& value_column,
+                              SeedHandling seeds) {
   const std::string err_column = error_column(t, value_column);
   const int g = t.column(group_column), v = t.column(value_column), e = t.column(err_column);
   const int name = t.column("name");
@@ -181,11 +180,40 @@ std::vector<Group> group_measurements(const CsvTable& t, const std::string& grou
   if (groups.empty()) throw std::runtime_error(t.source + ": no rows");
   if (has_seed_column(t))
     for (std::size_t k = 0; k < groups.size(); ++k) gather_seeds(t, rows[k], seeds == SeedHandling::separate, groups[k]);
+  return groups;
+}
+
+// "2 streams with w_pc (seeds merged)": what a group has, for the messages.
+std::string stream_count(const Group& g, const std::string& value_column, SeedHandling seeds) {
+  return std::to_string(g.m.size()) + " stream" + (g.m.size() == 1 ? "" : "s") + " with " + value_column +
+         (seeds == SeedHandling::separate ? " (seeds merged)" : "");
+}
+
+}  // namespace
+
+Grouping group_streams(const CsvTable& t, const std::string& group_column, const std::string& value_column,
+                       SeedHandling seeds) {
+  Grouping out;
+  std::string too_few;  // every group's count, for the error when none can be fitted
+  for (auto& g : all_groups(t, group_column, value_column, seeds)) {
+    if (g.m.size() >= 3) {
+      out.groups.push_back(std::move(g));
+      continue;
+    }
+    const std::string count = stream_count(g, value_column, seeds);
+    too_few += (too_few.empty() ? "group '" : ", group '") + g.name + "' has " + count;
+    out.skipped.push_back({std::move(g), count + "; eq. 1 needs at least 3"});
+  }
+  if (out.groups.empty()) throw std::runtime_error(t.source + ": no group to fit: " + too_few + "; eq. 1 needs at least 3 per group");
+  return out;
+}
+
+std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column,
+                                      SeedHandling seeds) {
+  const auto groups = all_groups(t, group_column, value_column, seeds);
   for (const auto& gr : groups)
     if (gr.m.size() < 3)
-      throw std::runtime_error(t.source + ": group '" + gr.name + "' has " + std::to_string(gr.m.size()) + " stream" +
-                               (gr.m.size() == 1 ? "" : "s") + " with " + value_column +
-                               (seeds == SeedHandling::separate ? " (seeds merged)" : "") +
+      throw std::runtime_error(t.source + ": group '" + gr.name + "' has " + stream_count(gr, value_column, seeds) +
                                "; eq. 1 needs at least 3 per group");
   return groups;
 }

@@ -59,11 +59,26 @@ struct Group {
   std::vector<SeedPoint> seeds;
 };
 
+// A group with fewer than 3 streams (after merging seeds): too few for eq. 1, so left out
+// of a fit and named, as in a suite whose runs are not all finished.
+struct SkippedGroup {
+  Group group;
+  std::string reason;  // "2 streams with w_pc; eq. 1 needs at least 3"
+};
+struct Grouping {
+  std::vector<Group> groups;          // >= 3 streams each, in order of first appearance
+  std::vector<SkippedGroup> skipped;  // the others, in the same order
+};
+
 // The rows grouped by `group_column` (in order of first appearance), each with the values
 // of `value_column` and their uncertainties `value_column`_err (> 0; for a suffixed column
-// such as w_pc_10deg also w_pc_err_10deg). Throws on a missing
-// column, a value that is not a finite number (an empty cell pair is a run without a stream, left out), an uncertainty <= 0, or a group of fewer
-// than 3 streams (after merging seeds).
+// such as w_pc_10deg also w_pc_err_10deg). Throws on a missing column, a value that is not
+// a finite number (an empty cell pair is a run without a stream, left out), an
+// uncertainty <= 0, or when no group has 3 streams; smaller groups are in `skipped`.
+Grouping group_streams(const CsvTable& t, const std::string& group_column, const std::string& value_column,
+                       SeedHandling seeds = SeedHandling::intrinsic);
+
+// As group_streams, but every group must have 3 streams: throws naming the first that has fewer.
 std::vector<Group> group_measurements(const CsvTable& t, const std::string& group_column, const std::string& value_column,
                                       SeedHandling seeds = SeedHandling::intrinsic);
 

@@ -213,3 +213,59 @@ TEST_CASE("the grid is converged in its resolution when sigma_x runs to 0", "[po
   CHECK(std::abs(a.summary.dispersion.p16 - b.summary.dispersion.p16) < 0.01 * width);
   CHECK(std::abs(a.summary.dispersion.p84 - b.summary.dispersion.p84) < 0.01 * width);
 }
+
+TEST_CASE("identical values: the sampler starts at the grid's scale and finds the grid's sigma_x", "[population]") {
+  // A sample variance of 0 once started every walker at sigma_x = 0 with one <x>, where none
+  // could move: sigma_x 0 [0, 0] at acceptance 0 beside the grid's 10 [2.6, 39].
+  const Measurements m{{100, 100, 100}, {10, 10, 10}};
+  for (auto prior : {DispersionPrior::flat, DispersionPrior::jeffreys}) {
+    const auto [g, s] = fit_both(m, prior, 40000);
+    std::printf("identical values (%s): grid sigma_x %.3g [%.3g, %.3g], sampler %.3g [%.3g, %.3g]; grid <x> %.4g [%.4g, "
+                "%.4g], sampler %.4g [%.4g, %.4g]; acceptance %.2f, tau %.1f/%.1f, n_eff %.0f\n",
+                prior_name(prior), g.summary.dispersion.median, g.summary.dispersion.p16, g.summary.dispersion.p84,
+                s.summary.dispersion.median, s.summary.dispersion.p16, s.summary.dispersion.p84, g.summary.mean.median,
+                g.summary.mean.p16, g.summary.mean.p84, s.summary.mean.median, s.summary.mean.p16, s.summary.mean.p84,
+                s.acceptance, s.tau_mean, s.tau_dispersion, s.effective_samples);
+    CHECK(s.acceptance > 0.2);
+    CHECK(s.long_enough);
+    // As for 3 streams above: 4 Monte Carlo errors of each quantile, from the 16-84
+    // half-widths on its side (the marginals are skewed) and the effective sample size.
+    for (const auto& [sampled, exact] : {std::pair{s.summary.mean, g.summary.mean}, std::pair{s.summary.dispersion, g.summary.dispersion}}) {
+      const double lower = exact.median - exact.p16, upper = exact.p84 - exact.median;
+      CHECK(lower > 0);
+      CHECK(std::abs(sampled.median - exact.median) < 4 * quantile_error(0.5, 0.5 * (lower + upper), s.effective_samples));
+      CHECK(std::abs(sampled.p16 - exact.p16) < 4 * quantile_error(0.16, lower, s.effective_samples));
+      CHECK(std::abs(sampled.p84 - exact.p84) < 4 * quantile_error(0.84, upper, s.effective_samples));
+    }
+  }
+}
+
+TEST_CASE("a start without a scale falls back to the errors' scale, never to zero", "[population]") {
+  // No estimate at all (every quantile 0): the walkers start at the values' mean and at
+  // sigma_x ~ rms delta, and still reach the grid's answer.
+  const Measurements m{{100, 100, 100}, {10, 10, 10}};
+  GridOptions go;
+  const auto g = posterior_grid(m, go);
+  SamplerOptions so;
+  so.steps = 40000;
+  const auto s = sample_posterior(m, so, PosteriorSummary{});
+  CHECK(s.acceptance > 0.2);
+  const auto& exact = g.summary.dispersion;
+  const double lower = exact.median - exact.p16, upper = exact.p84 - exact.median;
+  CHECK(std::abs(s.summary.dispersion.median - exact.median) < 4 * quantile_error(0.5, 0.5 * (lower + upper), s.effective_samples));
+  CHECK(std::abs(s.summary.mean.median - 100) < 4 * quantile_error(0.5, 0.5 * (g.summary.mean.p84 - g.summary.mean.p16), s.effective_samples));
+}
+
+TEST_CASE("a chain that accepts fewer than 5% of its moves is an error, not a result", "[population]") {
+  const auto m = draw_population(20, 50, 5, 1, 3, 13);
+  SamplerOptions so;
+  so.steps = 400;
+  so.stretch = 1e6;  // proposals up to 10^6 times the walkers' separation: nearly all rejected
+  CHECK_THROWS_WITH(sample_posterior(m, so), Catch::Contains("acceptance") && Catch::Contains("is below 0.05"));
+  // The check itself, on a healthy chain: its threshold is the option.
+  so.stretch = 2;
+  const double acceptance = sample_posterior(m, so).acceptance;
+  CHECK(acceptance > 0.2);
+  so.min_acceptance = acceptance + 0.01;
+  CHECK_THROWS_WITH(sample_posterior(m, so), Catch::Contains("the walkers did not explore the posterior"));
+}

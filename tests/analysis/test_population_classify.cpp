@@ -116,3 +116,22 @@ TEST_CASE("classification refuses statistics no population knows and bad uncerta
   CHECK_THROWS_WITH(classify({"x", {{"w_pc", {100, -1}}}}, pops, {}), Catch::Contains("non-negative uncertainty"));
   CHECK_THROWS_WITH(classify({"x", {{"w_pc", {NAN, 1}}}}, pops, {}), Catch::Contains("finite value"));
 }
+
+TEST_CASE("a population of zero variance is refused, naming it and the statistic", "[population]") {
+  // What a sampler stuck at sigma_x = 0 once wrote: with an exact measurement every
+  // population had zero likelihood, reported as "the prior gives every population zero weight".
+  Population stuck = point_population("flat", 100, 0, 35, 3, 2.0, 0.3);
+  const std::vector<Population> pops = {point_population("SCo", 260, 25, 35, 3, 2.0, 0.3), stuck};
+  const Observation exact{"x", {{"w_pc", {100, 0}}}};
+  CHECK_THROWS_WITH(classify(exact, pops, {}), Catch::Contains("population 'flat'") && Catch::Contains("sigma_x of w_pc is 0"));
+  CHECK_THROWS_WITH(check_population(stuck), Catch::Contains("zero variance"));
+  // A zero (or NaN) among the posterior samples is refused too, by its index.
+  Population sampled = point_population("SCu", 745, 30, 110, 5, 5.5, 0.5);
+  sampled.statistics["sigma_lz"].mean_samples = {110, 111, 109};
+  sampled.statistics["sigma_lz"].dispersion_samples = {5, 0, 4};
+  CHECK_THROWS_WITH(check_population(sampled), Catch::Contains("population 'SCu'") && Catch::Contains("sigma_lz (sample 2)"));
+  sampled.statistics["sigma_lz"].dispersion_samples = {5, NAN, 4};
+  CHECK_THROWS_WITH(check_population(sampled), Catch::Contains("sigma_x of sigma_lz (sample 2) is nan"));
+  sampled.statistics["sigma_lz"].dispersion_samples = {5, 6, 4};
+  CHECK_NOTHROW(check_population(sampled));
+}

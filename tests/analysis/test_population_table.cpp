@@ -63,3 +63,29 @@ TEST_CASE("results tables: a run without a stream (empty cells, as suite collect
   CHECK_THROWS_WITH(group_measurements(read_csv(few), "model", "w_pc"), Catch::Contains("has 2 streams"));
   std::filesystem::remove(path), std::filesystem::remove(ok), std::filesystem::remove(few);
 }
+
+TEST_CASE("results tables: groups of fewer than 3 streams are left out and named, unless no group has 3", "[population]") {
+  const gcstream::test::TempDir dir("population-table");
+  // A suite half finished: SCo has its three streams, SCu two and a run without one.
+  const auto half = dir.write("half.csv",
+                              "name,model,w_pc,w_pc_err\n"
+                              "a,SCo,100,10\nb,SCu,700,70\nc,SCo,110,11\nd,SCu,720,72\ne,SCu,,\nf,SCo,120,12\n");
+  const auto t = read_csv(half);
+  const auto grouping = group_streams(t, "model", "w_pc");
+  REQUIRE(grouping.groups.size() == 1);
+  CHECK(grouping.groups[0].name == "SCo");
+  CHECK(grouping.groups[0].m.size() == 3);
+  REQUIRE(grouping.skipped.size() == 1);
+  CHECK(grouping.skipped[0].group.name == "SCu");
+  CHECK(grouping.skipped[0].group.m.size() == 2);
+  CHECK(grouping.skipped[0].group.without_value == std::vector<std::string>{"e"});
+  CHECK(grouping.skipped[0].reason == "2 streams with w_pc; eq. 1 needs at least 3");
+  // The strict form still refuses the table.
+  CHECK_THROWS_WITH(group_measurements(t, "model", "w_pc"), Catch::Contains("group 'SCu' has 2 streams"));
+  // No group to fit: an error naming every group's count.
+  const auto none = dir.write("none.csv", "name,model,w_pc,w_pc_err\na,SCo,100,10\nb,SCu,700,70\nc,SCo,110,11\n");
+  CHECK_THROWS_WITH(group_streams(read_csv(none), "model", "w_pc"),
+                    Catch::Contains("no group to fit") && Catch::Contains("group 'SCo' has 2 streams") &&
+                        Catch::Contains("group 'SCu' has 1 stream with w_pc"));
+  std::filesystem::remove(half), std::filesystem::remove(none);
+}

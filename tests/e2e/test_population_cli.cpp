@@ -177,20 +177,19 @@ TEST_CASE("population and classify refuse bad input with one line and a non-zero
   struct Case {
     std::string args, message;
   };
-  // Only two SCu rows: fewer than 3 streams in a group.
+  // Only two rows of every model: no group has the 3 streams eq. 1 needs.
   {
     std::stringstream in(text);
     std::string two;
-    int scu = 0;
     for (std::string l; std::getline(in, l);)
-      if (l.rfind("SCu_", 0) != 0 || ++scu <= 2) two += l + "\n";
+      if (l.find("_2,") == std::string::npos && l.find("_3,") == std::string::npos) two += l + "\n";
     std::ofstream(dir / "two.csv") << two;
   }
   const std::vector<Case> cases = {
       {"population " + variant("nostat.csv", "sigma_vlos,sigma_vlos_err", "sv,sv_err"), "no column 'sigma_vlos'"},
       {"population " + good.string() + " --group-by subhalo", "no group column 'subhalo'"},
       {"population " + good.string() + " --segment-deg 20", "no column 'w_pc_20deg'"},
-      {"population " + (dir / "two.csv").string(), "group 'SCu' has 2 streams"},
+      {"population " + (dir / "two.csv").string(), "no group to fit: group 'in_situ' has 2 streams"},
       {"population " + edit_cell("zero.csv", 4, "0"), "uncertainties must be positive"},
       {"population " + edit_cell("neg.csv", 6, "-3"), "uncertainties must be positive"},
       {"population " + edit_cell("nan.csv", 7, "nan"), "is not a finite number"},
@@ -211,5 +210,80 @@ TEST_CASE("population and classify refuse bad input with one line and a non-zero
     CHECK(lines(r.err) == 1);
     CHECK(r.err.find(c.message) != std::string::npos);
   }
+  fs::remove_all(dir.parent_path());
+}
+
+TEST_CASE("population fits the groups of 3 or more streams and names those it leaves out", "[e2e][population]") {
+  // A suite half finished: SCo has its streams, SCu only two and a run without one yet.
+  const fs::path dir = scratch("half");
+  const fs::path csv = dir / "results.csv";
+  std::ofstream(csv) << "name,model,w_pc,w_pc_err\n"
+                        "SCo_0,SCo,250,25\nSCo_1,SCo,270,27\nSCo_2,SCo,262,26\nSCo_3,SCo,240,24\n"
+                        "SCu_0,SCu,740,74\nSCu_1,SCu,760,76\nSCu_2,SCu,,\n";
+  const auto r = gcstream("population " + csv.string() + " --statistics w_pc --json -");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto doc = nlohmann::json::parse(r.out);
+  REQUIRE(doc.size() == 2);
+  CHECK(doc[0]["group"] == "SCo");
+  CHECK(doc[0]["skipped"] == false);
+  CHECK(doc[0]["n"] == 4);
+  CHECK(doc[0]["dispersion_median"].get<double>() > 0);
+  CHECK(doc[1]["group"] == "SCu");
+  CHECK(doc[1]["skipped"] == true);
+  CHECK(doc[1]["n"] == 2);
+  CHECK(doc[1]["reason"] == "2 streams with w_pc; eq. 1 needs at least 3");
+  CHECK(doc[1]["without_value"] == nlohmann::json::array({"SCu_2"}));
+  CHECK_FALSE(doc[1].contains("mean_median"));
+  // The table names it, and classify reads the JSON past it.
+  const auto line = r.err.find("left out: 2 streams with w_pc; eq. 1 needs at least 3");
+  REQUIRE(line != std::string::npos);
+  CHECK(r.err.substr(r.err.rfind('\n', line) + 1, 4) == "SCu ");
+  const fs::path pops = dir / "populations.json";
+  std::ofstream(pops) << r.out;
+  const auto c = gcstream("classify --w 255+-25 --populations " + pops.string() + " --json -");
+  INFO(c.err);
+  REQUIRE(c.status == 0);
+  CHECK(nlohmann::json::parse(c.out)[0]["most_probable"] == "SCo");
+  fs::remove_all(dir.parent_path());
+}
+
+TEST_CASE("identical values give the grid's sigma_x, and classify refuses a population of zero variance",
+          "[e2e][population]") {
+  const fs::path dir = scratch("identical");
+  const fs::path csv = dir / "results.csv";
+  std::ofstream(csv) << "name,model,w_pc,w_pc_err\na,flat,100,10\nb,flat,100,10\nc,flat,100,10\n";
+  const auto r = gcstream("population " + csv.string() + " --statistics w_pc --steps 40000 --json -");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto rec = nlohmann::json::parse(r.out)[0];
+  const auto& grid = rec["grid"];
+  const double n_eff = rec["sampler"]["effective_samples"].get<double>();
+  std::printf("identical values through gcstream population: sigma_x %.3g [%.3g, %.3g], grid %.3g [%.3g, %.3g]; "
+              "acceptance %.2f, n_eff %.0f\n",
+              rec["dispersion_median"].get<double>(), rec["dispersion_p16"].get<double>(), rec["dispersion_p84"].get<double>(),
+              grid["dispersion_median"].get<double>(), grid["dispersion_p16"].get<double>(), grid["dispersion_p84"].get<double>(),
+              rec["sampler"]["acceptance"].get<double>(), n_eff);
+  CHECK(rec["sampler"]["acceptance"].get<double>() > 0.2);
+  // Within 4 Monte Carlo errors of the median, the Gaussian approximation of the quantile's
+  // error (sqrt(q(1-q)/n_eff) / density) with the grid's 16-84 half-width as the scale.
+  const double half = 0.5 * (grid["dispersion_p84"].get<double>() - grid["dispersion_p16"].get<double>());
+  const double mc = std::sqrt(0.25 / n_eff) * std::sqrt(2 * M_PI) * half;
+  CHECK(std::abs(rec["dispersion_median"].get<double>() - grid["dispersion_median"].get<double>()) < 4 * mc);
+  CHECK(rec["dispersion_p16"].get<double>() > 0);
+  const fs::path pops = dir / "populations.json";
+  std::ofstream(pops) << r.out;
+  CHECK(gcstream("classify --w 100 --populations " + pops.string()).status == 0);
+
+  // A population JSON from a sampler stuck at sigma_x = 0, as it once wrote for this table.
+  auto stuck = nlohmann::json::parse(r.out);
+  stuck[0]["dispersion_median"] = 0;
+  stuck[0]["samples"]["dispersion"] = std::vector<double>(stuck[0]["samples"]["dispersion"].size(), 0.0);
+  std::ofstream(dir / "stuck.json") << stuck.dump();
+  const auto c = gcstream("classify --w 100 --populations " + (dir / "stuck.json").string());
+  CHECK(c.status != 0);
+  CHECK(lines(c.err) == 1);
+  CHECK_THAT(c.err, Catch::Contains("population 'flat'") && Catch::Contains("sigma_x of w_pc is 0") &&
+                        !Catch::Contains("zero weight"));
   fs::remove_all(dir.parent_path());
 }

@@ -71,6 +71,17 @@ std::map<std::string, double> parse_prior(const std::string& text) {
   return prior;
 }
 
+// A JSON array of numbers; null (how a NaN is written) reads as NaN, for check_population.
+std::vector<double> numbers(const json& a, const std::string& where) {
+  if (!a.is_array()) throw std::runtime_error(where + ": samples must be arrays of numbers");
+  std::vector<double> out;
+  for (const auto& v : a) {
+    if (!v.is_null() && !v.is_number()) throw std::runtime_error(where + ": samples must be arrays of numbers");
+    out.push_back(v.is_null() ? std::nan("") : v.get<double>());
+  }
+  return out;
+}
+
 std::vector<Population> read_populations(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the populations file");
@@ -86,16 +97,16 @@ std::vector<Population> read_populations(const std::string& path) {
   for (std::size_t i = 0; i < records.size(); ++i) {
     const json& r = records[i];
     const std::string where = path + ": record " + std::to_string(i + 1);
+    if (r.is_object() && r.value("skipped", false)) continue;  // a group gcstream population left out
     for (const char* key : {"group", "statistic", "mean_median", "dispersion_median"})
       if (!r.is_object() || !r.contains(key) || r[key].is_null()) throw std::runtime_error(where + " lacks '" + key + "'");
     if (!r["group"].is_string() || !r["statistic"].is_string() || !r["mean_median"].is_number() || !r["dispersion_median"].is_number())
       throw std::runtime_error(where + ": group and statistic must be strings, mean_median and dispersion_median numbers");
     PopulationStatistic s;
     s.mean = r["mean_median"].get<double>(), s.dispersion = r["dispersion_median"].get<double>();
-    if (!std::isfinite(s.mean) || !(s.dispersion >= 0)) throw std::runtime_error(where + ": bad mean_median or dispersion_median");
     if (r.contains("samples")) {
-      s.mean_samples = r["samples"].at("mean").get<std::vector<double>>();
-      s.dispersion_samples = r["samples"].at("dispersion").get<std::vector<double>>();
+      s.mean_samples = numbers(r["samples"].value("mean", json()), where);
+      s.dispersion_samples = numbers(r["samples"].value("dispersion", json()), where);
       if (s.mean_samples.size() != s.dispersion_samples.size())
         throw std::runtime_error(where + ": samples of the mean and the dispersion differ in number");
     }
@@ -104,6 +115,15 @@ std::vector<Population> read_populations(const std::string& path) {
     if (it == pops.end())
       it = pops.insert(pops.end(), Population{group, r.contains("kind") ? r["kind"].get<std::string>() : population_kind(group), {}});
     it->statistics[r["statistic"].get<std::string>()] = std::move(s);
+  }
+  if (pops.empty()) throw std::runtime_error(path + ": every record is a group left out (skipped); no population to compare with");
+  // Refused here, with the file, rather than as every population's zero weight later.
+  for (const auto& p : pops) {
+    try {
+      check_population(p);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(path + ": " + e.what());
+    }
   }
   return pops;
 }

@@ -1,6 +1,7 @@
 // gcstream population RESULTS.csv|SUITE_DIR: the eq. 1 fit (mean <x> and intrinsic
 // dispersion sigma_x) of w, sigma_Lz and sigma_vlos per group of a results table, by the
-// ensemble sampler and on the reference grid; with --plot, the comparison figure.
+// ensemble sampler and on the reference grid; with --plot, the comparison figure. Groups
+// of fewer than 3 streams (a suite not yet finished) are left out and named.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "analysis/population.h"
 #include "analysis/population_classify.h"
@@ -49,6 +51,18 @@ nlohmann::json interval_json(const PosteriorSummary& s) {
           {"dispersion_p16", s.dispersion.p16},    {"dispersion_p84", s.dispersion.p84}};
 }
 
+// The grid, and the sampler started at the grid's estimate; an error names the group.
+std::pair<PosteriorGrid, SamplerResult> fit_posterior(const Group& g, const std::string& statistic, const SamplerOptions& so,
+                                                     const GridOptions& go) {
+  try {
+    auto grid = posterior_grid(g.m, go);
+    auto s = sample_posterior(g.m, so, grid.summary);
+    return {std::move(grid), std::move(s)};
+  } catch (const std::exception& e) {
+    throw std::runtime_error("group '" + g.name + "' " + statistic + ": " + e.what());
+  }
+}
+
 // The fit of one group and statistic: the sampler's summary as the headline (the paper's
 // method), the grid's beside it, the diagnostics and thinned samples for classify.
 nlohmann::json fit_group(const Group& g, const std::string& statistic, const std::string& column,
@@ -58,8 +72,7 @@ nlohmann::json fit_group(const Group& g, const std::string& statistic, const std
   GridOptions go;
   go.prior = so.prior;
   go.cells = c.grid_cells;
-  const auto grid = posterior_grid(g.m, go);
-  const auto s = sample_posterior(g.m, so);
+  const auto [grid, s] = fit_posterior(g, statistic, so, go);
   const double tau = std::max(s.tau_mean, s.tau_dispersion);
   if (!s.long_enough)
     std::fprintf(stderr,
@@ -73,7 +86,7 @@ nlohmann::json fit_group(const Group& g, const std::string& statistic, const std
   std::fprintf(table, "%-12s %-10s %4zu  %-28s %-28s grid %-9.4g %-9.4g tau %5.1f  acc %.2f\n", g.name.c_str(),
                statistic.c_str(), g.m.size(), mean, disp, grid.summary.mean.median, grid.summary.dispersion.median, tau,
                s.acceptance);
-  nlohmann::json r = {{"group", g.name}, {"statistic", statistic}, {"column", column}, {"n", g.m.size()}};
+  nlohmann::json r = {{"group", g.name}, {"statistic", statistic}, {"column", column}, {"n", g.m.size()}, {"skipped", false}};
   r.update(interval_json(s.summary));
   r["prior"] = c.prior;
   r["segment_deg"] = c.segment_deg;
@@ -97,10 +110,29 @@ nlohmann::json fit_group(const Group& g, const std::string& statistic, const std
   return r;
 }
 
+// A group too small to fit: a line in the table and a record without a fit, so that the
+// JSON names it too (classify passes over it).
+nlohmann::json skipped_group(const SkippedGroup& sk, const std::string& statistic, const std::string& column, std::FILE* table) {
+  const Group& g = sk.group;
+  std::fprintf(table, "%-12s %-10s %4zu  left out: %s\n", g.name.c_str(), statistic.c_str(), g.m.size(), sk.reason.c_str());
+  return {{"group", g.name}, {"statistic", statistic}, {"column", column}, {"n", g.m.size()},
+          {"skipped", true},  {"reason", sk.reason},       {"without_value", g.without_value}};
+}
+
+// The runs of a group without a value of `column`, named in the table.
+void print_without_value(const Group& g, const std::string& column, std::FILE* table) {
+  if (g.without_value.empty()) return;
+  std::string names;
+  for (const auto& n : g.without_value) names += (names.empty() ? "" : ", ") + n;
+  std::fprintf(table, "%s: %zu without %s (no stream, or not finished) left out: %s\n", g.name.c_str(), g.without_value.size(),
+               column.c_str(), names.c_str());
+}
+
 void draw_figure(const PopulationCommand& c, const nlohmann::json& records, const nlohmann::json& points) {
   fs::create_directories(c.plot);
   nlohmann::json doc = {{"group_by", c.group_by}, {"segment_deg", c.segment_deg}, {"points", points}, {"records", nlohmann::json::array()}};
   for (auto r : records) {
+    if (r["skipped"] == true) continue;
     r.erase("samples");
     doc["records"].push_back(r);
   }
@@ -125,19 +157,19 @@ nlohmann::json run_population(const PopulationCommand& c) {
     if (std::find(known.begin(), known.end(), statistic) == known.end())
       throw std::runtime_error("unknown statistic '" + statistic + "' (w_pc, sigma_lz or sigma_vlos)");
     const std::string column = statistic_column(table_file, statistic, c.segment_deg);
-    for (const auto& g : group_measurements(table_file, c.group_by, column, parse_seed_handling(c.seeds))) {
-      if (!g.without_value.empty()) {
-        std::string names;
-        for (const auto& n : g.without_value) names += (names.empty() ? "" : ", ") + n;
-        std::fprintf(table, "%s: %zu without %s (no stream, or not finished) left out: %s\n", g.name.c_str(),
-                     g.without_value.size(), column.c_str(), names.c_str());
-      }
+    const auto grouping = group_streams(table_file, c.group_by, column, parse_seed_handling(c.seeds));
+    for (const auto& g : grouping.groups) {
+      print_without_value(g, column, table);
       records.push_back(fit_group(g, statistic, column, c, table));
       for (const auto& p : g.seeds)
         std::fprintf(table, "%s %s: %zu seeds of %s: mean %.4g +- %.3g, scatter between seeds %.3g\n", g.name.c_str(),
                      column.c_str(), p.summary.n, p.point.empty() ? "one grid point" : p.point.c_str(), p.summary.mean,
                      p.summary.mean_err, p.summary.scatter);
       points.push_back({{"group", g.name}, {"statistic", statistic}, {"name", g.stream_names}, {"value", g.m.x}, {"err", g.m.err}});
+    }
+    for (const auto& sk : grouping.skipped) {
+      print_without_value(sk.group, column, table);
+      records.push_back(skipped_group(sk, statistic, column, table));
     }
   }
   if (!c.plot.empty()) draw_figure(c, records, points);
@@ -170,9 +202,10 @@ Action add_population_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--grid-cells", c->grid_cells, "Cells per axis of the reference grid (default 200)")->check(CLI::Range(20, 4000));
   add_json_option(sub, c->json,
-                  "one record per group and statistic (group, statistic, n, mean_median, mean_p16, mean_p84, "
+                  "one record per group and statistic (group, statistic, n, skipped, mean_median, mean_p16, mean_p84, "
                   "dispersion_median, dispersion_p16, dispersion_p84, grid, sampler, samples, seed_handling, "
-                  "seed_points, seed_scatter)");
+                  "seed_points, seed_scatter); a group of fewer than 3 streams is left out, its record "
+                  "skipped: true with n, reason and without_value");
   sub->add_option("--plot", c->plot, "Write the comparison figure population_comparison.png (and its data) to DIR");
   sub->add_option("--python", c->python, "Python 3 with matplotlib and numpy (default /usr/bin/python3)");
   sub->add_option("--scripts", c->scripts, "Folder of plot_population.py (default: this source tree's tools/)");
