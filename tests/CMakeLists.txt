@@ -60,5 +60,13 @@ target_link_libraries(test_suite_e2e PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_suite_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_suite_e2e gcstream)
 
+# The suite fault drill (tools/suite-fault-drill): runs killed, the executor killed, a status
+# truncated, a second executor refused; every final state bitwise an undisturbed suite's.
+# Suite machinery only: CI runs it in the PoCL pass (tools/ci-passes leaves it out of the others).
+add_test(NAME suite.fault_drill COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/suite-fault-drill
+         --gcstream $<TARGET_FILE:gcstream> --seed 3 --kills 4)
+set_tests_properties(suite.fault_drill PROPERTIES LABELS fault_drill TIMEOUT 900
+                     ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache;POCL_SIGFPE_HANDLER=0")
+
 # pynbody, yt, astropy and gala on gcstream's outputs (tests/python/CMakeLists.txt).
 add_subdirectory(python)
