@@ -200,12 +200,28 @@ void write_part_type(const Ctx& c, hid_t file, int t, const Snapshot& s, const s
   write_dataset(c, g, name, "ComponentID", H5T_NATIVE_UINT8, comp.data(), n, 1, none);
 }
 
+// The units a file is written in, in cgs: kpc, km/s and `mass_unit_msun` Msun.
+struct FileUnits {
+  double length_cm, mass_g, velocity_cm_per_s;
+  explicit FileUnits(double mass_unit_msun)
+      : length_cm(units::length_in_cm), mass_g(mass_unit_msun * units::mass_in_g),
+        velocity_cm_per_s(units::velocity_in_cm_per_s) {}
+  double time_s() const { return length_cm / velocity_cm_per_s; }
+  // G in these units, U_L U_V^2 / U_M (4.300917e-6 * 1e10 = 43009.17 for 1e10 Msun):
+  // this code's G (kpc (km/s)^2 / Msun) converted with the unit values written above, so
+  // that G M / r of the stored values is a potential in U_V^2, as GADGET's G is.
+  double G() const {
+    const double v = units::velocity_in_cm_per_s / velocity_cm_per_s;
+    return units::G * (mass_g / units::mass_in_g) * (units::length_in_cm / length_cm) * v * v;
+  }
+};
+
 // The units in the Units group (GADGET-2/3, SWIFT, yt) and in Parameters (GADGET-4).
-void write_units(const Ctx& c, hid_t group, const std::string& where, double mass_unit_msun, bool with_time) {
-  write_attr(c, group, where, "UnitLength_in_cm", units::length_in_cm);
-  write_attr(c, group, where, "UnitMass_in_g", mass_unit_msun * units::mass_in_g);
-  write_attr(c, group, where, "UnitVelocity_in_cm_per_s", units::velocity_in_cm_per_s);
-  if (with_time) write_attr(c, group, where, "UnitTime_in_s", units::length_in_cm / units::velocity_in_cm_per_s);
+void write_units(const Ctx& c, hid_t group, const std::string& where, const FileUnits& u, bool with_time) {
+  write_attr(c, group, where, "UnitLength_in_cm", u.length_cm);
+  write_attr(c, group, where, "UnitMass_in_g", u.mass_g);
+  write_attr(c, group, where, "UnitVelocity_in_cm_per_s", u.velocity_cm_per_s);
+  if (with_time) write_attr(c, group, where, "UnitTime_in_s", u.time_s());
 }
 
 // The softening of type t as GADGET-4 states it: class t with one length, when every
@@ -237,13 +253,14 @@ void write_parameters(const Ctx& c, hid_t file, const Snapshot& s,
   for (const auto& [key, value] : s.parameters) write_attr(c, g, "Parameters", key.c_str(), value);
   write_attr(c, g, "Parameters", "Code", std::string("gcstream"));
   write_attr(c, g, "Parameters", "CodeVersion", std::string(GCSTREAM_VERSION));
-  write_attr(c, g, "Parameters", "G", units::G);
+  const FileUnits file_units(mass_unit_msun);
+  write_attr(c, g, "Parameters", "G", file_units.G());  // in the file's units, written below
   // GADGET-4's metadata, which pynbody reads from here rather than from the Header:
   // no cosmology (h = 1, a = 1), physical units, the time in Gyr, the softenings.
   write_attr(c, g, "Parameters", "HubbleParam", 1.0);
   for (const char* zero : {"Omega0", "OmegaLambda", "OmegaBaryon", "BoxSize"}) write_attr(c, g, "Parameters", zero, 0.0);
   write_attr_int(c, g, "Parameters", "ComovingIntegrationOn", 0);
-  write_units(c, g, "Parameters", mass_unit_msun, false);
+  write_units(c, g, "Parameters", file_units, false);
   write_attr(c, g, "Parameters", "Time_GYR", s.time * units::time_unit_gyr);
   write_softening_classes(c, g, s, by_type);
 }
@@ -266,7 +283,7 @@ std::vector<unsigned char> build_image(const Ctx& c, const std::string& name, co
     if (!by_type[t].empty()) write_part_type(c, file, t, s, by_type[t], mass_unit_msun);
   {
     Id u = create_group(c, file, "Units");
-    write_units(c, u, "Units", mass_unit_msun, true);
+    write_units(c, u, "Units", FileUnits(mass_unit_msun), true);
   }
   write_parameters(c, file, s, by_type, mass_unit_msun);
   if (extra) extra(file);
@@ -391,7 +408,29 @@ struct UnitScale {
   double length = 1, velocity = 1, mass = 1, time = 1;
 };
 
-UnitScale read_units(const Ctx& c, hid_t file, std::vector<std::string>& notes) {
+// What --units NAME declares, in cgs (see SnapshotUnits).
+struct DeclaredUnits {
+  double length_cm, mass_g, velocity_cm_per_s;
+  const char* summary;
+};
+
+DeclaredUnits declared_units(SnapshotUnits u) {
+  const double L = units::length_in_cm, V = units::velocity_in_cm_per_s;
+  if (u == SnapshotUnits::gadget) return {L, 1e10 * units::mass_in_g, V, "1e10 Msun, kpc, km/s, time in kpc/(km/s)"};
+  return {L, units::mass_in_g, V, "Msun, kpc, km/s, time in kpc/(km/s)"};
+}
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.7g", x);
+  return buf;
+}
+
+// The file's units. `refuse_missing`: a file with particle groups whose units are missing
+// (all or some) is refused unless `declared` gives them; a `declared` that disagrees
+// with the file's own units is refused as well.
+UnitScale read_units(const Ctx& c, hid_t file, SnapshotUnits declared, bool refuse_missing,
+                     std::vector<std::string>& notes) {
   // Looks for one of `names` in Units, then Parameters (GADGET-4), then Header.
   auto find = [&](std::initializer_list<const char*> names, double& value) {
     for (const char* group : {"Units", "Parameters", "Header"}) {
@@ -408,16 +447,47 @@ UnitScale read_units(const Ctx& c, hid_t file, std::vector<std::string>& notes) 
     return false;
   };
   const double our_time_s = units::length_in_cm / units::velocity_in_cm_per_s;
-  double L = units::length_in_cm, M = units::mass_in_g, V = units::velocity_in_cm_per_s, T = 0;
+  const bool from_file = declared == SnapshotUnits::from_file;
+  const DeclaredUnits d = declared_units(declared);
+  const std::string option = std::string("--units ") + snapshot_units_name(declared);
+  double L = d.length_cm, M = d.mass_g, V = d.velocity_cm_per_s, T = 0;
   const bool has_l = find({"UnitLength_in_cm", "Unit length in cgs (U_L)"}, L);
   const bool has_m = find({"UnitMass_in_g", "Unit mass in cgs (U_M)"}, M);
   bool has_v = find({"UnitVelocity_in_cm_per_s"}, V);
   const bool has_t = find({"UnitTime_in_s", "Unit time in cgs (U_t)"}, T);
   if (!has_v && has_t) V = L / T, has_v = true;  // SWIFT gives time, not velocity
   if (!has_t) T = L / V;
-  if (!has_l || !has_m || !has_v)
-    notes.push_back(std::string("no ") + (!has_l ? "length " : "") + (!has_m ? "mass " : "") +
-                    (!has_v ? "velocity " : "") + "unit in the file: taken as kpc, Msun, km/s");
+  const std::string missing = std::string(!has_l ? "length " : "") + (!has_m ? "mass " : "") + (!has_v ? "velocity " : "");
+  if (!missing.empty() && from_file && refuse_missing) {
+    const std::string how =
+        "declare them with --units gadget (GADGET's 1e10 Msun, kpc, km/s) or --units msun (Msun, kpc, km/s), "
+        "or convert it once: gcstream convert FILE --to gadget --units gadget|msun";
+    if (!has_l && !has_m && !has_v)
+      c.fail("no unit attributes (no Units group, no UnitLength_in_cm, UnitMass_in_g, UnitVelocity_in_cm_per_s in "
+             "Parameters or Header), so its masses and time are ambiguous: " + how);
+    c.fail("no " + missing + "unit in the file (no Unit..._in_... attribute for it in Units, Parameters or Header): " +
+           how);
+  }
+  if (!from_file) {
+    // The file's own units win only when they are the declared ones (within 1 %: GADGET's
+    // classic 1.989e43 g and 3.085678e21 cm are this code's Msun and kpc to 3e-4).
+    std::string clash;
+    auto check = [&](bool has, double file_value, double declared_value, const char* name) {
+      if (has && !(std::fabs(file_value / declared_value - 1) <= 0.01))
+        clash += std::string(clash.empty() ? "" : ", ") + name + " = " + number(file_value) + " (" + option +
+                 ": " + number(declared_value) + ")";
+    };
+    check(has_l, L, d.length_cm, "UnitLength_in_cm");
+    check(has_m, M, d.mass_g, "UnitMass_in_g");
+    check(has_v, V, d.velocity_cm_per_s, "UnitVelocity_in_cm_per_s");
+    if (!clash.empty())
+      c.fail("the file's own units disagree with " + option + ": " + clash +
+             "; leave --units out to read it in its own units");
+    if (!has_l && !has_m && !has_v)
+      notes.push_back(std::string("no unit attributes in the file: read in ") + option + " (" + d.summary + ")");
+    else if (!missing.empty())
+      notes.push_back("no " + missing + "unit in the file: taken from " + option + " (" + d.summary + ")");
+  }
   // Ratios of equal numbers are exactly 1, so files in this code's units read back
   // bitwise; a ratio within rounding of a power of ten (this code's snapshots store
   // masses in 1e10 Msun) is taken as that power, so they read back within one ulp.
@@ -551,9 +621,12 @@ void require_finite(const Ctx& c, const std::vector<double>& v, const std::strin
     if (!std::isfinite(v[i])) c.fail(what + " has a NaN or infinite value (entry " + std::to_string(i) + ")");
 }
 
-Snapshot read_file(const Ctx& c, hid_t file) {
+Snapshot read_file(const Ctx& c, hid_t file, SnapshotUnits declared) {
   Snapshot s;
-  const UnitScale scale = read_units(c, file, s.notes);
+  // Without particle groups the file is refused below for that, whatever its units.
+  bool has_part_types = false;
+  for (int t = 0; t < num_part_types; ++t) has_part_types = has_part_types || has_link(file, type_group(t));
+  const UnitScale scale = read_units(c, file, declared, has_part_types, s.notes);
   const Cosmology cosmo = read_cosmology(c, file, s.notes);
 
   std::vector<double> mass_table(num_part_types, 0.0), header_count;
@@ -729,11 +802,20 @@ void write_snapshot(const std::string& path, const Snapshot& s) {
   write_file(path, s, nullptr, snapshot_mass_unit_msun);
 }
 
-Snapshot read_snapshot(const std::string& path) {
+const char* snapshot_units_name(SnapshotUnits u) {
+  switch (u) {
+    case SnapshotUnits::gadget: return "gadget";
+    case SnapshotUnits::msun: return "msun";
+    case SnapshotUnits::from_file: break;
+  }
+  return "from_file";
+}
+
+Snapshot read_snapshot(const std::string& path, SnapshotUnits declared) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const Ctx c{"cannot read snapshot '" + path + "'"};
   Id file = open_for_read(c, path);
-  return read_file(c, file);
+  return read_file(c, file, declared);
 }
 
 }  // namespace gcstream::io

@@ -24,19 +24,35 @@ enum class Component : std::uint8_t { dark_matter = 1, stellar_halo = 3, cluster
 
 inline constexpr int num_part_types = 6;  // GADGET's PartType0..5
 
+// The units that read_snapshot takes for a file without unit attributes (neither a
+// Units group nor GADGET-4's UnitLength_in_cm / UnitMass_in_g / UnitVelocity_in_cm_per_s
+// in Parameters), which it otherwise refuses: the CLI's --units gadget|msun. Both have
+// lengths in kpc, velocities in km/s and Header/Time in kpc/(km/s) (0.977792 Gyr, the
+// unit length / unit velocity that GADGET's time unit is); they differ in the mass unit
+// of Masses and Header/MassTable.
+enum class SnapshotUnits {
+  from_file,  // the file's own unit attributes; none: refused
+  gadget,     // GADGET's classic units: masses in 1e10 Msun
+  msun,       // masses in Msun (this code's internal units)
+};
+
+// "gadget", "msun" (the --units values), "from_file".
+const char* snapshot_units_name(SnapshotUnits u);
+
 struct Snapshot {
   Particles particles;
   std::vector<std::uint64_t> ids;
   std::vector<Component> components;
   double time = 0;  // internal units, kpc/(km/s)
   std::vector<std::pair<std::string, std::string>> parameters;  // "Section:key" -> value
-  // Filled by read_snapshot: one line per assumption it made (units taken as
-  // internal, softening missing, ...). Not written.
+  // Filled by read_snapshot: one line per assumption it made (units taken from
+  // `declared`, softening missing, ...). Not written.
   std::vector<std::string> notes;
 };
 
 // The file carries GADGET-4's metadata for pynbody and yt (README, "Snapshots"): no
-// cosmology, units and Time_GYR in Parameters, per-dataset a/h scaling attributes,
+// cosmology, units, G in those units (Parameters/G, kpc (km/s)^2 per mass unit) and
+// Time_GYR in Parameters, per-dataset a/h scaling attributes,
 // softening classes; masses are stored in GADGET's default unit, 1e10 Msun (they
 // read back within one ulp; checkpoints keep Msun and read back bitwise).
 // Writes `s` to `path` via a temporary file in the same directory and a rename, so a
@@ -58,7 +74,10 @@ void write_snapshot(const std::string& path, const Snapshot& s);
 //    with a line in `notes` either way (0 means "let the config decide");
 //  - ComponentID when present, otherwise the part type;
 //  - units converted to kpc, km/s, Msun from the Units group (GADGET or SWIFT names)
-//    or the GADGET-4 Parameters; without either, values are taken as internal (noted);
+//    or the GADGET-4 Parameters (or the Header). A file without them is refused (one line
+//    naming the file and --units), unless `declared` says what it is in (SnapshotUnits);
+//    a file that states only some of them takes the rest from `declared` (noted) and is
+//    otherwise refused; a `declared` that disagrees with the file's own units is refused;
 //  - a comoving run's values (Parameters/ComovingIntegrationOn, SWIFT's Cosmology
 //    "Cosmological run", else a GADGET-2 Header with a redshift or cosmology) made
 //    physical with each dataset's a/h exponents (GADGET-4 a_scaling/h_scaling, EAGLE,
@@ -67,9 +86,9 @@ void write_snapshot(const std::string& path, const Snapshot& s);
 //    that is not comoving no h is applied (a HubbleParam != 1 is noted);
 //  - Parameters attributes as "Section:key" text, except the metadata the writer sets
 //    (Code, G, HubbleParam, units, Time_GYR, softening classes, ...).
-// Errors (missing file, not HDF5, no particles, inconsistent lengths, NaN/inf values)
-// throw std::runtime_error with one line naming the file and the problem.
-Snapshot read_snapshot(const std::string& path);
+// Errors (missing file, not HDF5, no particles, inconsistent lengths, NaN/inf values,
+// no units) throw std::runtime_error with one line naming the file and the problem.
+Snapshot read_snapshot(const std::string& path, SnapshotUnits declared = SnapshotUnits::from_file);
 
 namespace detail {
 // For checkpoint.cpp: write_snapshot that lets `extra` add groups to the open HDF5 file

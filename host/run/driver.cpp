@@ -346,11 +346,13 @@ RunSummary RunDriver::run() {
   install_stop_handlers();
   try {
     if (!s_->read_configuration()) {
-      // Done already: the status says so again (it may have been lost or damaged since).
-      // (This invocation's moment is not the run's time.)
-      s_->earlier_wall_s = previous_wall_seconds(s_->dir);
-      s_->wall0 = Clock::now();
-      s_->write_status("done");
+      // Done already: nothing changes, unless its status was lost or damaged since (then
+      // it says done again; this invocation's moment is not the run's time).
+      if (recorded_state(s_->dir) != "done") {
+        s_->earlier_wall_s = previous_wall_seconds(s_->dir);
+        s_->wall0 = Clock::now();
+        s_->write_status("done");
+      }
       RunSummary sum;
       sum.directory = s_->dir.path();
       sum.t_end_gyr = s_->clock.time_gyr();

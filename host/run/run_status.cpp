@@ -55,4 +55,14 @@ double previous_wall_seconds(const io::RunDirectory& dir) {
   }
 }
 
+std::string recorded_state(const io::RunDirectory& dir) {
+  std::ifstream in(dir.status());
+  if (!in) return "";
+  try {
+    return nlohmann::json::parse(in).at("state").get<std::string>();
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
 }  // namespace gcstream::run

@@ -34,4 +34,7 @@ void write_status(const io::RunDirectory& dir, const RunStatus& s);
 // file is missing or unreadable (a run directory from before status files).
 double previous_wall_seconds(const io::RunDirectory& dir);
 
+// state of the run's status.json; "" when the file is missing or unreadable.
+std::string recorded_state(const io::RunDirectory& dir);
+
 }  // namespace gcstream::run

@@ -42,6 +42,7 @@ UNITS = ["UnitLength_in_cm", "UnitMass_in_g", "UnitVelocity_in_cm_per_s", "UnitT
 PARAMETERS = {"HubbleParam": 1.0, "Omega0": 0.0, "OmegaLambda": 0.0, "OmegaBaryon": 0.0, "BoxSize": 0.0,
               "ComovingIntegrationOn": 0, "UnitLength_in_cm": None, "UnitMass_in_g": None,
               "UnitVelocity_in_cm_per_s": None}
+G_CGS = 4.300917e-6 * 3.085677581491367e21 * 1e5 ** 2 / 1.988409870698051e33  # gcstream's G in cgs
 SCALING = ["a_scaling", "h_scaling", "length_scaling", "mass_scaling", "velocity_scaling", "to_cgs"]
 
 
@@ -111,6 +112,14 @@ def check(path):
                     problems.append(f"Parameters/{name} is not positive")
                 elif value is not None and float(p[name]) != value:
                     problems.append(f"Parameters/{name} is {p[name]}, expected {value}")
+            # G in the file's own units: with them in cgs it is Newton's G (gcstream's
+            # 4.300917e-6 kpc (km/s)^2 / Msun in cgs), so G m / r of stored values is right.
+            if "G" in p and all(name in p for name in UNITS[:3]):
+                g_cgs = float(p["G"]) * float(p["UnitLength_in_cm"]) * float(p["UnitVelocity_in_cm_per_s"]) ** 2 \
+                    / float(p["UnitMass_in_g"])
+                if not abs(g_cgs / G_CGS - 1) < 1e-12:
+                    problems.append(f"Parameters/G = {p['G']} is not G in the file's units (G in cgs would be "
+                                    f"{g_cgs:.6g}, expected {G_CGS:.6g})")
             if "Time_GYR" not in p or abs(float(p["Time_GYR"]) - 0.977792 * float(attrs["Time"])) > \
                     1e-12 * max(1.0, abs(float(attrs["Time"]))):
                 problems.append("Parameters/Time_GYR missing or not Header/Time in Gyr")

@@ -133,8 +133,9 @@ void dataset(hid_t g, const char* name, hid_t type, const void* v, hsize_t n, hs
 
 // GADGET-style: float32 coordinates and velocities, uint32 IDs, PartType1 masses in
 // the MassTable, no Softening; masses in 1e10 Msun; GADGET-4 softening parameters.
-// `n_vel1` != 4 makes the PartType1 lengths inconsistent.
-void write_gadget_file(const std::string& path, hsize_t n_vel1 = 4) {
+// `n_vel1` != 4 makes the PartType1 lengths inconsistent; `with_units` false leaves the
+// unit attributes out (GADGET-2 files often have none).
+void write_gadget_file(const std::string& path, hsize_t n_vel1 = 4, bool with_units = true) {
   hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   REQUIRE(f >= 0);
   hid_t h = H5Gcreate2(f, "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -152,9 +153,11 @@ void write_gadget_file(const std::string& path, hsize_t n_vel1 = 4) {
   hid_t p = H5Gcreate2(f, "Parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   const double L = units::length_in_cm, M = 1e10 * units::mass_in_g, V = 1e5, eps0 = 0.05;
   const std::int32_t cls = 0;
-  attr(p, "UnitLength_in_cm", H5T_NATIVE_DOUBLE, &L);
-  attr(p, "UnitMass_in_g", H5T_NATIVE_DOUBLE, &M);
-  attr(p, "UnitVelocity_in_cm_per_s", H5T_NATIVE_DOUBLE, &V);
+  if (with_units) {
+    attr(p, "UnitLength_in_cm", H5T_NATIVE_DOUBLE, &L);
+    attr(p, "UnitMass_in_g", H5T_NATIVE_DOUBLE, &M);
+    attr(p, "UnitVelocity_in_cm_per_s", H5T_NATIVE_DOUBLE, &V);
+  }
   attr(p, "SofteningClassOfPartType1", H5T_NATIVE_INT32, &cls);
   attr(p, "SofteningMaxPhysClass0", H5T_NATIVE_DOUBLE, &eps0);
   H5Gclose(p);
@@ -610,4 +613,152 @@ TEST_CASE("h5py finds the GADGET layout (check_snapshot_layout.py)", "[io][snaps
   REQUIRE(H5Ldelete(f, "PartType4/Softening", H5P_DEFAULT) >= 0);
   H5Fclose(f);
   CHECK(std::system((cmd + " >/dev/null").c_str()) != 0);
+}
+
+namespace {
+
+void delete_attr(const std::string& path, const char* object, const char* name) {
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  hid_t o = H5Oopen(f, object, H5P_DEFAULT);
+  REQUIRE(o >= 0);
+  REQUIRE(H5Adelete(o, name) >= 0);
+  H5Oclose(o);
+  REQUIRE(H5Fclose(f) >= 0);
+}
+
+void require_one_line(const std::string& msg, const std::string& path) {
+  INFO(msg);
+  CHECK_THAT(msg, Catch::Contains("'" + path + "'"));
+  CHECK(msg.find('\n') == std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("snapshot Parameters/G is in the file's own units (1e10 Msun: 43009.17)", "[io][snapshot]") {
+  TempDir dir;
+  const io::Snapshot s = make_snapshot(3, 4, 2);
+  const std::string path = dir / "snap.h5";
+  io::write_snapshot(path, s);
+  io::Checkpoint cp;
+  cp.state = s;
+  io::write_checkpoint(dir.path.string(), cp);
+  const std::string checkpoint = dir / "checkpoint.h5";
+  // G in cgs, from this code's G in kpc (km/s)^2 / Msun.
+  const double G_cgs = units::G * units::length_in_cm * units::velocity_in_cm_per_s * units::velocity_in_cm_per_s /
+                       units::mass_in_g;
+  for (const auto& [file, mass_unit] : {std::pair{path, 1e10}, std::pair{checkpoint, 1.0}}) {
+    INFO(file);
+    hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    REQUIRE(f >= 0);
+    const double G = attribute_number(f, "Parameters", "G");
+    CHECK(G == Approx(units::G * mass_unit).epsilon(1e-15));  // 43009.17 in snapshots, 4.300917e-6 in checkpoints
+    for (const char* group : {"Units", "Parameters"}) {
+      INFO(group);
+      // G in the units the file states, made cgs with them, is G.
+      const double L = attribute_number(f, group, "UnitLength_in_cm"), M = attribute_number(f, group, "UnitMass_in_g"),
+                   V = attribute_number(f, group, "UnitVelocity_in_cm_per_s");
+      CHECK(G * L * V * V / M == Approx(G_cgs).epsilon(1e-15));
+    }
+    // The potential of a stored particle at a stored distance: G m / r in (km/s)^2 equals
+    // the one from the mass in Msun, whatever unit the masses are stored in.
+    hid_t d = H5Dopen2(f, "PartType4/Masses", H5P_DEFAULT);
+    std::vector<double> m(2);
+    REQUIRE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.data()) >= 0);
+    H5Dclose(d);
+    const double r_kpc = 0.37;
+    CHECK(G * m[1] / r_kpc == Approx(units::G * s.particles.mass[8] / r_kpc).epsilon(1e-14));
+    H5Fclose(f);
+  }
+  CHECK(io::read_snapshot(path).parameters == s.parameters);  // G is metadata, not a run parameter
+}
+
+TEST_CASE("a snapshot without unit attributes is refused unless --units declares them", "[io][snapshot]") {
+  TempDir dir;
+  const std::string path = dir / "no_units.hdf5";
+  write_gadget_file(path, 4, false);
+
+  SECTION("refused with one line naming the file and --units") {
+    const std::string msg = error_of([&] { io::read_snapshot(path); });
+    require_one_line(msg, path);
+    CHECK_THAT(msg, Catch::Contains("no unit attributes") && Catch::Contains("--units gadget") &&
+                        Catch::Contains("--units msun"));
+  }
+  SECTION("gadget: 1e10 Msun, kpc, km/s, time in kpc/(km/s)") {
+    const io::Snapshot s = io::read_snapshot(path, io::SnapshotUnits::gadget);
+    const io::Snapshot ref = [&] {
+      const std::string with = dir / "with_units.hdf5";
+      write_gadget_file(with);
+      return io::read_snapshot(with);
+    }();
+    require_identical(ref, s);  // as the same file with GADGET's units stated
+    CHECK(s.particles.mass[0] == Approx(2e5));                 // MassTable * 1e10 Msun
+    CHECK(s.particles.mass[6] == Approx(3.0).epsilon(1e-6));  // Masses * 1e10 Msun
+    CHECK(s.particles.pos[0].x == 1.5);
+    CHECK(s.particles.vel[3].z == 13.0);
+    CHECK(s.time == 0.5);
+    REQUIRE(s.notes.size() == 3);  // and the two softening notes
+    CHECK_THAT(s.notes[0], Catch::Contains("no unit attributes") && Catch::Contains("--units gadget"));
+  }
+  SECTION("msun: masses in Msun") {
+    const io::Snapshot s = io::read_snapshot(path, io::SnapshotUnits::msun);
+    CHECK(s.particles.mass[0] == 2e-5);
+    CHECK(s.particles.mass[6] == static_cast<double>(3e-10f));
+    CHECK(s.particles.pos[0].x == 1.5);
+    CHECK(s.time == 0.5);
+    CHECK_THAT(s.notes[0], Catch::Contains("--units msun"));
+  }
+  SECTION("some units stated: the others from --units, refused without it") {
+    const double L = units::length_in_cm;
+    set_attr(path, "Parameters", "UnitLength_in_cm", L);
+    const std::string msg = error_of([&] { io::read_snapshot(path); });
+    require_one_line(msg, path);
+    CHECK_THAT(msg, Catch::Contains("no mass velocity unit") && Catch::Contains("--units"));
+    const io::Snapshot s = io::read_snapshot(path, io::SnapshotUnits::gadget);
+    CHECK(s.particles.mass[0] == Approx(2e5));
+    CHECK_THAT(s.notes[0], Catch::Contains("no mass velocity unit") && Catch::Contains("--units gadget"));
+  }
+  SECTION("a file with no particle groups still says so") {
+    const std::string empty = dir / "empty.h5";
+    hid_t f = H5Fcreate(empty.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    H5Gclose(H5Gcreate2(f, "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    H5Fclose(f);
+    CHECK_THAT(error_of([&] { io::read_snapshot(empty); }), Catch::Contains("no particles"));
+  }
+}
+
+TEST_CASE("snapshot --units for a file with its own units: refused when they disagree, else the file's", "[io][snapshot]") {
+  TempDir dir;
+  const io::Snapshot s = make_snapshot(3, 4, 2);
+  const std::string path = dir / "snap.h5";
+  io::write_snapshot(path, s);  // 1e10 Msun
+  io::Checkpoint cp;
+  cp.state = s;
+  io::write_checkpoint(dir.path.string(), cp);  // Msun
+  const std::string checkpoint = dir / "checkpoint.h5";
+
+  require_identical(s, io::read_snapshot(path, io::SnapshotUnits::gadget), MassMatch::within_one_ulp);
+  CHECK(io::read_snapshot(path, io::SnapshotUnits::gadget).notes.empty());
+  require_identical(s, io::read_snapshot(checkpoint, io::SnapshotUnits::msun));
+  for (const auto& [file, declared] :
+       {std::pair{path, io::SnapshotUnits::msun}, std::pair{checkpoint, io::SnapshotUnits::gadget}}) {
+    const std::string msg = error_of([&] { io::read_snapshot(file, declared); });
+    require_one_line(msg, file);
+    CHECK_THAT(msg, Catch::Contains("disagree with --units " + std::string(io::snapshot_units_name(declared))) &&
+                        Catch::Contains("UnitMass_in_g") && Catch::Contains("leave --units out"));
+  }
+  // GADGET's classic cgs values (1.989e43 g, 3.085678e21 cm) are its units, not a clash.
+  const std::string classic = dir / "classic.hdf5";
+  write_gadget_file(classic, 4, false);
+  set_attr(classic, "Parameters", "UnitLength_in_cm", 3.085678e21);
+  set_attr(classic, "Parameters", "UnitMass_in_g", 1.989e43);
+  set_attr(classic, "Parameters", "UnitVelocity_in_cm_per_s", 1e5);
+  const io::Snapshot a = io::read_snapshot(classic), b = io::read_snapshot(classic, io::SnapshotUnits::gadget);
+  require_identical(a, b);
+  CHECK(b.particles.mass[0] == Approx(2e5 * 1.989e43 / (1e10 * units::mass_in_g)).epsilon(1e-15));  // the file's own
+  // And a SWIFT-style file stating time, not velocity, is checked on the velocity it implies.
+  delete_attr(classic, "Parameters", "UnitVelocity_in_cm_per_s");
+  set_attr(classic, "Parameters", "UnitTime_in_s", 3.085678e21 / 1e6);  // 10 km/s
+  CHECK_THAT(error_of([&] { io::read_snapshot(classic, io::SnapshotUnits::gadget); }),
+             Catch::Contains("UnitVelocity_in_cm_per_s = 1000000"));
 }

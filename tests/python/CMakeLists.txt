@@ -16,7 +16,10 @@ if(EXISTS "${venv_python}")
            COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_frames_astropy.py" $<TARGET_FILE:observer_dump>)
   add_test(NAME python.convert_roundtrip
            COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert.py" $<TARGET_FILE:gcstream>)
-  set_tests_properties(python.snapshots_pynbody_yt python.frames_astropy python.convert_roundtrip PROPERTIES
+  add_test(NAME python.snapshot_units_yt
+           COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_snapshot_units_yt.py" $<TARGET_FILE:gcstream>)
+  set_tests_properties(python.snapshots_pynbody_yt python.frames_astropy python.convert_roundtrip
+                       python.snapshot_units_yt PROPERTIES
                        ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
                        TIMEOUT 300)
 else()

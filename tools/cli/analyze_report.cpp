@@ -1,4 +1,5 @@
 #include "cli/analyze_report.h"
+#include "cli/commands.h"
 #include "cli/json_output.h"
 
 #include <cmath>
@@ -239,6 +240,7 @@ void add_analyze_options(CLI::App* sub, AnalyzeOptions& o) {
   sub->add_option("--linalg", o.linalg, "cpu (default) or clblast: frame rotations and fits on an OpenCL device")
       ->check(CLI::IsMember({"cpu", "clblast"}));
   sub->add_option("--device", o.device, "OpenCL device for --linalg clblast (index or name)");
+  add_units_option(sub, o.units);
 }
 
 AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
@@ -279,7 +281,7 @@ AnalyzeOutput run_analysis(const AnalyzeOptions& o, std::FILE* out) {
   for (std::size_t k = 0; k < files.size(); ++k) {
     const bool last = k + 1 == files.size();
     ao.keep_coordinates = last;
-    const io::Snapshot snap = io::read_snapshot(files[k]);
+    const io::Snapshot snap = io::read_snapshot(files[k], o.units);
     StreamAnalysis a;
     try {
       // The run's own galaxy (its used parameters). Without one (Appendix A's isolated

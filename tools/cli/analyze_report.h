@@ -9,6 +9,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "io/snapshot.h"
+
 namespace gcstream::cli {
 
 struct AnalyzeOptions {
@@ -27,6 +29,7 @@ struct AnalyzeOptions {
   double from_gyr = 0;       // time series: fit snapshots from this time on
   std::string linalg = "cpu";  // cpu | clblast
   std::string device;          // OpenCL device for clblast
+  io::SnapshotUnits units = io::SnapshotUnits::from_file;  // --units: of a file without unit attributes
 };
 
 // Registers the options above (not `input`) on a subcommand.

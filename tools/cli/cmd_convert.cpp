@@ -16,6 +16,7 @@ namespace {
 struct ConvertOptions {
   std::string input, to, out, json;
   bool force = false;
+  io::SnapshotUnits units = io::SnapshotUnits::from_file;
 };
 
 std::string default_output(const std::string& input, const std::string& to) {
@@ -32,7 +33,7 @@ int run_convert(const ConvertOptions& o) {
   if (std::filesystem::equivalent(o.input, out, ec))
     throw std::runtime_error("--out '" + out + "' is the input snapshot");
   if (!o.force && std::filesystem::exists(out)) throw std::runtime_error("'" + out + "' exists; pass --force to replace it");
-  const io::Snapshot s = io::read_snapshot(o.input);
+  const io::Snapshot s = io::read_snapshot(o.input, o.units);
   if (o.to == "csv")
     io::write_snapshot_csv(out, s);
   else if (o.to == "nemo")
@@ -66,6 +67,7 @@ Action add_convert_command(CLI::App& app) {
       ->check(CLI::IsMember({"nemo", "csv", "gadget"}));
   sub->add_option("--out", o->out, "File to write (default: the snapshot's name with .atos, .csv or .gadget4.hdf5)");
   sub->add_flag("--force", o->force, "Replace an existing file");
+  add_units_option(sub, o->units);
   sub->add_option("--json", o->json, "Also write a summary as JSON to FILE ('-' for stdout)");
   return [o] { return run_convert(*o); };
 }

@@ -7,6 +7,10 @@
 
 #include "cli/json_output.h"
 
+namespace gcstream::io {
+enum class SnapshotUnits;  // io/snapshot.h
+}
+
 namespace gcstream::cli {
 
 // Each subcommand registers its options on the app and returns the action to run
@@ -41,6 +45,11 @@ Action reporting(std::shared_ptr<Options> options, std::string Options::*json, R
 // --json FILE: "Also write <what> as JSON to FILE ('-' for stdout)", the option every
 // reporting subcommand has (cli/json_output.h writes it).
 CLI::Option* add_json_option(CLI::App* sub, std::string& path, const std::string& what);
+
+// --units gadget|msun: what a snapshot file without unit attributes is in (it is refused
+// otherwise); io::read_snapshot's `declared`. Every subcommand that reads a snapshot file
+// the user names has it.
+CLI::Option* add_units_option(CLI::App* sub, io::SnapshotUnits& units);
 
 // The subcommands, in the order `gcstream --help` lists them; add_NAME_command registers
 // NAME. This one list declares them here and registers them in gcstream.cpp, so a new
