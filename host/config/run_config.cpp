@@ -59,6 +59,9 @@ std::vector<ParamSpec> make_schema() {
       real_param("Subhalo", "softening", "0.02", nonneg, "kpc", "DM Plummer softening"),
       real_param("Subhalo", "mass_fraction", "0.995", Range::between(0, false, 0.9999, true), "",
            "sampled out to the radius enclosing this mass fraction"),
+      bool_param("Subhalo", "softened_df", "true",
+                 "speeds from the Eddington DF in the softened potential (equilibrium under the DM softening); false: "
+                 "the DF of the unsoftened potential"),
 
       bool_param("Cluster", "enabled", "true", "include the globular cluster"),
       real_param("Cluster", "W0", "2.5", Range::between(0, false, 15, true), "", "King central potential depth"),
@@ -68,6 +71,12 @@ std::vector<ParamSpec> make_schema() {
       real_param("Cluster", "softening", "0.002", nonneg, "kpc", "star Plummer softening"),
       real_param("Cluster", "r_p", "0.5", nonneg, "kpc", "launch distance from the subhalo centre (> 0 with a subhalo)"),
       real_param("Cluster", "v_t", "0", any, "km/s", "tangential launch speed in the subhalo frame; > 0 prograde"),
+      word_param("Cluster", "launch_direction", "random", {"random", "outward", "inward"},
+                 "where in the subhalo's orbital plane the GC starts: a random direction, or on the line from the "
+                 "Galactic centre through the subhalo, outside (outward) or inside (inward) it"),
+      bool_param("Cluster", "softened_df", "true",
+                 "speeds from the King DF in the softened potential (equilibrium under the star softening); false: the "
+                 "plain King DF, as NEMO's mkking gives"),
 
       bool_param("StellarHalo", "enabled", "false", "extended stellar component inside the subhalo"),
       real_param("StellarHalo", "mass", "1e5", pos, "Msun", "Dehnen mass"),

@@ -22,7 +22,8 @@ orbit::PhaseSpace host_orbit_start(const potential::Potential& host, const HostO
 }
 
 orbit::PhaseSpace cluster_start_in_subhalo(const potential::Potential& subhalo, double r_p, double v_t,
-                                           const Vec3& plane_normal, double r_max, std::uint64_t seed) {
+                                           const Vec3& plane_normal, double r_max, std::uint64_t seed,
+                                           const Vec3& along) {
   if (!(r_p > 0) || !(r_p < r_max))
     throw std::invalid_argument("r_p must be in (0, " + std::to_string(r_max) + ") kpc (inside the sampled subhalo), got " +
                                 std::to_string(r_p));
@@ -34,7 +35,12 @@ orbit::PhaseSpace cluster_start_in_subhalo(const potential::Potential& subhalo, 
   if (!(nn > 0)) throw std::invalid_argument("the subhalo's orbital plane needs a non-zero normal");
   const Vec3 n = (1 / nn) * plane_normal;
   Rng rng(seed, 0x4567);
-  const Vec3 dir = orbit::random_perpendicular(rng, n);  // in the orbital plane
+  Vec3 dir = orbit::random_perpendicular(rng, n);  // in the orbital plane
+  if (norm(along) > 0) {
+    const Vec3 in_plane = along - dot(along, n) * n;
+    if (!(norm(in_plane) > 1e-9 * norm(along))) throw std::invalid_argument("the GC's launch direction lies along the orbit's normal");
+    dir = (1 / norm(in_plane)) * in_plane;
+  }
   // n x dir is the prograde tangent: (dir x (n x dir)) = n, so L = r_p v_t n.
   const Vec3 tangent = cross(n, dir);
   return {r_p * dir, v_t * tangent};

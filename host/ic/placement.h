@@ -21,11 +21,14 @@ orbit::PhaseSpace host_orbit_start(const potential::Potential& host, const HostO
 
 // The GC's start inside the subhalo's rest frame: at distance r_p along a direction in
 // the plane of the subhalo's host orbit (normal `plane_normal`), with tangential speed
-// |v_t| in that plane, v_t > 0 prograde (angular momentum along plane_normal).
-// Refused if r_p exceeds r_max (the subhalo's sampled radius) or |v_t| reaches the
-// local escape speed sqrt(2 Psi(r_p)).
+// |v_t| in that plane, v_t > 0 prograde (angular momentum along plane_normal). The
+// direction is random (seeded) unless `along` is non-zero: then it is along's part in
+// the plane (the launch-geometry tests: outward of the subhalo, along its position
+// from the Galactic centre). Refused if r_p exceeds r_max (the subhalo's sampled
+// radius) or |v_t| reaches the local escape speed sqrt(2 Psi(r_p)).
 orbit::PhaseSpace cluster_start_in_subhalo(const potential::Potential& subhalo, double r_p, double v_t,
-                                           const Vec3& plane_normal, double r_max, std::uint64_t seed);
+                                           const Vec3& plane_normal, double r_max, std::uint64_t seed,
+                                           const Vec3& along = {});
 
 // Removes the mass-weighted mean velocity of p (the system's centre-of-mass motion),
 // then moves it to the phase-space point `to`.

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "ic/dehnen_sphere.h"
+#include "ic/king.h"
 #include "ic/placement.h"
 #include "ic/softened_king.h"
 #include "ic/stellar_component.h"
@@ -24,6 +25,22 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 
 ic::KingParams king_params(const config::RunConfig& cfg) {
   return {cfg.real("Cluster", "W0"), cfg.real("Cluster", "tidal_radius"), cfg.real("Cluster", "mass"),
           cfg.real("Cluster", "particle_mass"), cfg.real("Cluster", "softening")};
+}
+
+// The GC's stars: speeds from the King DF in the softened potential (equilibrium under
+// the star softening), or from the plain DF (Cluster:softened_df false, as mkking gives).
+Particles sample_cluster(const config::RunConfig& cfg, std::uint64_t seed) {
+  const ic::KingModel model(king_params(cfg));
+  return cfg.boolean("Cluster", "softened_df") ? ic::sample_king_softened(model, seed) : ic::sample(model, seed);
+}
+
+// Cluster:launch_direction as a vector for cluster_start_in_subhalo: none (random), or
+// the subhalo's position from the Galactic centre, outward or inward.
+Vec3 launch_along(const config::RunConfig& cfg, const Vec3& subhalo_position) {
+  const std::string d = cfg.string("Cluster", "launch_direction");
+  if (d == "outward") return subhalo_position;
+  if (d == "inward") return -1.0 * subhalo_position;
+  return {};
 }
 
 // The five keys a Dehnen component (the subhalo, its stellar halo) shares in its section.
@@ -80,6 +97,7 @@ Scenario build_scenario(const config::RunConfig& cfg) {
   if (subhalo) {
     auto h = dehnen_component<ic::DehnenSphereParams>(cfg, "Subhalo");
     h.mass_fraction = cfg.real("Subhalo", "mass_fraction");
+    h.softened_df = cfg.boolean("Subhalo", "softened_df");
     auto dm = ic::sample_dehnen_sphere(h, seed);
     sc.log.push_back(fmt("subhalo: Dehnen M0 = %.3g Msun, r0 = %.3g kpc, gamma = %.2g, %.0f particles", h.mass, h.r0,
                          h.gamma, static_cast<double>(dm.particles.size())) +
@@ -94,15 +112,20 @@ Scenario build_scenario(const config::RunConfig& cfg) {
     Particles gc;
     if (cluster) {
       const ic::KingParams k = king_params(cfg);
-      gc = ic::sample_king_softened(ic::KingModel(k), seed + 2);
+      gc = sample_cluster(cfg, seed + 2);
       const potential::Dehnen halo_pot(h.mass, h.r0, h.gamma);
       const auto rel = ic::cluster_start_in_subhalo(halo_pot, cfg.real("Cluster", "r_p"), cfg.real("Cluster", "v_t"),
-                                                    plane_normal, dm.truncation_radius, seed + 3);
+                                                    plane_normal, dm.truncation_radius, seed + 3,
+                                                    launch_along(cfg, orbit_start.x));
       ic::shift_to(gc, {orbit_start.x + rel.x, orbit_start.v + rel.v});
       sc.log.push_back(fmt("cluster: King W0 = %.2g, r_t = %.3g kpc, %.0f stars at r_p = %.3g kpc", k.W0, k.r_t,
                            static_cast<double>(gc.size()), cfg.real("Cluster", "r_p")) +
                        fmt(", v_t = %+.2f km/s (", cfg.real("Cluster", "v_t")) +
-                       (cfg.real("Cluster", "v_t") >= 0 ? "prograde)" : "retrograde)"));
+                       (cfg.real("Cluster", "v_t") >= 0 ? "prograde)" : "retrograde)") +
+                       (cfg.string("Cluster", "launch_direction") == "random"
+                            ? std::string()
+                            : ", launched " + cfg.string("Cluster", "launch_direction") + " of the subhalo") +
+                       (cfg.boolean("Cluster", "softened_df") ? "" : ", plain King DF"));
     }
     // The dwarf (DM + its stars) moves as one system: remove the DM's mean motion from both.
     ic::shift_to(dm.particles, orbit_start);
@@ -112,10 +135,11 @@ Scenario build_scenario(const config::RunConfig& cfg) {
     append(s, gc, io::Component::cluster);
   } else if (cluster) {
     const ic::KingParams k = king_params(cfg);
-    Particles gc = ic::sample_king_softened(ic::KingModel(k), seed + 2);
+    Particles gc = sample_cluster(cfg, seed + 2);
     ic::shift_to(gc, orbit_start);
     sc.log.push_back(fmt("cluster (in situ): King W0 = %.2g, r_t = %.3g kpc, M = %.3g Msun, %.0f stars", k.W0, k.r_t,
-                         k.mass, static_cast<double>(gc.size())));
+                         k.mass, static_cast<double>(gc.size())) +
+                     (cfg.boolean("Cluster", "softened_df") ? "" : ", plain King DF"));
     append(s, gc, io::Component::cluster);
   }
   if (s.particles.size() == 0) throw std::invalid_argument("the configuration has nothing to simulate");

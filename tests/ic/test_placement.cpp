@@ -53,6 +53,26 @@ TEST_CASE("the GC sits at r_p with v_t in the subhalo's orbital plane, prograde 
   CHECK_THROWS_WITH(ic::cluster_start_in_subhalo(sub, 0.5, 100, L_host, 100, 1), Catch::Contains("escape speed"));
 }
 
+TEST_CASE("a GC launched along a direction sits on its in-plane part, the seed then has no say", "[ic][placement]") {
+  const potential::Dehnen sub(1e8, 0.75, 0);
+  const Vec3 x_sub{60, 0, 0}, v_sub{0, 100, 50};
+  const Vec3 L_host = cross(x_sub, v_sub);
+  for (double v_t : {4.9, -4.9}) {
+    const auto out = ic::cluster_start_in_subhalo(sub, 1.0, v_t, L_host, 100, 3, x_sub);
+    CHECK(dot(out.x, x_sub) / (norm(out.x) * norm(x_sub)) == Approx(1).epsilon(1e-12));  // outward of the subhalo
+    CHECK(norm(out.x) == Approx(1.0).epsilon(1e-12));
+    CHECK((dot(cross(out.x, out.v), L_host) > 0) == (v_t > 0));
+    const auto other_seed = ic::cluster_start_in_subhalo(sub, 1.0, v_t, L_host, 100, 99, x_sub);
+    CHECK(norm(other_seed.x - out.x) == 0);
+    const auto in = ic::cluster_start_in_subhalo(sub, 1.0, v_t, L_host, 100, 3, -1.0 * x_sub);
+    CHECK(norm(in.x + out.x) < 1e-12);
+  }
+  // Only the in-plane part counts; a direction along the normal has none.
+  const auto tilted = ic::cluster_start_in_subhalo(sub, 1.0, 4.9, L_host, 100, 3, x_sub + 0.3 * L_host);
+  CHECK(std::fabs(dot(tilted.x, L_host)) < 1e-12 * norm(L_host));
+  CHECK_THROWS_WITH(ic::cluster_start_in_subhalo(sub, 1.0, 4.9, L_host, 100, 3, L_host), Catch::Contains("normal"));
+}
+
 TEST_CASE("shift_to removes the centre-of-mass motion before moving a system", "[ic][placement]") {
   Particles p;
   p.push_back({1, 0, 0}, {3, 0, 0}, 1, 0);
