@@ -3,8 +3,10 @@
 (upper panels) and the fitted eq. 1 Gaussians of each group (lower panels), as in the
 paper's comparison figure.
 
-Usage: plot_population.py POPULATION_PLOT_JSON OUT_PNG
+Usage: plot_population.py POPULATION_PLOT_JSON OUT_PNG [REFERENCE_JSON]
 POPULATION_PLOT_JSON is written by `gcstream population RESULTS --plot DIR` (DIR/population_plot.json).
+REFERENCE_JSON (e.g. analysis/data/paper_populations.json, the paper's Gaussians) is drawn
+dashed beside each group's fit where it has the same group and statistic.
 """
 import json
 import sys
@@ -18,9 +20,13 @@ import numpy as np
 LABELS = {"w_pc": "w [pc]", "sigma_lz": r"$\sigma_{L_z}$ [kpc km/s]", "sigma_vlos": r"$\sigma_{v_{los}}$ [km/s]"}
 
 
-def main(path, out):
+def main(path, out, reference=None):
     with open(path) as f:
         doc = json.load(f)
+    paper = {}
+    if reference:
+        with open(reference) as f:
+            paper = {(r["group"], r["statistic"]): r for r in json.load(f)["records"]}
     statistics = [s for s in LABELS if any(p["statistic"] == s for p in doc["points"])]
     groups = list(dict.fromkeys(p["group"] for p in doc["points"]))
     colour = {g: f"C{k % 10}" for k, g in enumerate(groups)}
@@ -41,6 +47,11 @@ def main(path, out):
             ticks.append((row + (len(x) - 1) / 2, g))
             row += len(x) + 1
             values.extend(x)  # the range follows the values; error bars may reach past it
+        for g in groups:  # the paper's Gaussians inside the range too
+            p = paper.get((g, stat))
+            if p is not None:
+                values.extend([max(p["mean_median"] - 2 * p["dispersion_median"], 1e-3 * p["mean_median"]),
+                               p["mean_median"] + 2 * p["dispersion_median"]])
         values = np.array(values)
         positive = values[values > 0]
         log = positive.size and positive.max() / positive.min() > 20
@@ -55,6 +66,13 @@ def main(path, out):
             lower.plot(grid, gauss, color=colour[g],
                        label=f"{g}: {mu:.3g} $\\pm$ {r['dispersion_median']:.2g}")
             lower.axvspan(r["mean_p16"], r["mean_p84"], color=colour[g], alpha=0.15, lw=0)
+        for g in groups:
+            p = paper.get((g, stat))
+            if p is None:
+                continue
+            mu, sd = p["mean_median"], max(p["dispersion_median"], 1e-3 * abs(p["mean_median"]))
+            lower.plot(grid, np.exp(-0.5 * ((grid - mu) / sd) ** 2), color=colour[g], ls="--", lw=1,
+                       label=f"{g}, paper: {mu:.3g} $\\pm$ {p['dispersion_median']:.2g}")
         if log:
             upper.set_xscale("log")
         upper.set_xlim(lo, hi)
@@ -70,6 +88,6 @@ def main(path, out):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
     main(*sys.argv[1:])

@@ -177,7 +177,7 @@ DirectoryLock::DirectoryLock(std::string dir, int fd) : dir_(std::move(dir)), fd
 
 std::unique_ptr<DirectoryLock> DirectoryLock::try_flock(const std::string& dir) {
   const int fd = open_lock_file(path_in(dir, kLockFileName));
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
     ::close(fd);
     return nullptr;
   }
@@ -190,10 +190,10 @@ std::unique_ptr<DirectoryLock> DirectoryLock::acquire(const std::string& dir, co
   if (fd < 0) fd = open_lock_file(lock_path);
   const double now = unix_now();
   const auto held = read_lease(dir);
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    const int err = errno;
+  // A file system without flock (ENOLCK, EOPNOTSUPP: some NFS mounts) leaves the lease
+  // alone to judge, as on a cluster file system where flock does not cross hosts.
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
     ::close(fd);
-    if (err != EWOULDBLOCK) throw std::runtime_error("cannot lock " + lock_path + ": " + std::strerror(err));
     throw DirectoryLocked(dir + " is in use by " + (held ? describe_lease(*held, now) : std::string("another process")) +
                           "; wait for it to end, or stop it (touch " + path_in(dir, "stop") + ")");
   }

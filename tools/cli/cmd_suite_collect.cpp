@@ -170,6 +170,8 @@ int run_suite_collect(const SuiteCollectOptions& o) {
     json rec{{"name", name}, {"state", state.state}};
     for (const char* k : {"model", "r_p", "v_t", "L0_over_Lcirc"})
       if (r.contains(k)) rec[k] = r[k];
+    // A GC without a subhalo is an in-situ one: its group in population and classify.
+    if (!r.contains("model")) rec["model"] = "in_situ";
     rec["parameters"] = r["parameters"];
     if (state.state != "done") {
       rec["reason"] = "not finished (" + state.state + ")";
