@@ -70,3 +70,6 @@ set_tests_properties(suite.fault_drill PROPERTIES LABELS fault_drill TIMEOUT 900
 
 # pynbody, yt, astropy and gala on gcstream's outputs (tests/python/CMakeLists.txt).
 add_subdirectory(python)
+
+# The README's main-job block, its commands and the docs' links (tests/docs/CMakeLists.txt).
+add_subdirectory(docs)

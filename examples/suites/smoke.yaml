@@ -1,5 +1,5 @@
-# The smoke suite: eight small runs for tests and first contact (15-30 s each on
-# 2 cores). A King GC that overfills its Jacobi radius (W0 = 2.5, 5e4 Msun in 2000 stars,
+# The smoke suite: eight small runs for tests and first contact (a few seconds each on
+# 2 cores (2026-12-24)). A King GC that overfills its Jacobi radius (W0 = 2.5, 5e4 Msun in 2000 stars,
 # r_t = 0.2 kpc) launched in a coarse SCu or SCo subhalo (DM particles of 1e6 Msun) on
 # an eccentric orbit in the DB98 Milky Way; the launch speeds are Table 1's largest, so the
 # GC leaves its subhalo and sheds a stream within the simulated 3 Gyr. Runs last long enough

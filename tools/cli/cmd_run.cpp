@@ -42,7 +42,7 @@ void print_next_steps(std::FILE* out, const CLI::App& app, const std::string& di
   std::vector<std::pair<std::string, std::string>> steps = {
       {g + " plot " + dir + " --segment-deg 5,10,20", "the figures again, for three segment lengths"},
       {g + " analyze " + dir, "every snapshot's statistics and their trends in time"},
-      {g + " run examples/SCo.yaml", "a GC accreted in a cored subhalo (1.4e5 particles, ~18 min on 2 cores)"},
+      {g + " run examples/SCo.yaml", "a GC accreted in a cored subhalo (1.4e5 particles, ~10-12 min on 2 cores)"},
       {g + " run examples/SCu.yaml", "the same in a cuspy subhalo (~19 min; examples/README.md lists all)"}};
   if (has_command(app, "suite")) {
     steps.push_back({g + " suite plan examples/suites/paper-table1.yaml --out SUITE", "the paper's grid of runs"});
