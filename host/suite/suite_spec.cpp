@@ -121,6 +121,27 @@ std::string read_file(const std::string& path, const std::string& what) {
   return ss.str();
 }
 
+// An inline Base block as the suite file's own lines, behind as many empty lines as
+// precede it, so that an error in it names the suite file's line (a block mapping may sit
+// indented at the top of a document). "" for a Base on its key's line (a flow map).
+std::string inline_base_text(const std::string& text, const YAML::Node& root, const YAML::Node& base) {
+  int key_line = -1;
+  for (const auto& s : root)
+    if (s.first.Scalar() == "Base") key_line = s.first.Mark().line;
+  if (key_line < 0 || base.Mark().line <= key_line) return "";
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::string out(static_cast<std::size_t>(key_line) + 1, '\n');
+  for (std::size_t i = static_cast<std::size_t>(key_line) + 1; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    // The block ends at the next top-level key (a line that starts in column 0, not a comment).
+    if (!l.empty() && l[0] != ' ' && l[0] != '\t' && l[0] != '#') break;
+    out += l + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 SuiteSpec parse_suite(const std::string& text, const std::string& source, const std::string& base_dir) {
@@ -164,10 +185,13 @@ SuiteSpec parse_suite(const std::string& text, const std::string& source, const 
     spec.base_source = p.lexically_normal().string();
     spec.base_yaml = read_file(spec.base_source, "base config");
   } else if (base.IsMap()) {
-    YAML::Emitter e;
-    e << base;
-    spec.base_yaml = e.c_str();
-    spec.base_source = source + ":Base";
+    spec.base_yaml = inline_base_text(text, root, base);
+    spec.base_source = spec.base_yaml.empty() ? source + ":Base" : source;
+    if (spec.base_yaml.empty()) {  // a flow map on the key's line: its own text, numbered from 1
+      YAML::Emitter e;
+      e << base;
+      spec.base_yaml = e.c_str();
+    }
   } else {
     throw SuiteError(at(source, base) + ": Base must be a run config path or its sections");
   }

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <sys/wait.h>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -151,6 +153,23 @@ TEST_CASE("bad options are rejected with a non-zero exit", "[e2e]") {
   CHECK(gcstream("run --no-such-option").status != 0);
   CHECK(gcstream("bench direct --sizes abc").status != 0);
   CHECK(gcstream("no-such-command").status != 0);
+}
+
+TEST_CASE("a bad option value is one usage line, exit 2, naming the option and what it takes", "[e2e]") {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"suite run /nonexistent --jobs 0", "--jobs: 0 is out of range: it takes a number above 0 (gcstream suite run --help)"},
+      {"plot /nonexistent --segment-deg 5,x", "--segment-deg: 'x' is not a number (gcstream plot --help)"},
+      {"population /nonexistent --walkers 2", "--walkers: 2 is out of range: it takes a number from 4 to 100000"},
+      {"run --no-such-option", "--no-such-option (gcstream run --help)"}};
+  for (const auto& [args, text] : cases) {
+    const auto r = gcstream(args);
+    INFO(args << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::StartsWith("gcstream: usage error: ") && Catch::Contains(text));
+    CHECK(r.err.size() < 200);  // no 300-digit range
+  }
+  CHECK(gcstream("run --help").status == 0);
 }
 
 TEST_CASE("potential evaluates the host at given points and reports its rotation curve", "[e2e][potential]") {

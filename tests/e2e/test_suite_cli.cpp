@@ -114,6 +114,21 @@ TEST_CASE("suite plan refuses bad suites with one line and writes nothing") {
   for (const char* name : {"nokey", "empty", "range"}) fs::remove_all(fresh_dir(std::string(name) + "-file"));
 }
 
+TEST_CASE("a typo in an inline Base names the suite file's own line") {
+  const fs::path dir = fresh_dir("base-typo");
+  // The misspelt key is on line 9 of the file (line 6 of the Base block).
+  const std::string suite = "Suite:\n  name: typo\n  seed: 1\nBase:\n  HostGalaxy:\n    model: DB98\n"
+                            "  # a comment line\n  Output:\n    snapshot_intervall: 0.5\nGrid:\n  Cluster:v_t: [1, 2]\n";
+  const fs::path file = write_suite("typo", suite);
+  expect_refused(run_gcstream("suite plan " + file.string() + " --out " + dir.string()),
+                 file.filename().string() + ":9: unknown key Output:snapshot_intervall");
+  // A flow-style Base on its key's line keeps naming the Base itself.
+  const fs::path flow = write_suite("flow", "Suite: {name: flow}\nBase: {Output: {snapshot_intervall: 0.5}}\n"
+                                            "Grid:\n  Cluster:v_t: [1, 2]\n");
+  expect_refused(run_gcstream("suite plan " + flow.string() + " --out " + dir.string()), ":Base:");
+  CHECK_FALSE(fs::exists(dir));
+}
+
 TEST_CASE("An existing suite directory planned from another suite is refused and kept") {
   const fs::path dir = fresh_dir("other");
   REQUIRE(run_gcstream("suite plan " + kSmoke + " --out " + dir.string()).status == 0);
