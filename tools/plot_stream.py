@@ -27,7 +27,8 @@ def main(path, out):
     stream = ~masked
     if stream.any():
         lo, hi = np.percentile(lz[stream], [2, 98])
-        sc = ax.scatter(phi1[stream], phi2[stream], s=1.5, c=lz[stream], cmap="viridis", vmin=lo, vmax=hi, lw=0)
+        sc = ax.scatter(phi1[stream], phi2[stream], s=1.5, c=lz[stream], cmap="viridis", vmin=lo, vmax=hi, lw=0,
+                        label=f"stream stars ({int(stream.sum())})")
         fig.colorbar(sc, ax=ax, label=r"$L_z$ [kpc km/s]")
     if masked.any():
         ax.scatter(phi1[masked], phi2[masked], s=1, c="0.4", lw=0, label="masked (remnants)")
@@ -40,10 +41,16 @@ def main(path, out):
         span = np.percentile(phi2[stream], [0.5, 99.5])
         pad = max(0.5, 0.3 * (span[1] - span[0]))
         ax.set_ylim(span[0] - pad, span[1] + pad)
+    else:
+        ax.text(0.5, 0.9, "no stream stars outside the remnant masks", ha="center", transform=ax.transAxes)
     ax.set_xlabel(r"$\phi_1$ [deg]")
     ax.set_ylabel(r"$\phi_2$ [deg]")
     ax.set_title(f"{d['file']}  t = {d['time_gyr']:.2f} Gyr" + ("" if d["status"] == "ok" else "  (too few stream stars)"))
-    ax.legend(loc="upper right", fontsize=8)
+    if ax.get_legend_handles_labels()[0]:
+        legend = ax.legend(loc="upper right", fontsize=8)
+        for h in getattr(legend, "legend_handles", None) or legend.legendHandles:
+            if hasattr(h, "get_sizes") and len(h.get_sizes()) and h.get_sizes()[0] < 10:
+                h.set_sizes([12])  # the tiny star dots visible in the legend
     fig.tight_layout()
     fig.savefig(out, dpi=130)
 
