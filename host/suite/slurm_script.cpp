@@ -61,6 +61,10 @@ std::string sbatch_script(const ScriptInput& in) {
   if (!o.partition.empty()) s += "#SBATCH --partition=" + o.partition + "\n";
   if (o.gpus_per_task > 0) s += "#SBATCH --gpus-per-task=" + std::to_string(o.gpus_per_task) + "\n";
   for (const auto& a : o.sbatch_args) s += "#SBATCH " + a + "\n";
+  if (!o.setup.empty()) {
+    s += "\n# The cluster's environment set-up (gcstream suite submit --setup / --setup-file).\n";
+    for (const auto& line : o.setup) s += line + "\n";
+  }
   s += R"SH(
 set -u
 gcstream=)SH" + q(in.gcstream) + R"SH(

@@ -14,6 +14,9 @@ struct SlurmOptions {
   int max_parallel = 0;  // 0: no throttle
   int signal_seconds = -1;  // -1: from the time limit (a quarter, 10 s to 5 min)
   std::vector<std::string> sbatch_args;  // passed through as #SBATCH lines
+  // The environment set-up a cluster needs before gcstream runs ("module load
+  // pocl hdf5", a venv's activate, exports), shell lines run in the task's shell.
+  std::vector<std::string> setup;
 };
 
 // Seconds of a Slurm time limit ("01:00:00", "2-00:00:00", "30", "00:01:00"); throws

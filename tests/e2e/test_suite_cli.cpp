@@ -172,6 +172,20 @@ TEST_CASE("suite submit --dry-run writes the array script, and without sbatch su
   expect_refused(run_gcstream("suite submit " + dir.string() + " --scheduler slurm", "PATH=/nonexistent"), "sbatch not found on PATH");
   CHECK(read_text(dir / "manifest.json") == manifest);
   expect_refused(run_gcstream("suite submit " + dir.string() + " --scheduler slurm --time 1h --dry-run"), "--time '1h'");
+  // A cluster's environment set-up: the lines run in the task's shell before gcstream.
+  std::ofstream(dir / "env.sh") << "module load pocl\nexport OMP_NUM_THREADS=4\n";
+  const auto setup = run_gcstream("suite submit " + dir.string() + " --scheduler slurm --dry-run --setup 'source /opt/venv/bin/activate'"
+                                  " --setup-file " + (dir / "env.sh").string());
+  REQUIRE(setup.status == 0);
+  const std::string with_setup = read_text(dir / "slurm" / "array.sbatch");
+  const auto at = [&](const std::string& s) { return with_setup.find(s); };
+  CHECK(at("source /opt/venv/bin/activate\nmodule load pocl\nexport OMP_NUM_THREADS=4\n") != std::string::npos);
+  CHECK(at("module load pocl") > at("#SBATCH --requeue"));
+  CHECK(at("module load pocl") < at("gcstream="));
+  CHECK(std::system(("bash -n " + (dir / "slurm" / "array.sbatch").string()).c_str()) == 0);
+  const auto missing = run_gcstream("suite submit " + dir.string() + " --scheduler slurm --dry-run --setup-file /nonexistent");
+  CHECK(missing.status == 2);  // a usage error
+  CHECK_THAT(missing.err, Catch::Contains("--setup-file") && Catch::Contains("/nonexistent"));
   expect_refused(run_gcstream("suite status " + (dir / "runs").string()), "not a planned suite");
   fs::remove_all(dir);
 }

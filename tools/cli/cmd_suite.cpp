@@ -1,6 +1,7 @@
 // gcstream suite plan|run|submit|status|collect|compare|reset: a grid of runs
 // (examples/suites/) on this machine or a Slurm cluster.
 #include <cstdio>
+#include <fstream>
 #include <memory>
 
 #include "cli/commands.h"
@@ -25,6 +26,7 @@ struct SuiteOptions {
   SuiteCollectOptions collect;
   SuiteCompareOptions compare;
   std::vector<std::string> reset_runs;
+  std::string setup_file;  // submit --setup-file
 };
 
 int plan(const SuiteOptions& o) {
@@ -53,7 +55,13 @@ int run_here(const SuiteOptions& o) {
 
 int submit(const SuiteOptions& o) {
   if (o.scheduler != "slurm") throw std::runtime_error("--scheduler must be slurm, not '" + o.scheduler + "'");
-  const auto r = suite::submit_suite(o.dir, o.slurm, o.dry_run, stdout);
+  auto slurm = o.slurm;
+  if (!o.setup_file.empty()) {
+    std::ifstream in(o.setup_file);
+    if (!in) throw std::runtime_error("--setup-file " + o.setup_file + ": cannot read it");
+    for (std::string line; std::getline(in, line);) slurm.setup.push_back(line);
+  }
+  const auto r = suite::submit_suite(o.dir, slurm, o.dry_run, stdout);
   if (r.tasks == 0) {
     std::printf("nothing to submit: %zu runs done, %zu queued or running, %zu stale\n", r.skipped_done, r.skipped_active,
                 r.stale.size());
@@ -108,6 +116,11 @@ Action add_suite_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   s->add_option("--sbatch-arg", o->slurm.sbatch_args, "Extra sbatch option, e.g. --account=A (repeatable)")
       ->allow_extra_args(false);
+  s->add_option("--setup", o->slurm.setup,
+                "A shell line the task runs before gcstream, e.g. 'module load pocl hdf5' (repeatable)")
+      ->allow_extra_args(false);
+  s->add_option("--setup-file", o->setup_file, "A file of such shell lines (a cluster's environment set-up)")
+      ->check(CLI::ExistingFile);
   s->add_flag("--dry-run", o->dry_run, "Write DIR/slurm/array.sbatch without submitting");
 
   auto* st = sub->add_subcommand("status", "One line per run: state, simulated time, wall time; counts and the time left");
