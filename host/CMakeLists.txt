@@ -14,7 +14,7 @@
 #   integrate   -> cl, config, external, gravity, io, particles, util
 #   ic          -> orbit, potential, util
 #   suite       -> config, io, potential, util
-#   (analysis   -> cl, io, potential, util)
+#   (analysis   -> cl, io, potential, suite, util)
 #   run         -> analysis, cl, config, external, gravity, ic, integrate, io, particles,
 #                  potential, util
 #
@@ -24,10 +24,13 @@
 
 # gcstream_folder_library(NAME [DEPENDS target...]): the library gcstream_NAME of the
 # calling folder's .cpp files. Includes are spelled from host/ ("util/particles.h").
+# Position-independent (as analysis/ is), so that one build of the libraries serves the
+# CLI and the Python extension (python/, a shared module that links them).
 function(gcstream_folder_library name)
   cmake_parse_arguments(arg "" "" "DEPENDS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_library(gcstream_${name} STATIC ${sources})
+  set_target_properties(gcstream_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(gcstream_${name} PUBLIC ${PROJECT_SOURCE_DIR}/host)
   target_link_libraries(gcstream_${name} PUBLIC ${arg_DEPENDS})
 endfunction()

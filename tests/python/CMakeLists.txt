@@ -1,5 +1,6 @@
-# Interoperability tests that use the real Python packages (pynbody, yt, astropy, gala)
-# from the virtual environment that tools/setup creates (tests/python/requirements.txt).
+# Interoperability tests that use the real Python packages (pynbody, yt, astropy, gala,
+# pandas) from the virtual environment that tools/setup creates
+# (tests/python/requirements.txt), and the gcstream package it installs there.
 # Without that environment the tests are not registered (and CMake says so); with it,
 # a missing package is a failing test.
 set(GCSTREAM_PYTHON_VENV "${CMAKE_BINARY_DIR}/python-venv" CACHE PATH
@@ -18,10 +19,16 @@ if(EXISTS "${venv_python}")
            COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert.py" $<TARGET_FILE:gcstream>)
   add_test(NAME python.snapshot_units_yt
            COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_snapshot_units_yt.py" $<TARGET_FILE:gcstream>)
+  # The gcstream package (python/; tools/setup installs it into the venv) against the CLI,
+  # and docs/python.md's worked example.
+  add_test(NAME python.package
+           COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_package.py" $<TARGET_FILE:gcstream>)
+  add_test(NAME python.docs_example
+           COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_docs_example.py" $<TARGET_FILE:gcstream>)
   set_tests_properties(python.snapshots_pynbody_yt python.frames_astropy python.convert_roundtrip
-                       python.snapshot_units_yt PROPERTIES
+                       python.snapshot_units_yt python.package python.docs_example PROPERTIES
                        ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
-                       TIMEOUT 300)
+                       TIMEOUT 300 LABELS python)  # CI's PoCL pass only (tools/ci-passes)
 else()
   message(STATUS "tests/python not registered: no ${venv_python} (tools/setup creates it)")
 endif()

@@ -10,8 +10,6 @@
 
 namespace gcstream::cli {
 
-nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-
 void write_json(const std::string& path, const nlohmann::json& doc) {
   if (path.empty()) return;
   const std::string text = doc.dump(2) + "\n";

@@ -1,10 +1,12 @@
-#include "cli/seed_point_json.h"
+#include "analysis/report_json.h"
 
-#include "cli/json_output.h"
+#include <cmath>
 
-namespace gcstream::cli {
+namespace gcstream::analysis {
 
-nlohmann::json seed_point_json(const analysis::SeedPoint& p, bool with_point) {
+nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+nlohmann::json seed_point_json(const SeedPoint& p, bool with_point) {
   nlohmann::json j{{"n", p.summary.n},
                    {"runs", p.runs},
                    {"mean", finite_or_null(p.summary.mean)},
@@ -14,4 +16,4 @@ nlohmann::json seed_point_json(const analysis::SeedPoint& p, bool with_point) {
   return j;
 }
 
-}  // namespace gcstream::cli
+}  // namespace gcstream::analysis
