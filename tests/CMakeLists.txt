@@ -68,6 +68,12 @@ add_test(NAME suite.fault_drill COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/too
 set_tests_properties(suite.fault_drill PROPERTIES LABELS fault_drill TIMEOUT 900
                      ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache;POCL_SIGFPE_HANDLER=0")
 
+# The published populations of the paper comparison (docs/results/, tools/paper-comparison)
+# are what gcstream population gives again on the published tables, number for number.
+add_test(NAME results.published_fits COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/results/check_published_fits.py
+         $<TARGET_FILE:gcstream> ${CMAKE_SOURCE_DIR}/docs/results)
+set_tests_properties(results.published_fits PROPERTIES TIMEOUT 300)
+
 # pynbody, yt, astropy and gala on gcstream's outputs (tests/python/CMakeLists.txt).
 add_subdirectory(python)
 
