@@ -25,26 +25,26 @@ namespace fs = std::filesystem;
 
 const std::string kSource = GCSTREAM_SOURCE_DIR;
 
-fs::path fresh_dir(const std::string& name) {
+inline fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("gcstream-suite-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
 
-std::string read_text(const fs::path& p) {
+inline std::string read_text(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
 
-nlohmann::json status_json(const fs::path& dir) {
+inline nlohmann::json status_json(const fs::path& dir) {
   const auto r = run_gcstream("suite status " + dir.string() + " --json -");
   REQUIRE(r.status == 0);
   return nlohmann::json::parse(r.out);
 }
 
-std::map<std::string, nlohmann::json> by_name(const nlohmann::json& records) {
+inline std::map<std::string, nlohmann::json> by_name(const nlohmann::json& records) {
   std::map<std::string, nlohmann::json> m;
   for (const auto& r : records) m[r.at("name").get<std::string>()] = r;
   return m;
