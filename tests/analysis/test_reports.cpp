@@ -13,6 +13,7 @@
 #include "analysis/analyze_report.h"
 #include "analysis/classify_report.h"
 #include "analysis/population_report.h"
+#include "analysis/report_json.h"
 #include "analysis/results_table.h"
 #include "analysis/suite_results.h"
 #include "analysis/synthetic_stream.h"
@@ -217,4 +218,14 @@ TEST_CASE("collect_runs lists runs that have not finished with their reason, and
   CHECK_FALSE(std::filesystem::exists(dir.path / "seed_scatter.json"));
   CHECK(json::parse(std::ifstream((dir.path / "results.json").string())) == c.results);
   CHECK_THROWS_WITH(collect_runs((dir.path / "nowhere").string(), {5}), Catch::Contains("not a planned suite"));
+}
+
+TEST_CASE("number_or_nan reads a statistic a segmentation may lack", "[analysis][report]") {
+  // A run whose 5-degree segments hold too few stars but whose 20-degree ones do: its
+  // 5-degree statistics are null in the collected record, and collect printed that row
+  // through json::value(), which threw on null.
+  const nlohmann::json st = {{"w_pc", nullptr}, {"sigma_lz", 15.5}};
+  CHECK(std::isnan(gcstream::analysis::number_or_nan(st, "w_pc")));
+  CHECK(std::isnan(gcstream::analysis::number_or_nan(st, "sigma_vlos")));
+  CHECK(gcstream::analysis::number_or_nan(st, "sigma_lz") == 15.5);
 }

@@ -7,6 +7,7 @@
 
 #include "cli/json_output.h"
 #include "cli/suite_commands.h"
+#include "analysis/report_json.h"
 #include "analysis/suite_results.h"
 
 namespace gcstream::cli {
@@ -32,9 +33,10 @@ void print_run(const CollectedRun& r, std::FILE* out) {
   const json& st = rec["statistics"][0];
   if (rec["status"] == "ok")
     std::fprintf(out, "%-24s f_GC %.3f  n_stream %5d  w %.1f +- %.1f pc  sigma_Lz %.2f +- %.2f  sigma_vlos %.3f +- %.3f\n",
-                 name.c_str(), rec["f_gc"].get<double>(), rec["n_stream"].get<int>(), st.value("w_pc", NAN),
-                 st.value("w_pc_err", NAN), st.value("sigma_lz", NAN), st.value("sigma_lz_err", NAN),
-                 st.value("sigma_vlos", NAN), st.value("sigma_vlos_err", NAN));
+                 name.c_str(), rec["f_gc"].get<double>(), rec["n_stream"].get<int>(), analysis::number_or_nan(st, "w_pc"),
+                 analysis::number_or_nan(st, "w_pc_err"), analysis::number_or_nan(st, "sigma_lz"),
+                 analysis::number_or_nan(st, "sigma_lz_err"), analysis::number_or_nan(st, "sigma_vlos"),
+                 analysis::number_or_nan(st, "sigma_vlos_err"));
   else
     std::fprintf(out, "%-24s no stream: %s\n", name.c_str(), rec.value("reason", "").c_str());
 }
