@@ -109,6 +109,8 @@ TEST_CASE("Two suite run on one directory: the second is refused, and no run is 
 
 TEST_CASE("A local suite run beside PENDING Slurm tasks of the same suite starts none of them") {
   const fs::path root = plan_two_runs("beside-slurm"), suite = root / "suite";
+  {
+  // (In a block: the cluster stops, by the pids in its directory, before that is removed.)
   TestCluster cluster(root / "cluster");
   // Held in the queue: PENDING until released.
   const auto sub = run_gcstream("suite submit " + suite.string() + " --scheduler slurm --sbatch-arg=--hold");
@@ -128,6 +130,7 @@ TEST_CASE("A local suite run beside PENDING Slurm tasks of the same suite starts
     CHECK_THAT(rec["detail"].get<std::string>(), Catch::Contains("PENDING"));
   }
   CHECK(std::system(("scancel " + job).c_str()) == 0);
+  }
   fs::remove_all(root);
 }
 
