@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "analysis/icrs.h"
 #include "analysis/linalg_clblast.h"
 #include "analysis/report_json.h"
 #include "analysis/run_host.h"
@@ -76,14 +77,31 @@ json wraps_json(const WrapSelection& w, double window_sigma) {
                               {"scale_deg", w.distance_track.scale}}}};
 }
 
-json snapshot_json(const std::string& file, const StreamAnalysis& a, const AnalyzeOptions& o) {
+json sky_direction_json(const SkyDirection& s) {
+  return {{"ra_deg", s.ra_deg}, {"dec_deg", s.dec_deg}, {"xyz", vec(s.xyz)}};
+}
+
+// The stream frame in ICRS, for tools that work on the sky (gala's GreatCircleICRSFrame):
+// its pole and phi1 = 0 direction, and the rotation's rows in ICRS axes.
+json frame_icrs_json(const StreamFrame& frame, const IcrsFrame& icrs) {
+  json rows = json::array();
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 row = icrs.to_icrs_axes({frame.rotation[3 * k], frame.rotation[3 * k + 1], frame.rotation[3 * k + 2]});
+    rows.insert(rows.end(), {row.x, row.y, row.z});
+  }
+  return {{"pole", sky_direction_json(direction_to_icrs(icrs, frame.pole()))},
+          {"origin", sky_direction_json(direction_to_icrs(icrs, frame.origin()))}, {"rotation", rows}};
+}
+
+json snapshot_json(const std::string& file, const StreamAnalysis& a, const AnalyzeOptions& o, const IcrsFrame& icrs) {
   json j{{"file", file}, {"time_gyr", a.time_gyr}, {"species", species_name(a.species)},
          {"n_particles", a.n_particles}, {"n_species", a.n_species}, {"n_stream", a.n_stream},
          {"status", a.enough_stream_stars ? "ok" : "too_few_stream_stars"}, {"message", a.message},
          {"gc_remnant", clump_json(a.remnants.gc, a.gc_stream_coords)},
          {"subhalo_remnant", clump_json(a.remnants.subhalo, {})},
          {"micro_galaxy", clump_json(a.remnants.micro_galaxy, a.micro_galaxy_stream_coords)},
-         {"frame", {{"rotation", a.frame.rotation}, {"pole", vec(a.frame.pole())}, {"origin", vec(a.frame.origin())}}}};
+         {"frame", {{"rotation", a.frame.rotation}, {"pole", vec(a.frame.pole())}, {"origin", vec(a.frame.origin())},
+                    {"icrs", frame_icrs_json(a.frame, icrs)}}}};
   if (a.has_track)
     j["track"] = {{"degree", o.track_degree}, {"coefficients", a.track.coefficients}, {"centre_deg", a.track.centre},
                   {"scale_deg", a.track.scale}, {"phi1_min_deg", a.track.phi1_min},
@@ -105,25 +123,41 @@ json snapshot_json(const std::string& file, const StreamAnalysis& a, const Analy
   return j;
 }
 
-json points_json(const std::string& file, const io::Snapshot& snap, const StreamAnalysis& a) {
+json points_json(const std::string& file, const io::Snapshot& snap, const StreamAnalysis& a, const IcrsFrame& icrs) {
   json stars{{"phi1", json::array()}, {"phi2", json::array()}, {"lz", json::array()}, {"masked", json::array()}};
+  // The stars as astropy's ICRS sees them, rounded far below any survey's errors to keep
+  // the file small: 1e-6 deg (3.6 mas), 1e-5 kpc (0.01 pc), 1e-4 mas/yr, 1 m/s.
+  json ra = json::array(), dec = json::array(), distance = json::array(), pm_ra = json::array(), pm_dec = json::array(),
+       v_los = json::array();
   json dm{{"phi1", json::array()}, {"phi2", json::array()}};
   std::size_t n_dm = 0;
   for (auto c : snap.components) n_dm += c == io::Component::dark_matter;
   const std::size_t stride = std::max<std::size_t>(1, n_dm / 50000);  // keep the file small
   std::size_t k_dm = 0;
-  auto r4 = [](double x) { return std::round(x * 1e4) / 1e4; };
+  // x to 1 / per_unit: divided (not multiplied by 1e-n) so the result is the double
+  // nearest the decimal, which prints short.
+  auto rounded = [](double x, double per_unit) { return std::round(x * per_unit) / per_unit; };
+  auto r4 = [&](double x) { return rounded(x, 1e4); };
   for (std::size_t i = 0; i < snap.particles.size(); ++i) {
     if (snap.components[i] == io::Component::cluster) {
       stars["phi1"].push_back(r4(a.coords.phi1_deg[i]));
       stars["phi2"].push_back(r4(a.coords.phi2_deg[i]));
-      stars["lz"].push_back(std::round(a.lz[i] * 10) / 10);
+      stars["lz"].push_back(rounded(a.lz[i], 10));
       stars["masked"].push_back(int(a.remnants.masked[i]));
+      const IcrsAstrometry sky = to_icrs(icrs, snap.particles.pos[i], snap.particles.vel[i]);
+      ra.push_back(rounded(sky.ra_deg, 1e6));
+      dec.push_back(rounded(sky.dec_deg, 1e6));
+      distance.push_back(rounded(sky.distance_kpc, 1e5));
+      pm_ra.push_back(r4(sky.pm_ra_cosdec_mas_yr));
+      pm_dec.push_back(r4(sky.pm_dec_mas_yr));
+      v_los.push_back(rounded(sky.radial_velocity_kms, 1e3));
     } else if (snap.components[i] == io::Component::dark_matter && k_dm++ % stride == 0) {
       dm["phi1"].push_back(r4(a.coords.phi1_deg[i]));
       dm["phi2"].push_back(r4(a.coords.phi2_deg[i]));
     }
   }
+  stars["ra_deg"] = ra, stars["dec_deg"] = dec, stars["distance_kpc"] = distance;
+  stars["pm_ra_cosdec_mas_yr"] = pm_ra, stars["pm_dec_mas_yr"] = pm_dec, stars["v_los_kms"] = v_los;
   return {{"file", file}, {"time_gyr", a.time_gyr}, {"stars", stars}, {"dm", dm}, {"dm_stride", stride},
           {"gc_remnant", clump_json(a.remnants.gc, a.gc_stream_coords)},
           {"micro_galaxy", clump_json(a.remnants.micro_galaxy, a.micro_galaxy_stream_coords)},
@@ -179,6 +213,7 @@ AnalyzeOutput report_of(const std::string& input, const std::vector<std::string>
     ao.keep_coordinates = last;
     const io::Snapshot snap = load(k);
     StreamAnalysis a;
+    IcrsFrame icrs;
     try {
       // The run's own galaxy (its used parameters). Without one (Appendix A's isolated
       // subhalos) there is no tidal field: no Jacobi-radius cut, only energetically
@@ -187,12 +222,13 @@ AnalyzeOutput report_of(const std::string& input, const std::vector<std::string>
       ao.remnant.circular_speed = host ? std::function<double(double)>([host](double R) { return host->circular_speed(R); })
                                        : std::function<double(double)>([](double) { return 0.0; });
       ao.observer = observer_by_name(o.observer, run_host.circular_speed_at_sun(snap));
+      icrs = icrs_frame(ao.observer);
       a = analyze_snapshot(snap, ao, *linalg);
     } catch (const std::exception& e) {
       throw std::runtime_error(files[k] + ": " + e.what());
     }
     if (each) each(files[k], a);
-    result.report["snapshots"].push_back(snapshot_json(files[k], a, o));
+    result.report["snapshots"].push_back(snapshot_json(files[k], a, o, icrs));
     times.push_back(a.time_gyr);
     const auto labels = segmentation_labels(ao.statistics);
     per_length.resize(labels.size());
@@ -202,7 +238,7 @@ AnalyzeOutput report_of(const std::string& input, const std::vector<std::string>
       st.segmentation = labels[s];
       per_length[s].push_back(st);
     }
-    if (last) result.points = points_json(files[k], snap, a);
+    if (last) result.points = points_json(files[k], snap, a, icrs);
   }
   // The last snapshot's Sun (a run's snapshots share one galaxy).
   result.report["observer"] = {{"name", ao.observer.name}, {"position_kpc", vec(ao.observer.position)},

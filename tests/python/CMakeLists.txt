@@ -15,6 +15,9 @@ if(EXISTS "${venv_python}")
            COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_snapshots_pynbody_yt.py" $<TARGET_FILE:gcstream>)
   add_test(NAME python.frames_astropy
            COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_frames_astropy.py" $<TARGET_FILE:observer_dump>)
+  # analyze --export's ICRS columns and the frame's "icrs" record against astropy.
+  add_test(NAME python.export_icrs
+           COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_export_icrs.py" $<TARGET_FILE:gcstream>)
   add_test(NAME python.convert_roundtrip
            COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert.py" $<TARGET_FILE:gcstream>)
   add_test(NAME python.snapshot_units_yt
@@ -25,7 +28,7 @@ if(EXISTS "${venv_python}")
            COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_package.py" $<TARGET_FILE:gcstream>)
   add_test(NAME python.docs_example
            COMMAND "${venv_python}" "${CMAKE_CURRENT_SOURCE_DIR}/test_docs_example.py" $<TARGET_FILE:gcstream>)
-  set_tests_properties(python.snapshots_pynbody_yt python.frames_astropy python.convert_roundtrip
+  set_tests_properties(python.snapshots_pynbody_yt python.frames_astropy python.export_icrs python.convert_roundtrip
                        python.snapshot_units_yt python.package python.docs_example PROPERTIES
                        ENVIRONMENT "GCSTREAM_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
                        TIMEOUT 300 LABELS python)  # CI's PoCL pass only (tools/ci-passes)

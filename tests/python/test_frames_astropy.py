@@ -6,8 +6,10 @@ Usage: PYTHON test_frames_astropy.py OBSERVER_DUMP_EXE   (PYTHON: the venv of to
 3000 particles of a mock stream (an arc at 20-40 kpc) go through gcstream's analysis
 (observer_dump: analysis/observer.* and stream_frame.*) for both observer presets and
 through astropy with the same solar parameters: heliocentric distance, sky direction and
-v_los must agree to 1e-9 relative (directions: 1e-9 rad), and the stream frame's
-phi1/phi2 must equal gala's GreatCircleICRSFrame for the same pole and origin (1e-9 rad).
+v_los must agree to 1e-9 relative (directions: 1e-9 rad), the stream frame's
+phi1/phi2 must equal gala's GreatCircleICRSFrame for the same pole and origin (1e-9 rad),
+and analysis/icrs.h's RA, Dec, distance, proper motions and v_los (unrounded; the
+`--export` columns) astropy's ICRS to 1e-8 deg, 1e-8 relative, 1e-6 mas/yr, 1e-6 km/s.
 The largest differences are printed.
 """
 import subprocess
@@ -73,8 +75,9 @@ class Frames(unittest.TestCase):
     def check_observer(self, observer):
         pos, vel = mock_stream(N)
         sun_pos, sun_vel, frame_rows, table = gcstream_view(sys.argv[1], observer, pos, vel)
-        self.assertEqual(table.shape, (N, 7))
+        self.assertEqual(table.shape, (N, 13))
         direction, distance, v_los, phi1, phi2 = table[:, :3], table[:, 3], table[:, 4], table[:, 5], table[:, 6]
+        ra, dec, icrs_distance, pm_ra_cosdec, pm_dec, radial_velocity = table[:, 7:].T
 
         gc_frame = astropy_frame(observer, sun_pos, sun_vel)
         gal = coord.SkyCoord(x=pos[:, 0] * u.kpc, y=pos[:, 1] * u.kpc, z=pos[:, 2] * u.kpc,
@@ -110,6 +113,21 @@ class Frames(unittest.TestCase):
         for key, value in diffs.items():
             self.largest[f"{observer}: {key}"] = value
             self.assertLess(value, TOL, f"{observer}: {key}")
+
+        # gcstream's own Galactocentric -> ICRS (analysis/icrs.h), column by column.
+        icrs_diffs = {
+            "icrs ra (deg)": (np.abs(wrap_deg(ra - icrs.ra.to_value(u.deg))).max(), 1e-8),
+            "icrs dec (deg)": (np.abs(dec - icrs.dec.to_value(u.deg)).max(), 1e-8),
+            "icrs distance (relative)": (np.abs(icrs_distance / icrs.distance.to_value(u.kpc) - 1).max(), 1e-8),
+            "icrs pm_ra_cosdec (mas/yr)":
+                (np.abs(pm_ra_cosdec - icrs.pm_ra_cosdec.to_value(u.mas / u.yr)).max(), 1e-6),
+            "icrs pm_dec (mas/yr)": (np.abs(pm_dec - icrs.pm_dec.to_value(u.mas / u.yr)).max(), 1e-6),
+            "icrs radial velocity (km/s)":
+                (np.abs(radial_velocity - icrs.radial_velocity.to_value(u.km / u.s)).max(), 1e-6),
+        }
+        for key, (value, tol) in icrs_diffs.items():
+            self.largest[f"{observer}: {key}"] = value
+            self.assertLess(value, tol, f"{observer}: {key}")
         # The mock stream spans ~140 deg along phi1 and stays near phi2 = 0.
         self.assertGreater(np.ptp(phi1), 90)
         self.assertLess(np.abs(phi2).mean(), 10)

@@ -34,7 +34,8 @@ Action add_analyze_command(CLI::App& app) {
                   "sigma_lz_err, sigma_vlos, sigma_vlos_err, definition (plain or clipped), w_narrow_pc, w_cocoon_pc, "
                   "f_cocoon, all segmentations, profiles; time_series for a run dir");
   sub->add_option("--export", c->export_path,
-                  "Write the last snapshot's phi1, phi2, L_z of the stars (and a DM subsample) as JSON for plot_stream.py");
+                  "Write the last snapshot's phi1, phi2, L_z of the stars (and a DM subsample) as JSON for plot_stream.py, "
+                  "with each star's ICRS RA, Dec, distance, proper motions and v_los");
   return [c] { return run_analyze(*c); };
 }
 

@@ -42,14 +42,20 @@ def galactocentric_frame(observer="schoenrich2010", circular_speed=None):
 
 
 def stream_frame(report, snapshot=-1):
-    """The stream frame of an analyze report's snapshot as gala's GreatCircleICRSFrame:
-    its pole and phi1 = 0 direction (rows of the frame's rotation, galactocentric axes)
-    taken to ICRS with the report's observer's Galactocentric frame. phi1, phi2 in it are
-    gcstream's (tests/python/test_frames_astropy.py checks the two agree to 1e-9 rad)."""
-    from astropy.coordinates.builtin_frames.galactocentric import get_matrix_vectors
+    """The stream frame of an analyze report's snapshot as gala's GreatCircleICRSFrame,
+    with its pole and phi1 = 0 direction in ICRS: the frame's "icrs" record (gcstream's
+    own Galactocentric -> ICRS, analysis/icrs.h), or for a report without one (written
+    before it) the rows of the frame's rotation (galactocentric axes) taken to ICRS with
+    the report's observer's Galactocentric frame. phi1, phi2 in it are gcstream's
+    (tests/python/test_frames_astropy.py checks the two agree to 1e-9 rad)."""
     from gala.coordinates import GreatCircleICRSFrame
-    rows = np.asarray(report["snapshots"][snapshot]["frame"]["rotation"], dtype=float).reshape(3, 3)
-    A, _ = get_matrix_vectors(galactocentric_frame(report["observer"]))
-    origin, pole = rows[0] @ A, rows[2] @ A
+    frame = report["snapshots"][snapshot]["frame"]
+    if "icrs" in frame:
+        origin, pole = (np.asarray(frame["icrs"][key]["xyz"], dtype=float) for key in ("origin", "pole"))
+    else:
+        from astropy.coordinates.builtin_frames.galactocentric import get_matrix_vectors
+        rows = np.asarray(frame["rotation"], dtype=float).reshape(3, 3)
+        A, _ = get_matrix_vectors(galactocentric_frame(report["observer"]))
+        origin, pole = rows[0] @ A, rows[2] @ A
     return GreatCircleICRSFrame(pole=coord.SkyCoord(coord.CartesianRepresentation(pole), frame="icrs"),
                                 origin=coord.SkyCoord(coord.CartesianRepresentation(origin), frame="icrs"))
