@@ -91,8 +91,11 @@ std::vector<ParamSpec> make_schema() {
       int_param("Orbit", "direction_seed", "0", nonneg, "seed of the random launch direction; 0: use Seed:value"),
 
       on_restart(free_key, real_param("Integration", "t_end", "8", pos, "Gyr", "simulated time")),
-      on_restart(relevel, real_param("Integration", "dt_max", "1", pos, "Myr", "largest (level 0) step")),
+      on_restart(relevel, real_param("Integration", "dt_max", "1", pos, "Myr",
+                 "the clock's step: t_end and the outputs fall on its multiples; the longest step unless long_levels > 0")),
       on_restart(relevel, int_param("Integration", "levels", "6", Range::between(0, true, 20, true), "block levels: dt_k = dt_max / 2^k")),
+      on_restart(relevel, int_param("Integration", "long_levels", "0", Range::between(0, true, 10, true),
+                 "steps up to dt_max * 2^long_levels for particles whose criteria allow; everyone synchronises at outputs and at multiples of that step")),
       on_restart(relevel, real_param("Integration", "eta", "0.2", pos, "", "step criterion dt = eta sqrt(eps / |a_self|) (GADGET: ~0.22)")),
       on_restart(relevel, bool_param("Integration", "host_orbit_criterion", "true",
                  "also dt <= eta sqrt(r / |a_host|) (debris plunging through the Galactic centre)")),

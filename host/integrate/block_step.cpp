@@ -16,7 +16,8 @@ std::string block_levels_problem(const std::vector<std::uint8_t>& levels, std::s
   for (std::size_t i = 0; i < n; ++i)
     if (levels[i] > max_level)
       return "particle " + std::to_string(i) + " on block level " + std::to_string(levels[i]) +
-             ", above the configured maximum " + std::to_string(max_level) + " (Integration:levels)";
+             ", above the configured maximum " + std::to_string(max_level) +
+             " (Integration:levels + long_levels)";
   return "";
 }
 
@@ -33,10 +34,12 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
       external_dt_(*rt, particles.n, "external-field step limits"),
       levels_(particles.n, 0),
       all_(ActiveSet::everyone(*rt, particles.n)) {
-  if (!(config_.dt_max > 0) || config_.max_level > 30 || !(config_.eta > 0))
-    throw std::invalid_argument("block steps need dt_max > 0, eta > 0 and at most 30 levels");
+  if (!(config_.dt_max > 0) || deepest_level() > 30 || !(config_.eta > 0))
+    throw std::invalid_argument("block steps need dt_max > 0, eta > 0 and at most 30 levels with long_levels");
   ticks_per_step_ = std::uint64_t{1} << config_.max_level;
+  ticks_longest_ = std::uint64_t{1} << deepest_level();
   tick_dt_ = config_.dt_max / static_cast<double>(ticks_per_step_);
+  dt_longest_ = config_.dt_max * static_cast<double>(std::uint64_t{1} << config_.long_levels);
   const auto& program = rt_->program({"common.cl", "leapfrog.cl"}, "");
   cl::checked("creating the block-step kernels", [&] {
     kick_levels_ = ::cl::Kernel(program, "kick_levels");
@@ -47,7 +50,9 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
 BlockStepConfig BlockStepConfig::from_config(const config::RunConfig& cfg) {
   BlockStepConfig c;
   c.dt_max = cfg.real("Integration", "dt_max") / units::time_unit_myr;
-  c.max_level = cfg.boolean("Integration", "fixed_step") ? 0 : static_cast<unsigned>(cfg.integer("Integration", "levels"));
+  const bool fixed = cfg.boolean("Integration", "fixed_step");
+  c.max_level = fixed ? 0 : static_cast<unsigned>(cfg.integer("Integration", "levels"));
+  c.long_levels = fixed ? 0 : static_cast<unsigned>(cfg.integer("Integration", "long_levels"));
   c.eta = cfg.real("Integration", "eta");
   c.host_orbit_criterion = cfg.boolean("Integration", "host_orbit_criterion");
   return c;
@@ -69,7 +74,7 @@ void BlockStepIntegrator::kick(const ActiveSet& active, double factor) {
     kick_levels_.setArg(a++, forces_.external_acc().buffer());
     kick_levels_.setArg(a++, static_cast<cl_int>(forces_.has_external() ? 1 : 0));
     kick_levels_.setArg(a++, level_buf_.buffer());
-    kick_levels_.setArg(a++, config_.dt_max);
+    kick_levels_.setArg(a++, dt_longest_);
     kick_levels_.setArg(a++, factor);
     rt_->queue().enqueueNDRangeKernel(kick_levels_, ::cl::NullRange, ::cl::NDRange(round_up(active.count, 64)),
                                       ::cl::NullRange);
@@ -90,15 +95,17 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
     desired_levels_.setArg(a++, external_dt_.buffer());
     desired_levels_.setArg(a++, static_cast<cl_int>(field_limit ? 1 : 0));
     desired_levels_.setArg(a++, config_.eta);
-    desired_levels_.setArg(a++, config_.dt_max);
-    desired_levels_.setArg(a++, static_cast<cl_uint>(config_.max_level));
+    desired_levels_.setArg(a++, dt_longest_);
+    desired_levels_.setArg(a++, static_cast<cl_uint>(deepest_level()));
     desired_levels_.setArg(a++, desired_buf_.buffer());
     rt_->queue().enqueueNDRangeKernel(desired_levels_, ::cl::NullRange,
                                       ::cl::NDRange(round_up(active.count, 64)), ::cl::NullRange);
   });
   std::vector<cl_uchar> desired(active.count);
   desired_buf_.read(*rt_, desired.data(), active.count);
-  const unsigned aligned = aligned_level();
+  // Within an advance(), also a step that ends by its end (at its end: the next call's
+  // fit_levels_to).
+  const unsigned aligned = std::max(aligned_level(), end_ > tick_ ? level_ending_by(end_) : 0u);
   for (std::size_t k = 0; k < active.count; ++k) {
     const std::size_t i = active.all ? k : indices[k];
     unsigned level = desired[k];
@@ -110,8 +117,22 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
 
 unsigned BlockStepIntegrator::aligned_level() const {
   unsigned aligned = 0;
-  while (aligned < config_.max_level && tick_ % (ticks_per_step_ >> aligned) != 0) ++aligned;
+  while (aligned < deepest_level() && tick_ % (ticks_longest_ >> aligned) != 0) ++aligned;
   return aligned;
+}
+
+unsigned BlockStepIntegrator::level_ending_by(std::uint64_t end) const {
+  unsigned level = 0;
+  while (level < deepest_level() && tick_ + (ticks_longest_ >> level) > end) ++level;
+  return level;
+}
+
+void BlockStepIntegrator::fit_levels_to(std::uint64_t end) {
+  const auto least = static_cast<std::uint8_t>(level_ending_by(end));
+  bool changed = false;
+  for (auto& l : levels_)
+    if (l < least) l = least, changed = true;
+  if (changed) level_buf_.write(*rt_, levels_);
 }
 
 void BlockStepIntegrator::start(const Vec3& reference) {
@@ -130,6 +151,7 @@ void BlockStepIntegrator::prepare() {
 
 void BlockStepIntegrator::dump(io::Checkpoint& cp) const {
   cp.per_particle["Levels"] = levels_;
+  cp.integers["LongLevels"] = config_.long_levels;
   cp.reals["ReferenceX"] = forces_reference_.x;
   cp.reals["ReferenceY"] = forces_reference_.y;
   cp.reals["ReferenceZ"] = forces_reference_.z;
@@ -139,7 +161,7 @@ void BlockStepIntegrator::restore(const io::Checkpoint& cp, std::uint64_t tick, 
   if (tick % ticks_per_step_ != 0) throw std::invalid_argument("restore: checkpoints are taken at full steps");
   if (!relevel) {
     const std::vector<std::uint8_t>& levels = cp.bytes("Levels");
-    const std::string problem = block_levels_problem(levels, p_.n, config_.max_level);
+    const std::string problem = block_levels_problem(levels, p_.n, deepest_level());
     if (!problem.empty()) throw std::invalid_argument(problem);
     levels_ = levels;
     level_buf_.write(*rt_, levels_);
@@ -156,13 +178,16 @@ void BlockStepIntegrator::advance(long steps) {
   indices.reserve(p_.n);
   const std::uint64_t end = tick_ + static_cast<std::uint64_t>(steps) * ticks_per_step_;
   if (opening_pending_) {
+    // Levels chosen at the last synchronisation may run past this end (only with long_levels).
+    fit_levels_to(end);
     kick(all_, 0.5);
     opening_pending_ = false;
   }
+  end_ = end;
   while (tick_ < end) {
     unsigned finest = 0;
     for (auto l : levels_) finest = std::max<unsigned>(finest, l);
-    const std::uint64_t step = ticks_per_step_ >> finest;
+    const std::uint64_t step = ticks_longest_ >> finest;
     const std::uint64_t next = (tick_ / step + 1) * step;
     leapfrog_.drift(p_, all_, static_cast<double>(next - tick_) * tick_dt_);
     tick_ = next;
@@ -182,7 +207,8 @@ void BlockStepIntegrator::advance(long steps) {
     choose_levels(active, indices, false);
     kick(active, 0.5);  // open the next step with the new levels
   }
-  // At the end every particle is active (end is a multiple of every step).
+  // At the end every particle is active (every step ends by it).
+  end_ = 0;
   choose_levels(all_, {}, false);
   opening_pending_ = true;
   rt_->finish();

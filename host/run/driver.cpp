@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -101,7 +102,7 @@ struct RunDriver::State {
   void lock_directory();
   void take_over_directory(bool append_diagnostics);
   // ---- step, observe, checkpoint
-  void step();
+  void step();  // to the next synchronisation point
   void observe(bool diagnostics_row, bool snapshot);
   void checkpoint();
 
@@ -125,6 +126,15 @@ bool RunDriver::State::read_configuration() {
   if (!cp.note.empty()) std::fprintf(req.log, "%s\n", cp.note.c_str());
   cfg = config::RunConfig::from_yaml(cp.config_yaml, dir.used_parameters(), req.overrides);
   plan = config::plan_restart(config::RunConfig::from_yaml(cp.config_yaml, dir.used_parameters()), cfg, cp.integer("Step"));
+  // The levels a checkpoint stores count from its own longest step: a checkpoint written
+  // before Integration:long_levels existed ran without (its saved parameters read today's
+  // default), so a different count chooses the levels afresh.
+  const std::int64_t saved_long = cp.has("LongLevels") ? cp.integer("LongLevels") : 0;
+  if (!cfg.boolean("Integration", "fixed_step") && saved_long != cfg.integer("Integration", "long_levels") && !plan.relevel) {
+    plan.relevel = true;
+    plan.changes.push_back("Integration:long_levels " + std::to_string(saved_long) + " (the checkpoint's) -> " +
+                           cfg.text("Integration", "long_levels"));
+  }
   clock = RunClock::from_config(cfg);
   clock.step = plan.step;
   if (clock.done()) {
@@ -228,8 +238,12 @@ void RunDriver::State::take_over_directory(bool append_diagnostics) {
 }
 
 void RunDriver::State::step() {
-  integrator->advance(1);
-  ++clock.step;
+  // To the next synchronisation: an output, or the end of the longest step (with
+  // long_levels; a stop or a checkpoint waits for it, at most dt_max * 2^long_levels).
+  const long longest = 1L << integrator->config().long_levels;
+  const long next = std::min(outputs->next_due(clock.step, clock.total_steps), (clock.step / longest + 1) * longest);
+  integrator->advance(next - clock.step);
+  clock.step = next;
 }
 
 void RunDriver::State::observe(bool diagnostics_row, bool snapshot) {

@@ -1,7 +1,8 @@
 #pragma once
 // The run driver, in phases as SWIFT's main loop: set up (a new run from its scenario,
-// or a restart from the latest checkpoint), step (one Integration:dt_max), observe
-// (diagnostics rows and snapshots on their schedule), checkpoint (every
+// or a restart from the latest checkpoint), step (to the next synchronisation: one
+// Integration:dt_max, or more with long_levels), observe (diagnostics rows and
+// snapshots on their schedule), checkpoint (every
 // Output:checkpoint_interval, at a stop and at the end). Each module reads its own
 // parameters (from_config) and saves and restores its own checkpoint state:
 //   the clock (run_clock.h), the integrator (integrate/block_step.h), the force solver

@@ -15,6 +15,11 @@ OutputSettings OutputSettings::from_config(const config::RunConfig& cfg) {
   return s;
 }
 
+long RunOutputs::next_due(long step, long total_steps) const {
+  auto next_multiple = [step](long every) { return (step / every + 1) * every; };
+  return std::min({next_multiple(settings_.snapshot_every), next_multiple(settings_.diagnostics_every), total_steps});
+}
+
 void RunOutputs::open_diagnostics(bool append, double keep_until_gyr) {
   if (append) cut_diagnostics_after(dir_.diagnostics(), keep_until_gyr);
   csv_ = std::make_unique<DiagnosticsCsv>(dir_.diagnostics(), append);

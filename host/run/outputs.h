@@ -26,6 +26,9 @@ class RunOutputs {
     return step % settings_.snapshot_every == 0 || step == total_steps;
   }
   bool diagnostics_due(long step) const { return step % settings_.diagnostics_every == 0; }
+  // The first step after `step` at which a snapshot or a diagnostics row is due (at most
+  // total_steps): the integrator synchronises there.
+  long next_due(long step, long total_steps) const;
 
   // Opens diagnostics.csv: a new file with its header, or (restart) appended to after
   // its rows later than keep_until_gyr (the checkpoint's time) are cut.

@@ -1,7 +1,8 @@
 #pragma once
-// The run's clock: whole steps of Integration:dt_max from 0 to Integration:t_end. The
-// integrator's finer block steps live inside one of these; every observation and
-// checkpoint falls on a whole step, where all particles are synchronised.
+// The run's clock: whole steps of Integration:dt_max from 0 to Integration:t_end. Every
+// observation and checkpoint falls on a whole step, where the integrator synchronises
+// all particles (its block steps are finer, or with long_levels up to 2^long_levels
+// clock steps long).
 #include <cmath>
 
 #include "config/run_config.h"

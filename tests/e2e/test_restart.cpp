@@ -82,6 +82,17 @@ TEST_CASE("a block-step run (levels) restarts to the bitwise same state", "[e2e]
                 "1");
 }
 
+TEST_CASE("a run on long levels restarts to the bitwise same state", "[e2e][restart]") {
+  // Steps up to 4 dt_max (0.5 Myr) synchronised every 3 dt_max (diagnostics every 0.375
+  // Myr) and every 4: the stop falls between the longest steps' ends, and the
+  // checkpoint's levels (counted from the longest step) must come back exactly.
+  check_restart("long",
+                " -P Integration:t_end=0.2 -P Integration:fixed_step=false -P Integration:levels=1"
+                " -P Integration:long_levels=2 -P Integration:dt_max=0.125 -P Integration:eta=0.03"
+                " -P Cluster:particle_mass=20 -P Output:snapshot_interval=0.2 -P Output:diagnostics_interval=0.375 --no-plot",
+                "1");
+}
+
 namespace {
 
 struct Outcome {
@@ -156,11 +167,12 @@ TEST_CASE("a restart may change outputs, t_end and the step hierarchy, whose lev
   CHECK(per_step > 1.0);
   CHECK(per_step < 16.0);
 
-  // Fewer levels, a fixed step, a finer or a coarser dt_max: the continuation from the
+  // Fewer levels, a fixed step, a finer or a coarser dt_max, long levels: the continuation from the
   // synchronised checkpoint conserves energy and keeps its clock (diagnostics every 5
   // Myr, then every 2).
   for (const std::string change : {"-P Integration:levels=1", "-P Integration:fixed_step=true",
-                                   "-P Integration:dt_max=0.25", "-P Integration:dt_max=1"}) {
+                                   "-P Integration:dt_max=0.25", "-P Integration:dt_max=1",
+                                   "-P Integration:long_levels=2"}) {
     const fs::path dir = d.copy("r" + std::to_string(std::hash<std::string>{}(change)));
     const auto r = run_gcstream("run --restart " + dir.string() + " -P Integration:t_end=0.03 -P Output:diagnostics_interval=2 " + change,
                                 d.base / "r.log");

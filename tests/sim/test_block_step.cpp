@@ -88,3 +88,87 @@ TEST_CASE("block steps on several levels conserve a King GC's energy as well as 
   CHECK(block_cost < fine_cost);
   CHECK(block.time() == Approx(big_steps * cfg.dt_max));
 }
+
+namespace {
+
+struct LongRun {
+  std::vector<std::uint8_t> levels_seen;  // every level a particle held at a synchronisation
+  Particles final;
+  double worst_energy = 0, time = 0;
+};
+
+// The King GC of the test above, advanced by `chunks` calls of advance(chunk) steps.
+LongRun advance_king(const BlockStepConfig& cfg, long chunks, long chunk) {
+  auto rt = test::runtime();
+  ic::KingParams k;
+  k.particle_mass = 20;
+  const Particles p0 = ic::sample(ic::KingModel(k), 3, 0);
+  DirectSolver solver(rt);
+  DeviceParticles dp(*rt, p0);
+  BlockStepIntegrator block(rt, solver, dp, units::G, cfg);
+  block.prepare();
+  const double e0 = energy_from(*rt, dp, block.acc_pot());
+  LongRun r;
+  for (long c = 0; c < chunks; ++c) {
+    block.advance(chunk);
+    r.worst_energy = std::max(r.worst_energy, std::fabs(energy_from(*rt, dp, block.acc_pot()) / e0 - 1));
+    r.levels_seen.insert(r.levels_seen.end(), block.levels().begin(), block.levels().end());
+  }
+  r.final.resize(dp.n);
+  dp.download(*rt, r.final);
+  r.time = block.time();
+  return r;
+}
+
+std::size_t differing(const Particles& a, const Particles& b) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    n += a.pos[i].x != b.pos[i].x || a.pos[i].y != b.pos[i].y || a.vel[i].z != b.vel[i].z;
+  return n;
+}
+
+// dt_max 0.125 Myr with long_levels 2: steps of 0.5 Myr down to 0.125 / 2^4 Myr, spread
+// over the levels by a small eta.
+BlockStepConfig long_level_config() {
+  BlockStepConfig cfg;
+  cfg.dt_max = 0.125 / units::time_unit_myr;
+  cfg.max_level = 4;
+  cfg.long_levels = 2;
+  cfg.eta = 0.03;
+  return cfg;
+}
+
+}  // namespace
+
+TEST_CASE("long levels are the hierarchy of a longer dt_max: bitwise its state where both synchronise",
+          "[sim][block_step]") {
+  // dt_max 0.5 Myr on levels 0-6 against dt_max 0.125 Myr with two long levels (0.5 and
+  // 0.25 Myr) and 4 below: the same ticks and steps, synchronised every 0.5 Myr.
+  const BlockStepConfig fine = long_level_config();
+  BlockStepConfig coarse = fine;
+  coarse.dt_max = 0.5 / units::time_unit_myr;
+  coarse.max_level = 6;
+  coarse.long_levels = 0;
+  const LongRun a = advance_king(coarse, 10, 5), b = advance_king(fine, 10, 20);
+  CHECK(differing(a.final, b.final) == 0);
+  CHECK(b.time == Approx(a.time).epsilon(1e-15));
+  CHECK(a.levels_seen == b.levels_seen);
+}
+
+TEST_CASE("long levels meet every synchronisation point, keep the energy and take steps longer than dt_max",
+          "[sim][block_step]") {
+  // Synchronised every 3 steps of dt_max 0.125 Myr with steps up to 4 dt_max: the
+  // long steps must be cut to meet every third tick of dt_max, and the energy still keep.
+  const BlockStepConfig cfg = long_level_config();
+  const long chunks = 60, chunk = 3;  // 22.5 Myr
+  const LongRun r = advance_king(cfg, chunks, chunk);
+  std::array<std::size_t, 7> occupancy{};
+  for (auto l : r.levels_seen) ++occupancy[l];
+  std::printf("King N=%zu synchronised every 3 dt_max (0.375 Myr), long levels 2: max |dE/E| = %.2e; levels 0-6 at "
+              "synchronisations: %zu %zu %zu %zu %zu %zu %zu\n",
+              r.final.size(), r.worst_energy, occupancy[0], occupancy[1], occupancy[2], occupancy[3], occupancy[4],
+              occupancy[5], occupancy[6]);
+  CHECK(r.time == Approx(chunks * chunk * cfg.dt_max).epsilon(1e-15));
+  CHECK(occupancy[0] + occupancy[1] > 0);  // steps longer than dt_max were taken
+  CHECK(r.worst_energy < 3e-5);
+}
