@@ -344,6 +344,14 @@ RunSummary RunDriver::State::loop() {
   sum.checkpoint_seconds = checkpoint_s - checkpoint0;
   sum.loop_seconds = wall_seconds() - loop0;
   sum.energy_drift = last_drift;
+  {
+    const auto& config = integrator->config();
+    std::vector<std::size_t> count(integrator->deepest_level() + 1, 0);
+    for (auto l : integrator->levels()) ++count[l];
+    const double longest_myr = config.dt_max * units::time_unit_myr * static_cast<double>(1L << config.long_levels);
+    for (std::size_t k = 0; k < count.size(); ++k)
+      if (count[k] > 0) sum.steps_at_end.emplace_back(longest_myr / static_cast<double>(1L << k), count[k]);
+  }
   sum.snapshots = outputs->snapshots();
   sum.end = stop == StopReason::none ? RunEnd::done : RunEnd::interrupted;
   sum.stop_reason = reason_word(stop);

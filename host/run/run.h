@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "integrate/force_times.h"
@@ -40,6 +41,8 @@ struct RunSummary {
   double checkpoint_seconds = 0;
   double loop_seconds = 0;        // the whole time-step loop, the above included
   double energy_drift = 0;
+  // The block steps the particles hold at the end: (step in Myr, particles), longest first.
+  std::vector<std::pair<double, std::size_t>> steps_at_end;
   std::size_t snapshots = 0;
   RunEnd end = RunEnd::done;
   std::string stop_reason;  // interrupted: "signal", "stop_file" or "max_run_time"

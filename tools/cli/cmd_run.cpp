@@ -17,6 +17,14 @@
 namespace gcstream::cli {
 namespace {
 
+// The block steps held at the end, longest first: [{"dt_myr", "particles"}].
+nlohmann::json steps_at_end_json(const run::RunSummary& s) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& [dt_myr, n] : s.steps_at_end) j.push_back({{"dt_myr", dt_myr}, {"particles", n}});
+  return j;
+}
+
+
 namespace fs = std::filesystem;
 
 struct RunOptions {
@@ -43,7 +51,7 @@ void print_next_steps(std::FILE* out, const CLI::App& app, const std::string& di
       {g + " plot " + dir + " --segment-deg 5,10,20", "the figures again, for three segment lengths"},
       {g + " analyze " + dir, "every snapshot's statistics and their trends in time"},
       {g + " run examples/SCo.yaml", "a GC accreted in a cored subhalo (1.4e5 particles, ~10-12 min on 2 cores)"},
-      {g + " run examples/SCu.yaml", "the same in a cuspy subhalo (~19 min; examples/README.md lists all)"}};
+      {g + " run examples/SCu.yaml", "the same in a cuspy subhalo (~8-10 min; examples/README.md lists all)"}};
   if (has_command(app, "suite")) {
     steps.push_back({g + " suite plan examples/suites/paper-table1.yaml --out SUITE", "the paper's grid of runs"});
     steps.push_back({g + " suite run SUITE", "... run here (suite submit: on a Slurm cluster)"});
@@ -166,6 +174,12 @@ int run_command(const RunOptions& o) {
   if (s.steps_run > 0)
     std::fprintf(out, "force work: %llu substeps, %.3g particle forces (%.2f full evaluations per step of dt_max)\n",
                  static_cast<unsigned long long>(s.substeps), static_cast<double>(s.force_evaluations), per_step);
+  if (s.steps_run > 0 && s.steps_at_end.size() > 1) {
+    std::fprintf(out, "steps at the end:");
+    for (const auto& [dt_myr, n] : s.steps_at_end)
+      std::fprintf(out, " %.4g Myr %.1f%%", dt_myr, 100.0 * static_cast<double>(n) / static_cast<double>(s.particles));
+    std::fprintf(out, "\n");
+  }
   if (s.steps_run > 0) print_time_split(out, s);
   // The run ends with the stream statistics of its last snapshot (gcstream analyze).
   nlohmann::json stats, figures;
@@ -187,6 +201,7 @@ int run_command(const RunOptions& o) {
                       {"force_evaluations", s.force_evaluations},
                       {"full_evaluations_per_step", per_step},
                       {"time_split", time_split(s)},
+                      {"steps_at_end", steps_at_end_json(s)},
                       {"energy_drift", s.energy_drift},
                       {"snapshots", s.snapshots},
                       {"interrupted", interrupted},

@@ -1,0 +1,19 @@
+# Issue 33's physics criterion for Integration:long_levels on LCu (examples/LCu.yaml):
+# one run at today's steps (long_levels 0, seed 1) against the same initial conditions
+# with steps up to 2 Myr (long_levels 1, seed 1), and two more seeds at long_levels 1
+# for the scatter between realisations. The criterion: each 8 Gyr quantity's
+# difference in seed scatters, rms <= 1.2 and none beyond 2.5, |dE/E| <= 5e-6.
+# Cost: not yet measured (LCo's ~1.6-1.7 h at long_levels 0 the guide).
+#   gcstream suite plan examples/suites/long-levels-LCu.yaml --out suite-long-levels-LCu
+#   gcstream suite run suite-long-levels-LCu --jobs 1
+#   gcstream suite collect suite-long-levels-LCu --segment-deg 5,10
+#   gcstream suite compare suite-long-levels-LCu --reference longlevels0_seed1 --scatter suite-long-levels-LCu
+Suite:
+  name: long-levels-LCu
+  seed: 2021
+Base: ../LCu.yaml
+Grid:
+  Integration:long_levels: [0, 1]
+  Seed:value:
+    per: [Integration:long_levels]
+    values: {"0": [1], "1": [1, 2, 3]}
