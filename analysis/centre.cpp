@@ -16,7 +16,10 @@ Vec3 shrinking_sphere_centre(const Particles& p, double shrink, std::size_t min_
   // radius shrinks past the farthest member without another pass (the run diagnostics
   // find a subhalo's centre every row, over ~1e5 particles spread to hundreds of kpc).
   const std::size_t n = p.size();
-  std::vector<double> x(n), y(n), z(n), m(n), d(n);
+  // Kept per thread between calls: fresh buffers of a million particles every
+  // diagnostics row cost page faults (a large subhalo's row spent ~15% in them).
+  thread_local std::vector<double> x, y, z, m, d;
+  x.resize(n), y.resize(n), z.resize(n), m.resize(n), d.resize(n);
   Vec3 c;
   double mass = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -92,15 +92,18 @@ std::vector<std::size_t> bound_set(const Particles& p, const std::vector<std::si
                                    Vec3& velocity, double core_fraction) {
   // Candidates sorted by radius once: the bound set is then a sub-sequence and the
   // enclosed mass and outer potential are running sums.
-  std::vector<std::pair<double, std::size_t>> by_r;
-  by_r.reserve(candidates.size());
+  // The buffers are kept per thread between calls: fresh ones of a million particles
+  // every diagnostics row cost page faults (a large subhalo's row spent ~15% in them).
+  thread_local std::vector<std::pair<double, std::size_t>> by_r;
+  by_r.clear();
   for (std::size_t i : candidates) by_r.emplace_back(norm(p.pos[i] - centre), i);
   std::sort(by_r.begin(), by_r.end());
   const std::size_t n = by_r.size();
   // Radius, mass and velocity in radius order, contiguous: each of up to 50 passes reads
   // them in sequence (the run diagnostics unbind a whole subhalo's ~1e5 DM every row).
-  std::vector<double> r(n), mass(n), m_over_r(n);
-  std::vector<Vec3> vel(n);
+  thread_local std::vector<double> r, mass, m_over_r;
+  thread_local std::vector<Vec3> vel;
+  r.resize(n), mass.resize(n), m_over_r.resize(n), vel.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = by_r[k].second;
     r[k] = std::max(by_r[k].first, 1e-6);
@@ -108,8 +111,10 @@ std::vector<std::size_t> bound_set(const Particles& p, const std::vector<std::si
     m_over_r[k] = p.mass[i] / r[k];
     vel[k] = p.vel[i];
   }
-  std::vector<char> bound(n, 1);
-  std::vector<double> outer(n + 1);
+  thread_local std::vector<char> bound;
+  thread_local std::vector<double> outer;
+  bound.assign(n, 1);
+  outer.resize(n + 1);
   for (int iteration = 0; iteration < 50; ++iteration) {
     // Velocity of the bound core: mean over the innermost part of the bound set.
     std::size_t n_bound = std::count(bound.begin(), bound.end(), 1);
@@ -136,10 +141,17 @@ std::vector<std::size_t> bound_set(const Particles& p, const std::vector<std::si
     }
     if (changed == 0) break;
   }
-  std::vector<std::size_t> out;
+  // In index order: flagged by index and read back, O(N) where sorting 1e6 indices cost
+  // 3% of a large subhalo's diagnostics row (the same vector as sorted).
+  thread_local std::vector<char> is_bound;
+  is_bound.assign(p.size(), 0);
+  std::size_t count = 0;
   for (std::size_t k = 0; k < n; ++k)
-    if (bound[k]) out.push_back(by_r[k].second);
-  std::sort(out.begin(), out.end());
+    if (bound[k]) is_bound[by_r[k].second] = 1, ++count;
+  std::vector<std::size_t> out;
+  out.reserve(count);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (is_bound[i]) out.push_back(i);
   return out;
 }
 

@@ -19,11 +19,12 @@
 namespace gcstream::run {
 namespace {
 
-Particles select(const io::Snapshot& s, io::Component c) {
-  Particles p;
+// The particles of component c, into `p` (kept by the caller between rows: fresh
+// buffers of a million particles cost page faults every row).
+void select(const io::Snapshot& s, io::Component c, Particles& p) {
+  p.pos.clear(), p.vel.clear(), p.mass.clear(), p.softening.clear();
   for (std::size_t i = 0; i < s.particles.size(); ++i)
     if (s.components[i] == c) p.push_back(s.particles.pos[i], s.particles.vel[i], s.particles.mass[i], s.particles.softening[i]);
-  return p;
 }
 
 // The innermost 5% of the particles (at least 32) a bound core's velocity comes from.
@@ -103,8 +104,10 @@ DiagnosticsRow Diagnostics::measure(const io::Snapshot& s, const std::vector<dou
   if (!have_e0_) e0_ = row.energy, have_e0_ = true;
   row.energy_drift = (row.energy - e0_) / std::fabs(e0_);
 
-  const Particles gc = select(s, io::Component::cluster);
-  const Particles dm = select(s, io::Component::dark_matter);
+  select(s, io::Component::cluster, gc_);
+  select(s, io::Component::dark_matter, dm_);
+  const Particles& gc = gc_;
+  const Particles& dm = dm_;
   // The GC's unbinding (on the device) runs beside the subhalo's centre and bound set
   // (host loops on one core), which would otherwise leave the second core idle; the
   // subhalo's tree unbinding, the device's again, waits for it. Same results either way.

@@ -54,6 +54,7 @@ class Diagnostics {
   ForceSolverSettings unbinding_;
   double e0_ = 0;
   bool have_e0_ = false;
+  Particles gc_, dm_;  // each row's GC and DM, their buffers kept between rows
 };
 
 // The diagnostics CSV: header once, one flushed row per call, so `tail -f` works.

@@ -104,6 +104,10 @@ struct RunDriver::State {
   // ---- step, observe, checkpoint
   void step();  // to the next synchronisation point
   void observe(bool diagnostics_row, bool snapshot);
+  // The potentials (4th component) of a device array, through buffers kept between rows.
+  void potentials_of(const cl::DeviceArray<cl_double4>& acc, std::vector<double>& phi);
+  std::vector<cl_double4> acc_read;
+  std::vector<double> phi_self, phi_ext;
   void checkpoint();
 
   double wall_seconds() const { return std::chrono::duration<double>(Clock::now() - wall0).count(); }
@@ -255,10 +259,8 @@ void RunDriver::State::observe(bool diagnostics_row, bool snapshot) {
                              " Gyr; the last good checkpoint and snapshots are kept in " + dir.path());
   if (diagnostics_row || snapshot) {
     anchor.choose(state);
-    std::vector<double> phi_self, phi_ext;
-    for (const auto& a : integrator->acc_pot().read(*rt)) phi_self.push_back(a.s[3]);
-    if (field)
-      for (const auto& e : integrator->external_acc().read(*rt)) phi_ext.push_back(e.s[3]);
+    potentials_of(integrator->acc_pot(), phi_self);
+    if (field) potentials_of(integrator->external_acc(), phi_ext);
     auto row = diagnostics->measure(state, phi_self, phi_ext, snapshot);
     row.wall_seconds = wall_seconds();
     outputs->write_diagnostics(row);
@@ -266,6 +268,13 @@ void RunDriver::State::observe(bool diagnostics_row, bool snapshot) {
   }
   if (snapshot) outputs->write_snapshot(state);
   observing_s += wall_seconds() - t0;
+}
+
+void RunDriver::State::potentials_of(const cl::DeviceArray<cl_double4>& acc, std::vector<double>& phi) {
+  acc_read.resize(acc.size());
+  acc.read(*rt, acc_read.data(), acc_read.size());
+  phi.resize(acc_read.size());
+  for (std::size_t i = 0; i < phi.size(); ++i) phi[i] = acc_read[i].s[3];
 }
 
 void RunDriver::State::checkpoint() {
