@@ -30,6 +30,8 @@ Set:
   Integration:eta: 0.2
   Integration:host_orbit_criterion: true
   Integration:fixed_step: false
+  # Integration:long_levels (0: steps of at most dt_max) came after the campaign's
+  # binary, which refuses the key; a later binary's default 0 is the same steps.
   Gravity:solver: fmm
   Gravity:fmm_theta: 1.0
   Gravity:fmm_target_theta: 0.7
