@@ -106,9 +106,9 @@ def main(path, out):
         if finite(column(d, "r_com_kpc")):
             panels.append(separation_panel)
     panels.append(energy_panel)
-    cols = 2
+    cols = 3 if len(panels) == 3 else 2  # three panels (no subhalo) in one row: no empty quarter
     rows = (len(panels) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(10, 3.2 * rows + 0.4), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(5 * cols, 3.2 * rows + 0.4), sharex=True, squeeze=False)
     flat = list(axes.flat)
     for ax, panel in zip(flat, panels):
         panel(ax, t, d, subhalo)
