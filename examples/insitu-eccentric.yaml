@@ -3,7 +3,9 @@
 # e = (r_apo - r_peri) / (r_apo + r_peri) = 0.5, so pericentre 20 kpc. Snapshots every 0.5 Gyr.
 # 8 Gyr with a fixed 0.5 Myr step (1/34 of the King core's dynamical time; gyrfalcON's
 # reference run used 0.24 Myr: -P Integration:dt_max=0.25 halves the step and doubles
-# the time), direct summation. About 4 minutes on 2 CPU cores with PoCL.
+# the time), direct summation. 4-5 minutes on 2 free CPU cores with PoCL (221-226 s on
+# 2026-12-13; 490-700 s with two such runs sharing the cores on 2026-12-24, a 2-core
+# AMD EPYC with AVX-512).
 HostGalaxy:
   model: DB98
 Subhalo:

@@ -1,6 +1,7 @@
 # A real subset of Table 1 at full resolution: the small cored subhalo at r_p = 1.0 kpc
-# with v_t = +-2.9 and +-4.9 km/s (4 runs of examples/SCo.yaml, ~14 min each on 2 idle CPU cores with
-# auto's fmm, ~50 min with the tree, which made the README's table of them):
+# with v_t = +-2.9 and +-4.9 km/s (4 runs of examples/SCo.yaml, ~10 min each on 2 idle CPU cores with
+# auto's fmm (SCo 602 s on 2026-12-24, a 2-core AMD EPYC), ~50 min with the tree, which
+# made the first table of them):
 # the same names, seeds and configs as these runs in paper-table1.yaml, so that their
 # run directories can be copied into a planned Table 1 suite, which then skips them.
 #   gcstream suite plan examples/suites/SCo-rp1.yaml --out suite-SCo-rp1
