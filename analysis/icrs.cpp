@@ -78,13 +78,14 @@ SkyDirection direction_to_icrs(const IcrsFrame& frame, const Vec3& galactocentri
 IcrsAstrometry to_icrs(const IcrsFrame& frame, const Vec3& x, const Vec3& v) {
   const Vec3 r = frame.to_icrs_axes(x - frame.sun_position);
   const Vec3 u = frame.to_icrs_axes(v - frame.sun_velocity);
-  const SkyDirection sky = sky_direction(r);
   IcrsAstrometry a;
-  a.ra_deg = sky.ra_deg;
-  a.dec_deg = sky.dec_deg;
+  // The angles once, in radians (sky_direction's, which per star would compute them again).
+  const double ra = std::atan2(r.y, r.x), dec = std::atan2(r.z, std::hypot(r.x, r.y));
+  a.ra_deg = ra / rad_per_deg;
+  if (a.ra_deg < 0) a.ra_deg += 360;
+  a.dec_deg = dec / rad_per_deg;
   a.distance_kpc = norm(r);
   // The velocity on the local east (increasing RA) and north unit vectors.
-  const double ra = std::atan2(r.y, r.x), dec = std::atan2(r.z, std::hypot(r.x, r.y));
   const Vec3 east{-std::sin(ra), std::cos(ra), 0};
   const Vec3 north{-std::sin(dec) * std::cos(ra), -std::sin(dec) * std::sin(ra), std::cos(dec)};
   const double mas_yr_per_kms = 1 / (kms_per_kpc_mas_yr * a.distance_kpc);

@@ -129,6 +129,7 @@ unsigned BlockStepIntegrator::level_ending_by(std::uint64_t end) const {
 
 void BlockStepIntegrator::fit_levels_to(std::uint64_t end) {
   const auto least = static_cast<std::uint8_t>(level_ending_by(end));
+  if (least == 0) return;  // every level fits (always without long_levels): no scan
   bool changed = false;
   for (auto& l : levels_)
     if (l < least) l = least, changed = true;

@@ -1,8 +1,8 @@
 #include "run/driver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>

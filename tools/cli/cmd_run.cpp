@@ -24,7 +24,6 @@ nlohmann::json steps_at_end_json(const run::RunSummary& s) {
   return j;
 }
 
-
 namespace fs = std::filesystem;
 
 struct RunOptions {
