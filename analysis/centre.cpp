@@ -11,15 +11,17 @@ Vec3 shrinking_sphere_centre(const Particles& p, double shrink, std::size_t min_
   if (p.size() == 0) throw std::invalid_argument("shrinking spheres: no particles");
   if (!(shrink > 0 && shrink < 1)) throw std::invalid_argument("shrinking spheres: the shrink factor must lie in (0, 1)");
   // The sphere's members kept contiguous, in index order (the sums' order, so the centre
-  // is the one the plain loop over members finds), with their distances from the
-  // current centre: a step that drops nobody leaves the centre where it is, so the
-  // radius shrinks past the farthest member without another pass (the run diagnostics
-  // find a subhalo's centre every row, over ~1e5 particles spread to hundreds of kpc).
+  // is the one the plain loop over members finds). One pass per shrink: it measures each
+  // member's distance, keeps those inside the shrunk radius and sums them, since the
+  // radius is the shrunk one unless nobody lies beyond it; then (rarely: an outlier-free
+  // sphere) nobody was dropped, and the radius shrinks on past the farthest member before
+  // a second pass. The run diagnostics find a subhalo's centre every row, over up to a
+  // million particles spread to hundreds of kpc: ~40 shrinks before the first 10% drop.
   const std::size_t n = p.size();
   // Kept per thread between calls: fresh buffers of a million particles every
   // diagnostics row cost page faults (a large subhalo's row spent ~15% in them).
-  thread_local std::vector<double> x, y, z, m, d;
-  x.resize(n), y.resize(n), z.resize(n), m.resize(n), d.resize(n);
+  thread_local std::vector<double> x, y, z, m;
+  x.resize(n), y.resize(n), z.resize(n), m.resize(n);
   Vec3 c;
   double mass = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -29,23 +31,30 @@ Vec3 shrinking_sphere_centre(const Particles& p, double shrink, std::size_t min_
   c *= 1 / mass;
   double radius = 0;
   for (const auto& x : p.pos) radius = std::max(radius, norm(x - c));
-  std::size_t members = n;
-  while (members > min_particles) {
-    double farthest = 0;
-    for (std::size_t k = 0; k < members; ++k) {
-      d[k] = norm(Vec3{x[k], y[k], z[k]} - c);
-      farthest = std::max(farthest, d[k]);
-    }
-    do radius *= shrink;
-    while (farthest < radius && radius > 0);
+  // Keeps the members within `r` of c at the front, in order; their mass-weighted sum.
+  const auto keep_within = [&](std::size_t members, double r, Vec3& s, double& ms, double& farthest) {
     std::size_t kept = 0;
-    Vec3 s;
-    double ms = 0;
-    for (std::size_t k = 0; k < members; ++k)
-      if (d[k] < radius) {
+    s = Vec3{}, ms = 0, farthest = 0;
+    for (std::size_t k = 0; k < members; ++k) {
+      const double d = norm(Vec3{x[k], y[k], z[k]} - c);
+      farthest = std::max(farthest, d);
+      if (d < r) {
         s += m[k] * Vec3{x[k], y[k], z[k]}, ms += m[k];
         x[kept] = x[k], y[kept] = y[k], z[kept] = z[k], m[kept] = m[k], ++kept;
       }
+    }
+    return kept;
+  };
+  std::size_t members = n;
+  while (members > min_particles) {
+    Vec3 s;
+    double ms = 0, farthest = 0;
+    radius *= shrink;
+    std::size_t kept = keep_within(members, radius, s, ms, farthest);
+    if (farthest < radius) {  // everyone was inside: shrink past the farthest member
+      while (farthest < radius && radius > 0) radius *= shrink;
+      kept = keep_within(members, radius, s, ms, farthest);
+    }
     if (kept < min_particles || ms == 0) break;
     c = (1 / ms) * s;
     members = kept;
