@@ -85,7 +85,8 @@ void FmmSolver::compute(const DeviceParticles& p, const ActiveSet& active, const
   if (p.n == 0 || active.count == 0) return;
   if (acc_pot.size() < p.n) throw std::logic_error("FmmSolver: acceleration buffer smaller than the particle set");
   // The tree's walk records (theta, b_max opening) are not built for the fmm.
-  if (config_.refit_subsets && !active.all && built_for_ != 0 && built_for_ == p.upload_id && tree_.n == p.n) {
+  const bool small_subset = !active.all && static_cast<double>(active.count) <= config_.refit_max_fraction * p.n;
+  if (config_.refit_subsets && small_subset && built_for_ != 0 && built_for_ == p.upload_id && tree_.n == p.n) {
     builder_.refit(p, reference, G, 1.0, false, tree_);
   } else {
     built_for_ = 0;  // a failed build leaves no tree to refit

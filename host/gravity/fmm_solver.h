@@ -29,8 +29,15 @@ struct FmmConfig {
   double target_theta = 0.7;
   // Cells nearer than soft_open * (h_T + h_S) to a target are not expanded (as the tree).
   double soft_open = 2.0;
-  // Evaluations for an active subset refit the last tree built for the same particles.
+  // Evaluations for an active subset of at most refit_max_fraction of the particles refit
+  // the last tree built for the same particles; larger ones rebuild. A refit cell holds
+  // the particles that were in it at the build, so each sits off its cell's centre by
+  // its own drift: the local expansions' error then correlates with the velocities and
+  // feeds the energy (tests/tree/test_fmm_refit.cpp; SCu with steps up to 2 Myr, whose
+  // odd-Myr subsets hold ~30% of the particles, gained 1.5e-3 of its binding energy in
+  // 0.5 Gyr). A GC's fine levels (a few % of the particles) refit as before.
   bool refit_subsets = true;
+  double refit_max_fraction = 0.125;
   // Order of the local Taylor expansions (the sources': source_order); the M2L keeps
   // the terms of total order |n| + |k| <= order (fmm_m2l_lanes). The force error from
   // the targets' side falls as theta^order: falcON's order 3 gives a 99th percentile of
