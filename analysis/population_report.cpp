@@ -102,6 +102,9 @@ PopulationReport population_report(const CsvTable& t, const PopulationOptions& o
       if (each) each({sk.group, statistic, column, nullptr});
       report.records.push_back(skipped_group(sk, statistic, column));
       if (each) each({sk.group, statistic, column, &report.records.back()});
+      // Its runs are still drawn (a figure that hid a group's first streams would look empty).
+      report.points.push_back({{"group", sk.group.name}, {"statistic", statistic}, {"name", sk.group.stream_names},
+                               {"value", sk.group.m.x}, {"err", sk.group.m.err}});
     }
   }
   return report;

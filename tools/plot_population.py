@@ -148,7 +148,7 @@ def main(path, out, reference=None):
             where = blended_transform_factory(upper.transAxes, upper.transData)
             for g in groups:
                 first, last, shared = group_rows[g]
-                text = f"{g}\n({last - first + 1} runs)" + (f"\n{shared}" if shared else "")
+                text = f"{g}\n({last - first + 1} runs)" + (f"\n{shared}" if shared and shared != g else "")
                 upper.text(1.03, 0.5 * (first + last), text, transform=where, color=colour[g], fontsize=8,
                            va="center", ha="left", fontweight="bold")
 

@@ -220,11 +220,19 @@ TEST_CASE("population fits the groups of 3 or more streams and names those it le
   std::ofstream(csv) << "name,model,w_pc,w_pc_err\n"
                         "SCo_0,SCo,250,25\nSCo_1,SCo,270,27\nSCo_2,SCo,262,26\nSCo_3,SCo,240,24\n"
                         "SCu_0,SCu,740,74\nSCu_1,SCu,760,76\nSCu_2,SCu,,\n";
-  const auto r = gcstream("population " + csv.string() + " --statistics w_pc --json -");
+  const fs::path fig = dir / "figures";
+  const auto r = gcstream("population " + csv.string() + " --statistics w_pc --json - --plot " + fig.string());
   INFO(r.err);
   REQUIRE(r.status == 0);
   const auto doc = nlohmann::json::parse(r.out);
   REQUIRE(doc.size() == 2);
+  // The figure draws the runs of the group it leaves out too (unfitted).
+  const auto plot = nlohmann::json::parse(read(fig / "population_plot.json"));
+  std::vector<std::string> drawn;
+  for (const auto& p : plot["points"])
+    if (p["group"] == "SCu") drawn = p["name"].get<std::vector<std::string>>();
+  CHECK(drawn == std::vector<std::string>{"SCu_0", "SCu_1"});
+  CHECK(fs::file_size(fig / "population_comparison.png") > 10000);
   CHECK(doc[0]["group"] == "SCo");
   CHECK(doc[0]["skipped"] == false);
   CHECK(doc[0]["n"] == 4);
