@@ -91,7 +91,9 @@ TEST_CASE("population_report fits every group, names the small ones, and hands e
   });
   CHECK(events == std::vector<std::string>{"a:before", "a:fit", "b:before", "b:fit", "c:before", "c:skipped"});
   REQUIRE(r.records.size() == 3);
-  CHECK(r.points.size() == 2);
+  REQUIRE(r.points.size() == 3);  // the left-out group's runs are drawn too
+  CHECK(r.points[2]["group"] == "c");
+  CHECK(r.points[2]["value"].size() < 3);
   const json& a = r.records[0];
   CHECK(a["group"] == "a");
   CHECK(a["n"] == 4);

@@ -80,8 +80,17 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
   const fs::path root = fresh_dir("smoke");
   const fs::path via_slurm = root / "via-slurm", via_local = root / "via-local";
   fs::create_directories(root);
-  for (const auto& d : {via_slurm, via_local})
+  for (const auto& d : {via_slurm, via_local}) {
     REQUIRE(run_gcstream("suite plan " + kSource + "/examples/suites/smoke.yaml --out " + d.string()).status == 0);
+    // Runs of 6 Gyr, twice smoke.yaml's, in both suites: a task must still be running at
+    // slurmctld's time-limit check below (3 Gyr runs of ~7 s on PoCL with the cores free
+    // ended just before it).
+    for (const auto& e : fs::directory_iterator(d / "runs")) {
+      const fs::path cfg = e.path() / "config.yaml";
+      std::ofstream(cfg.string() + ".new") << replace_once(read_text(cfg), "  t_end: 3 ", "  t_end: 6 ");
+      fs::rename(cfg.string() + ".new", cfg);
+    }
+  }
   // One run of the Slurm suite gets a bad value.
   const fs::path bad_cfg = via_slurm / "runs" / kBadRun / "config.yaml";
   std::ofstream(bad_cfg.string() + ".new") << replace_once(read_text(bad_cfg), "  W0: 2.5", "  W0: -1");
@@ -142,10 +151,11 @@ TEST_CASE("The smoke suite through Slurm and through suite run --jobs 2 gives th
 
     // One-minute tasks, TERM 59 s before the limit: a task running at one of
     // slurmctld's time-limit checks (every 30 s from its start) is told to stop; it
-    // checkpoints, is requeued and continues. Submitted 20 s after a check, so that the
-    // first two tasks (they start ~2 s later) are past their set-up at the next.
+    // checkpoints, is requeued and continues. Submitted 22 s after a check, so that the
+    // first two tasks (they start ~2 s later) are ~6 s into their runs at the next: past
+    // their set-up, and short of their end (~14 s on PoCL, ~7 s on Intel's runtime).
     const double phase = std::fmod(seconds_since_file(cluster.dir / "run" / "slurmctld.pid"), 30.0);
-    std::this_thread::sleep_for(std::chrono::duration<double>(std::fmod(20.0 - phase + 30.0, 30.0)));
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::fmod(22.0 - phase + 30.0, 30.0)));
     const auto t0 = std::chrono::steady_clock::now();
     const auto sub = run_gcstream("suite submit " + via_slurm.string() +
                                   " --scheduler slurm --time 00:01:00 --signal-seconds 59 --max-parallel 2");
