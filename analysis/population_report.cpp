@@ -91,20 +91,20 @@ PopulationReport population_report(const CsvTable& t, const PopulationOptions& o
       throw std::runtime_error("unknown statistic '" + statistic + "' (w_pc, sigma_lz or sigma_vlos)");
     const std::string column = statistic_column(t, statistic, o.segment_deg);
     const auto grouping = group_streams(t, o.group_by, column, parse_seed_handling(o.seeds));
+    const auto points_of = [&](const Group& g) {
+      return json{{"group", g.name}, {"statistic", statistic}, {"name", g.stream_names}, {"value", g.m.x}, {"err", g.m.err}};
+    };
     for (const auto& g : grouping.groups) {
       if (each) each({g, statistic, column, nullptr});
       report.records.push_back(fit_group(g, statistic, column, o));
       if (each) each({g, statistic, column, &report.records.back()});
-      report.points.push_back(
-          {{"group", g.name}, {"statistic", statistic}, {"name", g.stream_names}, {"value", g.m.x}, {"err", g.m.err}});
+      report.points.push_back(points_of(g));
     }
     for (const auto& sk : grouping.skipped) {
       if (each) each({sk.group, statistic, column, nullptr});
       report.records.push_back(skipped_group(sk, statistic, column));
       if (each) each({sk.group, statistic, column, &report.records.back()});
-      // Its runs are still drawn (a figure that hid a group's first streams would look empty).
-      report.points.push_back({{"group", sk.group.name}, {"statistic", statistic}, {"name", sk.group.stream_names},
-                               {"value", sk.group.m.x}, {"err", sk.group.m.err}});
+      report.points.push_back(points_of(sk.group));  // its runs are drawn too, unfitted
     }
   }
   return report;
