@@ -32,17 +32,25 @@ Vec3 shrinking_sphere_centre(const Particles& p, double shrink, std::size_t min_
   double radius = 0;
   for (const auto& x : p.pos) radius = std::max(radius, norm(x - c));
   // Keeps the members within `r` of c at the front, in order; their mass-weighted sum.
+  // The test is norm(x - c) < r, decided on the squared distance q where q is clearly
+  // away from r^2 (margins far above rounding) and by the square root only near it; the
+  // farthest distance is sqrt of the largest q (sqrt is monotonic): the same members and
+  // sums as with a square root per member, at about half the cost.
   const auto keep_within = [&](std::size_t members, double r, Vec3& s, double& ms, double& farthest) {
     std::size_t kept = 0;
-    s = Vec3{}, ms = 0, farthest = 0;
+    s = Vec3{}, ms = 0;
+    const double r2 = r * r, inside = r2 * (1 - 1e-12), outside = r2 * (1 + 1e-12);
+    double q_max = 0;
     for (std::size_t k = 0; k < members; ++k) {
-      const double d = norm(Vec3{x[k], y[k], z[k]} - c);
-      farthest = std::max(farthest, d);
-      if (d < r) {
+      const double q = dot(Vec3{x[k], y[k], z[k]} - c, Vec3{x[k], y[k], z[k]} - c);
+      q_max = std::max(q_max, q);
+      if (q < inside || (q <= outside && std::sqrt(q) < r)) {
         s += m[k] * Vec3{x[k], y[k], z[k]}, ms += m[k];
-        x[kept] = x[k], y[kept] = y[k], z[kept] = z[k], m[kept] = m[k], ++kept;
+        if (kept != k) x[kept] = x[k], y[kept] = y[k], z[kept] = z[k], m[kept] = m[k];  // no stores before the first drop
+        ++kept;
       }
     }
+    farthest = std::sqrt(q_max);
     return kept;
   };
   std::size_t members = n;

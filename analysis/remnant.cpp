@@ -8,6 +8,7 @@
 
 #include "analysis/centre.h"
 #include "units.h"
+#include "util/parallel_sort.h"
 
 namespace gcstream::analysis {
 namespace {
@@ -97,7 +98,7 @@ std::vector<std::size_t> bound_set(const Particles& p, const std::vector<std::si
   thread_local std::vector<std::pair<double, std::size_t>> by_r;
   by_r.clear();
   for (std::size_t i : candidates) by_r.emplace_back(norm(p.pos[i] - centre), i);
-  std::sort(by_r.begin(), by_r.end());
+  sort_on_two_threads(by_r);
   const std::size_t n = by_r.size();
   // Radius, mass and velocity in radius order, contiguous: each of up to 50 passes reads
   // them in sequence (the run diagnostics unbind a whole subhalo's ~1e5 DM every row).
