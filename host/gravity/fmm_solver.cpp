@@ -36,6 +36,8 @@ FmmConfig FmmConfig::resolved(const cl::DeviceInfo& device) const {
     throw std::invalid_argument("fmm source order must be 2 or 3, not " + std::to_string(c.source_order));
   if (c.defer_cap < 1 || c.defer_cap > 4096)
     throw std::invalid_argument("fmm defer cap must lie in [1, 4096], not " + std::to_string(c.defer_cap));
+  if (!(c.refit_max_fraction >= 0.0 && c.refit_max_fraction <= 1.0))
+    throw std::invalid_argument("fmm refit_max_fraction must lie in [0, 1], not " + std::to_string(c.refit_max_fraction));
   if (c.list_per_node < 1)
     throw std::invalid_argument("fmm list_per_node must be at least 1");
   if (c.sort_chunks == 0) c.sort_chunks = cl::kernel_profile(device).sort_chunks;
@@ -86,7 +88,7 @@ void FmmSolver::compute(const DeviceParticles& p, const ActiveSet& active, const
   if (acc_pot.size() < p.n) throw std::logic_error("FmmSolver: acceleration buffer smaller than the particle set");
   // The tree's walk records (theta, b_max opening) are not built for the fmm.
   const bool small_subset = !active.all && static_cast<double>(active.count) <= config_.refit_max_fraction * p.n;
-  if (config_.refit_subsets && small_subset && built_for_ != 0 && built_for_ == p.upload_id && tree_.n == p.n) {
+  if (small_subset && built_for_ != 0 && built_for_ == p.upload_id && tree_.n == p.n) {
     builder_.refit(p, reference, G, 1.0, false, tree_);
   } else {
     built_for_ = 0;  // a failed build leaves no tree to refit

@@ -35,8 +35,8 @@ struct FmmConfig {
   // its own drift: the local expansions' error then correlates with the velocities and
   // feeds the energy (tests/tree/test_fmm_refit.cpp; SCu with steps up to 2 Myr, whose
   // odd-Myr subsets hold ~30% of the particles, gained 1.5e-3 of its binding energy in
-  // 0.5 Gyr). A GC's fine levels (a few % of the particles) refit as before.
-  bool refit_subsets = true;
+  // 0.5 Gyr). A GC's fine levels (a few % of the particles) refit as before; 0: every
+  // evaluation rebuilds.
   double refit_max_fraction = 0.125;
   // Order of the local Taylor expansions (the sources': source_order); the M2L keeps
   // the terms of total order |n| + |k| <= order (fmm_m2l_lanes). The force error from

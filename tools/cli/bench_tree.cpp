@@ -293,7 +293,7 @@ int run_bench_tree(const BenchTreeOptions& o) {
         } else {
           for (double target_theta : fmm_targets) {
             FmmConfig c = fmm_config(theta, target_theta), rebuild = c;
-            rebuild.refit_subsets = false;
+            rebuild.refit_max_fraction = 0;
             FmmSolver solver(rt, c), rebuilding(rt, rebuild);
             Row r = measure(*rt, o.common, solver, rebuilding, body, theta);
             r.target_theta = c.target_theta;
