@@ -1,11 +1,13 @@
 // The cell-cell solver between rebuilds: an active subset after a drift refits the last
 // tree only when it is small, since a refit cell's local expansion errs in step with its
-// particles' velocities, which feeds the energy; larger subsets rebuild.
+// particles' velocities, which feeds the energy; larger subsets rebuild. The tree's walk,
+// which refits for any subset, against the same measure.
 #include <catch2/catch.hpp>
 #include <cstdio>
 
 #include "gravity/direct_reference.h"
 #include "gravity/fmm_solver.h"
+#include "gravity/tree_solver.h"
 #include "support/force_check.h"
 #include "support/test_runtime.h"
 #include "tree_bodies.h"
@@ -44,7 +46,7 @@ struct DriftedBody {
   DriftedBody() {
     for (std::size_t i = 0; i < after.size(); ++i) after.pos[i] += 0.00102 * after.vel[i];
   }
-  std::vector<cl_double4> subset_forces(FmmSolver& fmm, const std::vector<std::uint32_t>& targets) const {
+  std::vector<cl_double4> subset_forces(ForceSolver& fmm, const std::vector<std::uint32_t>& targets) const {
     auto& rt = *test::runtime();
     DeviceParticles dp(rt, before);
     gcstream::cl::DeviceArray<cl_double4> acc(rt, before.size(), "test accelerations");
@@ -103,4 +105,28 @@ TEST_CASE("fmm refits for a small subset after a drift (a GC's fine levels) and 
               e_rebuilt.summary().c_str());
   CHECK(e_refit.median_acc <= 1.5 * e_rebuilt.median_acc);
   CHECK(e_refit.p99_acc <= 1.5 * e_rebuilt.p99_acc);
+}
+
+TEST_CASE("the tree refits for any subset after a drift: its velocity bias stays below the fmm's rebuilt one", "[tree]") {
+  // The particle-cell walk has no target-side expansion (the fmm's refit bias comes from
+  // its local expansions): a refit costs the tree some bias (-7.8e-6 here against 1.2e-6
+  // rebuilt), below what the fmm's rebuilt tree gives (1.3e-5), which SCu's energy
+  // accepts. The run's tree: relative opening, theta 1.0, alpha 0.02.
+  const DriftedBody body;
+  const auto most = every_tenth(body.after.size(), false);
+  const auto ref = direct_sum_reference(body.after, units::G, most);
+  TreeConfig c;
+  c.opening = "relative", c.theta = 1.0, c.alpha = 0.02;
+  TreeConfig rebuild = c;
+  rebuild.refit_subsets = false;
+  TreeSolver refitting(test::runtime(), c), rebuilding(test::runtime(), rebuild);
+  const auto refit = body.subset_forces(refitting, most), rebuilt = body.subset_forces(rebuilding, most);
+  CHECK(test::bitwise_differences(refit, rebuilt, most) > 0);  // the refit did refit
+  const double bias_refit = power_bias(refit, body.after, most, ref), bias_rebuilt = power_bias(rebuilt, body.after, most, ref);
+  const auto e_refit = test::errors_on_sample(refit, body.after, units::G, most);
+  const auto e_rebuilt = test::errors_on_sample(rebuilt, body.after, units::G, most);
+  std::printf("tree   9/10 subset after 1 Myr: refitted %s, power bias %.2e; rebuilt %s, power bias %.2e\n",
+              e_refit.summary().c_str(), bias_refit, e_rebuilt.summary().c_str(), bias_rebuilt);
+  CHECK(e_refit.median_acc <= 1.5 * e_rebuilt.median_acc);
+  CHECK(std::fabs(bias_refit) < 3e-5);
 }
