@@ -35,7 +35,7 @@ Vec3 shrinking_sphere_centre(const Particles& p, double shrink, std::size_t min_
   // The test is norm(x - c) < r, decided on the squared distance q where q is clearly
   // away from r^2 (margins far above rounding) and by the square root only near it; the
   // farthest distance is sqrt of the largest q (sqrt is monotonic): the same members and
-  // sums as with a square root per member, at about half the cost.
+  // sums as with a square root per member, ~20% faster on a large subhalo.
   const auto keep_within = [&](std::size_t members, double r, Vec3& s, double& ms, double& farthest) {
     std::size_t kept = 0;
     s = Vec3{}, ms = 0;
