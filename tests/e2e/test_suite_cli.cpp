@@ -45,6 +45,24 @@ TEST_CASE("every suite shipped in examples/suites plans, each run config valid")
   CHECK(suites >= 5);
 }
 
+TEST_CASE("the campaign suites plan paper-table1.yaml's runs: the same names, seeds and grid values") {
+  const std::string suites = std::string(GCSTREAM_SOURCE_DIR) + "/examples/suites/";
+  const fs::path table1_dir = fresh_dir("campaign-table1");
+  REQUIRE(run_gcstream("suite plan " + suites + "paper-table1.yaml --out " + table1_dir.string()).status == 0);
+  const auto table1 = by_name(status_json(table1_dir));
+  for (const auto& [file, count] : {std::pair<std::string, std::size_t>{"small-subhalos.yaml", 45}, {"large-subhalos.yaml", 12}}) {
+    const fs::path dir = fresh_dir("campaign-" + file);
+    REQUIRE(run_gcstream("suite plan " + suites + file + " --out " + dir.string()).status == 0);
+    const auto runs = by_name(status_json(dir));
+    CHECK(runs.size() == count);
+    for (const auto& [name, run] : runs) {
+      INFO(file << ": " << name);
+      REQUIRE(table1.count(name) == 1);
+      for (const char* key : {"seed", "Subhalo:model", "Cluster:r_p", "Cluster:v_t"}) CHECK(run.at(key) == table1.at(name).at(key));
+    }
+  }
+}
+
 TEST_CASE("suite plan of paper-table1.yaml: Table 1's 104 runs, every config valid, listed by suite status") {
   const fs::path dir = fresh_dir("table1");
   const auto r = run_gcstream("suite plan " + std::string(GCSTREAM_SOURCE_DIR) + "/examples/suites/paper-table1.yaml --out " + dir.string());
