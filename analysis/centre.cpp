@@ -42,7 +42,8 @@ Vec3 shrinking_sphere_centre(const Particles& p, double shrink, std::size_t min_
     const double r2 = r * r, inside = r2 * (1 - 1e-12), outside = r2 * (1 + 1e-12);
     double q_max = 0;
     for (std::size_t k = 0; k < members; ++k) {
-      const double q = dot(Vec3{x[k], y[k], z[k]} - c, Vec3{x[k], y[k], z[k]} - c);
+      const Vec3 d = Vec3{x[k], y[k], z[k]} - c;
+      const double q = dot(d, d);
       q_max = std::max(q_max, q);
       if (q < inside || (q <= outside && std::sqrt(q) < r)) {
         s += m[k] * Vec3{x[k], y[k], z[k]}, ms += m[k];

@@ -1,6 +1,6 @@
 #pragma once
 #include <algorithm>
-#include <iterator>
+#include <cstddef>
 #include <thread>
 #include <vector>
 
