@@ -22,6 +22,15 @@ template <class T>
   return buffer;
 }
 
+// CLBlast reads its output even at beta = 0 (0 * NaN = NaN), so an output starts as zeros, never as
+// whatever a fresh allocation holds.
+template <class T>
+::cl::Buffer zeroed(const ::cl::Context& context, ::cl::CommandQueue& queue, std::size_t n) {
+  ::cl::Buffer buffer(context, CL_MEM_READ_WRITE, sizeof(T) * n);
+  queue.enqueueFillBuffer(buffer, T(0), 0, sizeof(T) * n);
+  return buffer;
+}
+
 template <class T>
 std::vector<T> download(::cl::CommandQueue& queue, const ::cl::Buffer& buffer, std::size_t n) {
   std::vector<T> host(n);
@@ -45,7 +54,7 @@ ClblastLinalg::ClblastLinalg(::cl::Context context, ::cl::CommandQueue queue, bo
 template <class T>
 Mat3 ClblastLinalg::moment_tensor_as(const std::vector<Vec3>& n) const {
   const auto a = upload(context_, queue_, flatten<T>(n));
-  const ::cl::Buffer c(context_, CL_MEM_READ_WRITE, sizeof(T) * 9);
+  const auto c = zeroed<T>(context_, queue_, 9);
   cl_command_queue q = queue_();
   // C (3x3) = N^T N with N the n x 3 row-major matrix of unit vectors.
   check(clblast::Gemm<T>(clblast::Layout::kRowMajor, clblast::Transpose::kYes, clblast::Transpose::kNo, 3, 3,
@@ -62,7 +71,7 @@ std::vector<Vec3> ClblastLinalg::rotate_as(const Mat3& r, const std::vector<Vec3
   const auto a = upload(context_, queue_, flatten<T>(v));
   std::vector<T> rt(r.begin(), r.end());
   const auto b = upload(context_, queue_, rt);
-  const ::cl::Buffer c(context_, CL_MEM_READ_WRITE, sizeof(T) * 3 * v.size());
+  const auto c = zeroed<T>(context_, queue_, 3 * v.size());
   cl_command_queue q = queue_();
   // OUT (n x 3) = V (n x 3) R^T: row i is R v_i.
   check(clblast::Gemm<T>(clblast::Layout::kRowMajor, clblast::Transpose::kNo, clblast::Transpose::kYes, v.size(), 3,
@@ -88,8 +97,8 @@ void ClblastLinalg::normal_equations_as(const std::vector<double>& x, const std:
   }
   const auto vb = upload(context_, queue_, v);
   const auto yb = upload(context_, queue_, yw);
-  const ::cl::Buffer ab(context_, CL_MEM_READ_WRITE, sizeof(T) * k * k);
-  const ::cl::Buffer bb(context_, CL_MEM_READ_WRITE, sizeof(T) * k);
+  const auto ab = zeroed<T>(context_, queue_, k * k);
+  const auto bb = zeroed<T>(context_, queue_, k);
   cl_command_queue q = queue_();
   check(clblast::Gemm<T>(clblast::Layout::kRowMajor, clblast::Transpose::kYes, clblast::Transpose::kNo, k, k, n,
                          T(1), vb(), 0, k, vb(), 0, k, T(0), ab(), 0, k, &q),

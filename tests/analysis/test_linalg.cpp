@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
 
 #include "analysis/linalg.h"
@@ -62,4 +63,33 @@ TEST_CASE("CLBlast and CPU paths agree to float rounding", "[analysis][clblast]"
   // Below min_size the device object uses the CPU loops.
   const ClblastLinalg thresholded(rt->context(), rt->queue(), rt->info().fp64, 1000000);
   CHECK(thresholded.moment_tensor(n) == a);
+}
+
+TEST_CASE("CLBlast results do not depend on what their output buffers held before (beta = 0)", "[analysis][clblast]") {
+  // BLAS leaves an output unread at beta = 0; CLBlast reads it (0 * NaN = NaN), and a fresh buffer may
+  // reuse freed memory. Free NaN-filled buffers of the outputs' sizes first, so that a fresh one likely
+  // lands on NaNs (the CI failure of 2026-12-25: NaN normal equations).
+  auto rt = test::runtime();
+  const ClblastLinalg device(rt->context(), rt->queue(), rt->info().fp64, 0);
+  const std::size_t bytes_per = device.double_precision() ? sizeof(double) : sizeof(float);
+  std::vector<double> x(300), y(300), w(300, 1.0);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = 0.01 * i, y[i] = 1 + x[i];
+  std::vector<Vec3> n(300, Vec3{0.6, 0.0, 0.8});
+  for (int round = 0; round < 20; ++round) {
+    for (const std::size_t count : {std::size_t(4), std::size_t(16), std::size_t(9), 3 * n.size()}) {
+      ::cl::Buffer poison(rt->context(), CL_MEM_READ_WRITE, bytes_per * count);
+      if (device.double_precision())
+        rt->queue().enqueueFillBuffer(poison, std::nan(""), 0, bytes_per * count);
+      else
+        rt->queue().enqueueFillBuffer(poison, std::nanf(""), 0, bytes_per * count);
+      rt->queue().finish();
+    }
+    std::vector<double> a, b;
+    device.normal_equations(x, y, w, 3, a, b);
+    for (const double v : a) REQUIRE(std::isfinite(v));
+    for (const double v : b) REQUIRE(std::isfinite(v));
+    const Mat3 m = device.moment_tensor(n);
+    for (int k = 0; k < 9; ++k) REQUIRE(std::isfinite(m[k]));
+    for (const Vec3& r : device.rotate(Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1}, n)) REQUIRE(std::isfinite(r.x + r.y + r.z));
+  }
 }
