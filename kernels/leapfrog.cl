@@ -45,11 +45,16 @@ __kernel void kick_levels(const uint n, __global const uint* index, const int us
 // softening would put every particle on the finest level. An external field varies on
 // a scale of its own instead, and with use_ext its limit ext_dt[k]
 // (ExternalField::timestep_limits, e.g. external_timestep.cl) caps dt too.
+// A step longer than the clock's (levels below long_levels) needs the criterion at
+// long_factor = long_eta / eta to allow it too: the switches between such steps, which
+// are not time-symmetric, then fall where the criterion has a margin (LCo lost energy
+// steadily without it). long_factor >= 1 leaves the plain criterion.
 // docs/time-steps.md lists every criterion.
 __kernel void desired_levels(const uint n, __global const uint* index, const int use_index,
                              __global const double4* acc_pot, __global const float* softening,
                              __global const double* ext_dt, const int use_ext,
                              const double eta, const double dt_max, const uint max_level,
+                             const uint long_levels, const double long_factor,
                              __global uchar* desired) {
   const uint k = get_global_id(0);
   if (k >= n) return;
@@ -60,5 +65,7 @@ __kernel void desired_levels(const uint n, __global const uint* index, const int
   if (use_ext) dt = fmin(dt, ext_dt[k]);
   uint level = 0;
   while (level < max_level && dt_max / (double)(1u << level) > dt) ++level;
+  const double dt_long = long_factor * dt;
+  while (level < long_levels && dt_max / (double)(1u << level) > dt_long) ++level;
   desired[k] = (uchar)level;
 }

@@ -3,7 +3,7 @@
 // (ParamSpec::on_restart in config/run_config.h). The checkpoint holds a system (particles,
 // host galaxy, set-up): keys that describe it are refused. Outputs, t_end, the wall-clock
 // limit and the force solver may change freely. The step hierarchy (Integration:dt_max,
-// levels, fixed_step, eta, host_orbit_criterion) may change because a checkpoint is a
+// levels, long_levels, fixed_step, eta, long_eta, host_orbit_criterion) may change because a checkpoint is a
 // synchronisation point: the integrator re-chooses every level there, as at a fresh
 // start (the continuation is then no longer bitwise the uninterrupted run).
 #include <cstdint>

@@ -97,6 +97,8 @@ std::vector<ParamSpec> make_schema() {
       on_restart(relevel, int_param("Integration", "long_levels", "0", Range::between(0, true, 10, true),
                  "steps up to dt_max * 2^long_levels for particles whose criteria allow; everyone synchronises at outputs and at multiples of that step")),
       on_restart(relevel, real_param("Integration", "eta", "0.2", pos, "", "step criterion dt = eta sqrt(eps / |a_self|) (GADGET: ~0.22)")),
+      on_restart(relevel, real_param("Integration", "long_eta", "0.1", pos, "",
+                 "a step longer than dt_max (long_levels) also needs the criterion at this eta to allow it; >= eta: the plain criterion")),
       on_restart(relevel, bool_param("Integration", "host_orbit_criterion", "true",
                  "also dt <= eta sqrt(r / |a_host|) (debris plunging through the Galactic centre)")),
       on_restart(relevel, bool_param("Integration", "fixed_step", "false", "every particle at dt_max (tests, code comparisons)")),

@@ -34,8 +34,8 @@ BlockStepIntegrator::BlockStepIntegrator(std::shared_ptr<cl::Runtime> rt, ForceS
       external_dt_(*rt, particles.n, "external-field step limits"),
       levels_(particles.n, 0),
       all_(ActiveSet::everyone(*rt, particles.n)) {
-  if (!(config_.dt_max > 0) || deepest_level() > 30 || !(config_.eta > 0))
-    throw std::invalid_argument("block steps need dt_max > 0, eta > 0 and at most 30 levels with long_levels");
+  if (!(config_.dt_max > 0) || deepest_level() > 30 || !(config_.eta > 0) || !(config_.long_eta > 0))
+    throw std::invalid_argument("block steps need dt_max > 0, eta > 0, long_eta > 0 and at most 30 levels with long_levels");
   ticks_per_step_ = std::uint64_t{1} << config_.max_level;
   ticks_longest_ = std::uint64_t{1} << deepest_level();
   tick_dt_ = config_.dt_max / static_cast<double>(ticks_per_step_);
@@ -54,6 +54,7 @@ BlockStepConfig BlockStepConfig::from_config(const config::RunConfig& cfg) {
   c.max_level = fixed ? 0 : static_cast<unsigned>(cfg.integer("Integration", "levels"));
   c.long_levels = fixed ? 0 : static_cast<unsigned>(cfg.integer("Integration", "long_levels"));
   c.eta = cfg.real("Integration", "eta");
+  c.long_eta = cfg.real("Integration", "long_eta");
   c.host_orbit_criterion = cfg.boolean("Integration", "host_orbit_criterion");
   return c;
 }
@@ -97,6 +98,8 @@ void BlockStepIntegrator::choose_levels(const ActiveSet& active, const std::vect
     desired_levels_.setArg(a++, config_.eta);
     desired_levels_.setArg(a++, dt_longest_);
     desired_levels_.setArg(a++, static_cast<cl_uint>(deepest_level()));
+    desired_levels_.setArg(a++, static_cast<cl_uint>(config_.long_levels));
+    desired_levels_.setArg(a++, config_.long_eta / config_.eta);
     desired_levels_.setArg(a++, desired_buf_.buffer());
     rt_->queue().enqueueNDRangeKernel(desired_levels_, ::cl::NullRange,
                                       ::cl::NDRange(round_up(active.count, 64)), ::cl::NullRange);

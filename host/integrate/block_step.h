@@ -21,12 +21,15 @@ struct BlockStepConfig {
   // on which advance() can end, and everyone is synchronised only where it ends.
   unsigned long_levels = 0;
   double eta = 0.02;        // dt_i = eta sqrt(eps_i / |a_i|)
+  // A step longer than dt_max also needs the criterion at long_eta to allow it (>= eta:
+  // the plain criterion).
+  double long_eta = 0.01;
   // With an external field: also the field's own limit (ExternalField::timestep_limits;
   // the host galaxy's in docs/time-steps.md).
   bool host_orbit_criterion = true;
 
   // Integration:dt_max (Myr, converted), levels and long_levels (0 with fixed_step), eta,
-  // host_orbit_criterion.
+  // long_eta, host_orbit_criterion.
   static BlockStepConfig from_config(const config::RunConfig& cfg);
 };
 

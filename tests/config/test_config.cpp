@@ -93,7 +93,7 @@ TEST_CASE("the section and key names are the documented contract", "[config]") {
                                  "softened_df"});
   CHECK(schema_keys("Cluster") == std::vector<std::string>{"enabled", "W0", "tidal_radius", "mass", "particle_mass",
                                                            "softening", "r_p", "v_t", "launch_direction", "softened_df"});
-  CHECK(schema_keys("Integration") == std::vector<std::string>{"t_end", "dt_max", "levels", "long_levels", "eta", "host_orbit_criterion", "fixed_step"});
+  CHECK(schema_keys("Integration") == std::vector<std::string>{"t_end", "dt_max", "levels", "long_levels", "eta", "long_eta", "host_orbit_criterion", "fixed_step"});
   CHECK(schema_keys("Output") == std::vector<std::string>{"directory", "snapshot_interval", "diagnostics_interval",
                                                           "checkpoint_interval", "max_run_time", "overwrite"});
 }

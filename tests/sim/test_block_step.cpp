@@ -97,16 +97,29 @@ struct LongRun {
   double worst_energy = 0, time = 0;
 };
 
-// The King GC of the test above, advanced by `chunks` calls of advance(chunk) steps.
+// The King GC of the test above on block steps `cfg`, prepared (forces and levels chosen).
+struct KingOnBlocks {
+  std::shared_ptr<gcstream::cl::Runtime> rt = test::runtime();
+  DirectSolver solver{rt};
+  DeviceParticles dp;
+  BlockStepIntegrator block;
+  explicit KingOnBlocks(const BlockStepConfig& cfg)
+      : dp(*rt, sample_king()), block(rt, solver, dp, units::G, cfg) {
+    block.prepare();
+  }
+  static Particles sample_king() {
+    ic::KingParams k;
+    k.particle_mass = 20;
+    return ic::sample(ic::KingModel(k), 3, 0);
+  }
+};
+
+// That GC advanced by `chunks` calls of advance(chunk) steps.
 LongRun advance_king(const BlockStepConfig& cfg, long chunks, long chunk) {
-  auto rt = test::runtime();
-  ic::KingParams k;
-  k.particle_mass = 20;
-  const Particles p0 = ic::sample(ic::KingModel(k), 3, 0);
-  DirectSolver solver(rt);
-  DeviceParticles dp(*rt, p0);
-  BlockStepIntegrator block(rt, solver, dp, units::G, cfg);
-  block.prepare();
+  KingOnBlocks king(cfg);
+  auto& rt = king.rt;
+  auto& dp = king.dp;
+  auto& block = king.block;
   const double e0 = energy_from(*rt, dp, block.acc_pot());
   LongRun r;
   for (long c = 0; c < chunks; ++c) {
@@ -128,15 +141,19 @@ std::size_t differing(const Particles& a, const Particles& b) {
 }
 
 // dt_max 0.125 Myr with long_levels 2: steps of 0.5 Myr down to 0.125 / 2^4 Myr, spread
-// over the levels by a small eta.
+// over the levels by a small eta (and long_eta, as the default, half of it).
 BlockStepConfig long_level_config() {
   BlockStepConfig cfg;
   cfg.dt_max = 0.125 / units::time_unit_myr;
   cfg.max_level = 4;
   cfg.long_levels = 2;
-  cfg.eta = 0.03;
+  cfg.eta = 0.06;
+  cfg.long_eta = 0.03;  // the default's margin: half of eta
   return cfg;
 }
+
+// The levels the integrator chooses at the start for the King GC of advance_king.
+std::vector<std::uint8_t> starting_levels(const BlockStepConfig& cfg) { return KingOnBlocks(cfg).block.levels(); }
 
 }  // namespace
 
@@ -144,7 +161,8 @@ TEST_CASE("long levels are the hierarchy of a longer dt_max: bitwise its state w
           "[sim][block_step]") {
   // dt_max 0.5 Myr on levels 0-6 against dt_max 0.125 Myr with two long levels (0.5 and
   // 0.25 Myr) and 4 below: the same ticks and steps, synchronised every 0.5 Myr.
-  const BlockStepConfig fine = long_level_config();
+  BlockStepConfig fine = long_level_config();
+  fine.long_eta = fine.eta;  // the plain criterion on the long levels too
   BlockStepConfig coarse = fine;
   coarse.dt_max = 0.5 / units::time_unit_myr;
   coarse.max_level = 6;
@@ -171,4 +189,36 @@ TEST_CASE("long levels meet every synchronisation point, keep the energy and tak
   CHECK(r.time == Approx(chunks * chunk * cfg.dt_max).epsilon(1e-15));
   CHECK(occupancy[0] + occupancy[1] > 0);  // steps longer than dt_max were taken
   CHECK(r.worst_energy < 3e-5);
+}
+
+TEST_CASE("a step longer than dt_max needs the criterion at long_eta too; steps up to dt_max keep eta's",
+          "[sim][block_step]") {
+  // Level k of the plain criterion at eta (L) and at long_eta (L'), m = long_levels: the
+  // rule gives max(L, min(L', m)) for every particle.
+  BlockStepConfig plain = long_level_config();
+  plain.eta = plain.long_eta = 0.1;  // at the start every star on a long level at 0.1, some at 0.05
+  BlockStepConfig strict = plain;
+  strict.eta = strict.long_eta = plain.eta / 2;
+  BlockStepConfig margin = plain;
+  margin.long_eta = plain.eta / 2;
+  const auto l = starting_levels(plain), ls = starting_levels(strict), lm = starting_levels(margin);
+  REQUIRE(l.size() == lm.size());
+  std::size_t lifted = 0, long_plain = 0, long_margin = 0;
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    const unsigned expected = std::max<unsigned>(l[i], std::min<unsigned>(ls[i], plain.long_levels));
+    CHECK(lm[i] == expected);
+    lifted += lm[i] != l[i];
+    long_plain += l[i] < plain.long_levels;
+    long_margin += lm[i] < plain.long_levels;
+  }
+  std::printf("King N=%zu, long levels 2: %zu particles on steps longer than dt_max at eta %.3f, %zu with long_eta "
+              "%.4f (%zu lifted)\n", l.size(), long_plain, plain.eta, long_margin, margin.long_eta, lifted);
+  CHECK(lifted > 0);       // the margin moved some particles off the long steps...
+  CHECK(long_margin > 0);  // ...but not all
+  // At long_levels 0 long_eta changes nothing.
+  BlockStepConfig no_long = plain;
+  no_long.long_levels = 0;
+  BlockStepConfig no_long_margin = no_long;
+  no_long_margin.long_eta = plain.eta / 2;
+  CHECK(starting_levels(no_long) == starting_levels(no_long_margin));
 }
