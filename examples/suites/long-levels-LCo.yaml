@@ -3,6 +3,8 @@
 # with steps up to 2 Myr (long_levels 1, seed 1), and two more seeds at long_levels 1
 # for the scatter between realisations. The criterion: each 8 Gyr quantity's
 # difference in seed scatters, rms <= 1.2 and none beyond 2.5, |dE/E| <= 5e-6.
+# Since 50d6ffa long_levels 1 runs take Integration:long_eta's default (0.1): the
+# runs made before (binary bcc6771 and older) took the plain criterion (long_eta = eta).
 # Cost: ~1.6-1.7 h per run at long_levels 0 (extrapolated from 100 Myr, 2026-12-24).
 #   gcstream suite plan examples/suites/long-levels-LCo.yaml --out suite-long-levels-LCo
 #   gcstream suite run suite-long-levels-LCo --jobs 1

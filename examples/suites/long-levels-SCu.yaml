@@ -5,6 +5,8 @@
 # first four runs, 2026-12-24, which left SCo's sigma_Lz shift undecided). The
 # criterion: each 8 Gyr quantity's difference in seed scatters, rms <= 1.2 and none
 # beyond 2.5, |dE/E| <= 5e-6 (docs/validation.md#long-levels-steps-up-to-2-myr-on-sco-and-scu).
+# Since 50d6ffa long_levels 1 runs take Integration:long_eta's default (0.1): the
+# runs made before (binary bcc6771 and older) took the plain criterion (long_eta = eta).
 # Cost: 588 s at long_levels 0, 470 s at 1 (seed 1, 2026-12-24, cores free on the 2-core AMD EPYC).
 #   gcstream suite plan examples/suites/long-levels-SCu.yaml --out suite-long-levels-SCu
 #   gcstream suite run suite-long-levels-SCu --jobs 1
