@@ -191,7 +191,7 @@ TEST_CASE("long levels meet every synchronisation point, keep the energy and tak
   CHECK(r.worst_energy < 3e-5);
 }
 
-TEST_CASE("a step longer than dt_max needs the criterion at long_eta too; steps up to dt_max keep eta's",
+TEST_CASE("a step longer than dt_max needs the criterion at long_eta too, steps up to dt_max keep the plain eta",
           "[sim][block_step]") {
   // Level k of the plain criterion at eta (L) and at long_eta (L'), m = long_levels: the
   // rule gives max(L, min(L', m)) for every particle.
