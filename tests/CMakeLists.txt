@@ -55,7 +55,7 @@ add_test(NAME layout.folder_dependencies COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=$
          -P ${CMAKE_SOURCE_DIR}/cmake/CheckFolderDeps.cmake)
 
 # Suites end to end: plans, the local executor and a real single-node Slurm.
-gcstream_test(test_suite_e2e e2e/test_suite_cli.cpp e2e/test_suite_run.cpp e2e/test_suite_seeds.cpp e2e/test_suite_locks.cpp
+gcstream_test(test_suite_e2e e2e/test_suite_cli.cpp e2e/test_suite_run.cpp e2e/test_suite_seeds.cpp e2e/test_suite_locks.cpp e2e/test_suite_pick.cpp
               e2e/test_run_writers.cpp)
 target_link_libraries(test_suite_e2e PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_suite_e2e PRIVATE GCSTREAM_EXE="$<TARGET_FILE:gcstream>" GCSTREAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

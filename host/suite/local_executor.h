@@ -5,7 +5,8 @@
 // the children cleanly (each writes a checkpoint and exits 75) and a later call
 // continues. The suite directory is locked for the executor's life (a second executor is
 // refused); each run is checked again under its own lock just before its start, and the
-// child inherits that lock (io/directory_lock.h).
+// child inherits that lock (io/directory_lock.h). `runs` picks some runs and their order
+// (the urgent ones of a long grid first); the others are left as they are.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@ struct LocalOptions {
   std::string dir;
   int jobs = 1;
   std::vector<std::string> devices;  // empty: each child's default device
+  std::vector<std::string> runs;     // empty: every run in the manifest's order; else these, in this order
   std::FILE* log = stdout;
 };
 

@@ -102,6 +102,9 @@ Action add_suite_command(CLI::App& app) {
   r->add_option("--jobs", o->local.jobs, "Runs at a time (default 1)")->check(CLI::PositiveNumber);
   r->add_option("--devices", o->local.devices, "OpenCL devices, comma-separated, assigned round-robin to the runs")
       ->delimiter(',');
+  r->add_option("--runs", o->local.runs,
+                "Only these runs (names as suite status lists them, comma-separated), in this order; the others are left alone")
+      ->delimiter(',');
 
   auto* s = sub->add_subcommand("submit", "Submit the unfinished runs of DIR as a Slurm array job");
   s->add_option("dir", o->dir, "Suite directory")->required();
