@@ -6,8 +6,12 @@
 # LCo, whose 8 Gyr at long_levels 1 drifted by -8.6e-6, docs/validation.md), so that the
 # L rows join the small-subhalo campaign's populations. ~1.3-1.5 h per run on 2 cores
 # (LCo's 8 Gyr: 3058 s at long_levels 1; long_levels 0 ~1.6x its step work), ~16 h in all.
+# LCu gains energy at theta 1.0 (+8.1e-6 of the total in its first 0.5 Gyr, ~1e-5 per Gyr;
+# theta 0.7: +2.8e-7 at 0.2 Gyr; docs/validation.md#lcus-energy-at-todays-fmm-angles): its
+# six runs wait for that choice; the LCo runs go first (suite run --runs, below).
 #   gcstream suite plan examples/suites/large-subhalos.yaml --out large
-#   gcstream suite run large --jobs 1 && gcstream suite collect large --segment-deg 5,10,20
+#   gcstream suite run large --jobs 1 --runs LCo_rp0.5_vt20.5,LCo_rp1.0_vt-13.7,LCo_rp0.5_vt-17.6,LCo_rp1.0_vt22.5,LCo_rp0.5_vt-24.5,LCo_rp1.0_vt16.6
+#   gcstream suite collect large --segment-deg 5,10,20
 Suite:
   name: paper-table1
   seed: 2021
