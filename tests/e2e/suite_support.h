@@ -69,4 +69,19 @@ struct TestCluster {
   }
 };
 
+// A suite of short runs (SCo, the smoke suite's set-up to 1.5 Gyr: a few seconds each),
+// one per launch speed in `v_t_list` (YAML, e.g. "[-11.7, 11.7]").
+inline std::string short_runs_suite(const std::string& name, const std::string& v_t_list) {
+  return "Suite:\n  name: " + name + "\n  seed: 7\n" + R"(Base:
+  HostGalaxy: {model: DB98}
+  Subhalo: {model: SCo, particle_mass: 1e6, softening: 0.05}
+  Cluster: {W0: 2.5, tidal_radius: 0.2, mass: 5e4, particle_mass: 25, softening: 0.002, r_p: 0.5}
+  Orbit: {radius: 60, eccentricity: 0.5}
+  Integration: {t_end: 1.5, dt_max: 1, fixed_step: true}
+  Gravity: {solver: direct}
+  Output: {snapshot_interval: 0.5, diagnostics_interval: 10}
+Grid:
+)" + "  Cluster:v_t: " + v_t_list + "\n";
+}
+
 }  // namespace

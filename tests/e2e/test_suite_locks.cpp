@@ -14,26 +14,11 @@
 
 namespace {
 
-// Two short runs (SCo, the smoke suite's set-up to 1.5 Gyr: a few seconds each).
-const char* kTwoRuns = R"(Suite:
-  name: locks
-  seed: 7
-Base:
-  HostGalaxy: {model: DB98}
-  Subhalo: {model: SCo, particle_mass: 1e6, softening: 0.05}
-  Cluster: {W0: 2.5, tidal_radius: 0.2, mass: 5e4, particle_mass: 25, softening: 0.002, r_p: 0.5}
-  Orbit: {radius: 60, eccentricity: 0.5}
-  Integration: {t_end: 1.5, dt_max: 1, fixed_step: true}
-  Gravity: {solver: direct}
-  Output: {snapshot_interval: 0.5, diagnostics_interval: 10}
-Grid:
-  Cluster:v_t: [-11.7, 11.7]
-)";
-
+// Two short runs (short_runs_suite).
 fs::path plan_two_runs(const std::string& name) {
   const fs::path root = fresh_dir(name);
   fs::create_directories(root);
-  std::ofstream(root / "locks.yaml") << kTwoRuns;
+  std::ofstream(root / "locks.yaml") << short_runs_suite("locks", "[-11.7, 11.7]");
   const auto r = run_gcstream("suite plan " + (root / "locks.yaml").string() + " --out " + (root / "suite").string());
   REQUIRE(r.status == 0);
   return root;

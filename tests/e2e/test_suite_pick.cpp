@@ -3,30 +3,10 @@
 
 #include "e2e/suite_support.h"
 
-namespace {
-
-// Three short runs (SCo, the smoke suite's set-up to 1.5 Gyr: a few seconds each).
-const char* kThreeRuns = R"(Suite:
-  name: pick
-  seed: 7
-Base:
-  HostGalaxy: {model: DB98}
-  Subhalo: {model: SCo, particle_mass: 1e6, softening: 0.05}
-  Cluster: {W0: 2.5, tidal_radius: 0.2, mass: 5e4, particle_mass: 25, softening: 0.002, r_p: 0.5}
-  Orbit: {radius: 60, eccentricity: 0.5}
-  Integration: {t_end: 1.5, dt_max: 1, fixed_step: true}
-  Gravity: {solver: direct}
-  Output: {snapshot_interval: 0.5, diagnostics_interval: 10}
-Grid:
-  Cluster:v_t: [-11.7, 5.9, 11.7]
-)";
-
-}  // namespace
-
 TEST_CASE("suite run --runs starts only the named runs, in their order, and refuses an unknown or repeated name") {
   const fs::path root = fresh_dir("pick"), suite = root / "suite";
   fs::create_directories(root);
-  std::ofstream(root / "pick.yaml") << kThreeRuns;
+  std::ofstream(root / "pick.yaml") << short_runs_suite("pick", "[-11.7, 5.9, 11.7]");
   REQUIRE(run_gcstream("suite plan " + (root / "pick.yaml").string() + " --out " + suite.string()).status == 0);
   std::vector<std::string> names;
   for (const auto& r : status_json(suite)) names.push_back(r.at("name"));
