@@ -109,6 +109,8 @@ std::vector<ParamSpec> make_schema() {
                  "fmm opening angle on the cells' extents ((b_T + b_S)/theta; 1.0 with fmm_target_theta 0.7: median force error ~1e-3, p99 ~6e-3)")),
       on_restart(free_key, real_param("Gravity", "fmm_target_theta", "0.7", Range::between(0, false, 1, true), "",
                  "fmm: a local expansion also needs b_T/d below this times (M_T/M_S)^(1/5) (its truncation at the targets, weighed by the source's mass against the target cell's); 1: fmm_theta alone for sources no heavier than the target cell")),
+      on_restart(free_key, real_param("Gravity", "fmm_refit_max_fraction", "0.125", Range::between(0, true, 1, true), "",
+                 "fmm: an active subset of at most this fraction of the particles refits the last tree, a larger one rebuilds it (a refit cell's particles sit off its centre by their drifts, which feeds the energy); 0: every evaluation rebuilds")),
       // The defaults are issue 18's convergence study (README): relative at theta 1.0,
       // alpha 0.02 is within the seed scatter of theta 0.5 on SCo, 13% faster than the
       // earlier geometric theta 0.9 and with 0.6x its median force error.

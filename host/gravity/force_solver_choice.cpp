@@ -33,6 +33,7 @@ ForceSolverSettings ForceSolverSettings::from_config(const config::RunConfig& cf
   s.tree.alpha = cfg.real("Gravity", "alpha");
   s.fmm.theta = cfg.real("Gravity", "fmm_theta");
   s.fmm.target_theta = cfg.real("Gravity", "fmm_target_theta");
+  s.fmm.refit_max_fraction = cfg.real("Gravity", "fmm_refit_max_fraction");
   s.direct_max_particles = static_cast<std::size_t>(cfg.integer("Gravity", "direct_max_particles"));
   return s;
 }

@@ -50,7 +50,8 @@ TEST_CASE("the campaign suites plan paper-table1.yaml's runs: the same names, se
   const fs::path table1_dir = fresh_dir("campaign-table1");
   REQUIRE(run_gcstream("suite plan " + suites + "paper-table1.yaml --out " + table1_dir.string()).status == 0);
   const auto table1 = by_name(status_json(table1_dir));
-  for (const auto& [file, count] : {std::pair<std::string, std::size_t>{"small-subhalos.yaml", 45}, {"large-subhalos.yaml", 12}}) {
+  for (const auto& [file, count] : {std::pair<std::string, std::size_t>{"small-subhalos.yaml", 45}, {"large-LCo.yaml", 6},
+                                   {"large-LCu.yaml", 6}}) {
     const fs::path dir = fresh_dir("campaign-" + file);
     REQUIRE(run_gcstream("suite plan " + suites + file + " --out " + dir.string()).status == 0);
     const auto runs = by_name(status_json(dir));

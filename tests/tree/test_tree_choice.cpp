@@ -27,3 +27,19 @@ TEST_CASE("auto picks the direct solver up to direct_max_particles and the fmm a
   CHECK(make_force_solver(rt, s, 10)->name() == "fmm");
   CHECK_THROWS_WITH(parse_solver_kind("falcon"), Catch::Matchers::Contains("auto, direct, tree or fmm"));
 }
+
+TEST_CASE("the Gravity section's fmm keys reach the fmm's config, and its defaults are the solver's own", "[tree]") {
+  const ForceSolverSettings defaults = ForceSolverSettings::from_config(config::RunConfig());
+  const FmmConfig library;
+  CHECK(defaults.fmm.theta == 1.0);
+  CHECK(defaults.fmm.target_theta == library.target_theta);
+  CHECK(defaults.fmm.refit_max_fraction == library.refit_max_fraction);
+  const auto cfg = config::RunConfig::from_yaml(
+      "Gravity:\n  fmm_theta: 0.7\n  fmm_target_theta: 0.5\n  fmm_refit_max_fraction: 0.05\n", "t");
+  const ForceSolverSettings s = ForceSolverSettings::from_config(cfg);
+  CHECK(s.fmm.theta == 0.7);
+  CHECK(s.fmm.target_theta == 0.5);
+  CHECK(s.fmm.refit_max_fraction == 0.05);
+  CHECK_THROWS_WITH(config::RunConfig::from_yaml("Gravity:\n  fmm_refit_max_fraction: 1.5\n", "t").validate(),
+                    Catch::Matchers::Contains("fmm_refit_max_fraction"));
+}
