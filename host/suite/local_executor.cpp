@@ -12,7 +12,6 @@
 #include <deque>
 #include <filesystem>
 #include <map>
-#include <set>
 #include <vector>
 
 #include "io/directory_lock.h"
@@ -92,26 +91,6 @@ std::string not_to_start(const RunState& s, const SchedulerView& view, const std
   return "";
 }
 
-// The manifest's runs, or those o.runs names in its order; a name the suite lacks, or
-// one given twice, is refused before anything starts.
-std::vector<nlohmann::json> runs_to_consider(const nlohmann::json& manifest, const LocalOptions& o) {
-  std::vector<nlohmann::json> all(manifest["runs"].begin(), manifest["runs"].end());
-  if (o.runs.empty()) return all;
-  std::map<std::string, nlohmann::json> by_name;
-  for (const auto& r : all) by_name[r.at("name").get<std::string>()] = r;
-  std::vector<nlohmann::json> picked;
-  std::set<std::string> seen;
-  for (const auto& name : o.runs) {
-    const auto it = by_name.find(name);
-    if (it == by_name.end())
-      throw SuiteError("--runs: no run " + name + " in suite " + o.dir + " (gcstream suite status " + o.dir +
-                       " lists its " + std::to_string(all.size()) + " runs)");
-    if (!seen.insert(name).second) throw SuiteError("--runs names " + name + " twice");
-    picked.push_back(it->second);
-  }
-  return picked;
-}
-
 }  // namespace
 
 LocalResult run_local(const LocalOptions& o) {
@@ -123,7 +102,7 @@ LocalResult run_local(const LocalOptions& o) {
   LocalResult result;
   std::deque<std::pair<std::string, std::string>> queue;  // name, run dir
   const SchedulerView view = read_scheduler(o.dir, manifest);
-  for (const auto& r : runs_to_consider(manifest, o)) {
+  for (const auto& r : named_runs(manifest, o.dir, o.runs)) {
     const std::string name = r.at("name"), rd = run_directory(o.dir, r);
     const RunState s = judged_run_state(rd, name, view);
     const std::string why = not_to_start(s, view, name);

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 
 #include "io/atomic_file.h"
 #include "suite/suite_error.h"
@@ -47,6 +49,25 @@ void write_manifest(const std::string& dir, const nlohmann::json& manifest) {
 
 std::string run_directory(const std::string& dir, const nlohmann::json& run) {
   return (fs::path(dir) / run.at("directory").get<std::string>()).string();
+}
+
+std::vector<nlohmann::json> named_runs(const nlohmann::json& manifest, const std::string& dir,
+                                       const std::vector<std::string>& names) {
+  std::vector<nlohmann::json> all(manifest["runs"].begin(), manifest["runs"].end());
+  if (names.empty()) return all;
+  std::map<std::string, nlohmann::json> by_name;
+  for (const auto& r : all) by_name[r.at("name").get<std::string>()] = r;
+  std::vector<nlohmann::json> picked;
+  std::set<std::string> seen;
+  for (const auto& name : names) {
+    const auto it = by_name.find(name);
+    if (it == by_name.end())
+      throw SuiteError("--runs: no run " + name + " in suite " + dir + " (gcstream suite status " + dir + " lists its " +
+                       std::to_string(all.size()) + " runs)");
+    if (!seen.insert(name).second) throw SuiteError("--runs names " + name + " twice");
+    picked.push_back(it->second);
+  }
+  return picked;
 }
 
 }  // namespace gcstream::suite

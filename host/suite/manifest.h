@@ -20,4 +20,9 @@ void write_manifest(const std::string& dir, const nlohmann::json& manifest);
 // A run's directory (absolute or relative to the process' working directory).
 std::string run_directory(const std::string& dir, const nlohmann::json& run);
 
+// The manifest's runs in its order, or, given names (--runs), only those in the names'
+// order; a name the suite lacks or one given twice throws SuiteError before anything starts.
+std::vector<nlohmann::json> named_runs(const nlohmann::json& manifest, const std::string& dir,
+                                       const std::vector<std::string>& names);
+
 }  // namespace gcstream::suite

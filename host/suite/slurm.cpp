@@ -85,13 +85,14 @@ std::map<std::string, SlurmTask> slurm_tasks(const std::string& dir, const nlohm
   return out;
 }
 
-SubmitResult submit_suite(const std::string& dir_in, const SlurmOptions& o, bool dry_run, std::FILE* log) {
+SubmitResult submit_suite(const std::string& dir_in, const SlurmOptions& o, const std::vector<std::string>& runs,
+                          bool dry_run, std::FILE* log) {
   const std::string dir = fs::absolute(dir_in).lexically_normal().string();
   auto manifest = read_manifest(dir);
   const SchedulerView scheduler = read_scheduler(dir, manifest);
   SubmitResult res;
   std::vector<std::string> names;
-  for (const auto& r : manifest["runs"]) {
+  for (const auto& r : named_runs(manifest, dir, runs)) {
     const std::string name = r.at("name");
     const RunState s = judged_run_state(run_directory(dir, r), name, scheduler);
     if (s.state == "done") ++res.skipped_done;

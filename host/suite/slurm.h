@@ -20,8 +20,10 @@ struct SubmitResult {
 };
 
 // Writes DIR/slurm/array.sbatch for every run that is neither done, queued/running nor
-// stale (named on `log`) and, unless dry_run, submits it with sbatch and records the job in the manifest.
-SubmitResult submit_suite(const std::string& dir, const SlurmOptions& o, bool dry_run, std::FILE* log);
+// stale (named on `log`), of all the suite's or only of `runs` (in their order, as
+// `suite run --runs`), and, unless dry_run, submits it with sbatch and records the job in the manifest.
+SubmitResult submit_suite(const std::string& dir, const SlurmOptions& o, const std::vector<std::string>& runs,
+                          bool dry_run, std::FILE* log);
 
 struct SlurmTask {
   std::string state;      // PENDING, RUNNING, COMPLETED, FAILED, TIMEOUT, CANCELLED, REQUEUED, ...

@@ -208,3 +208,20 @@ TEST_CASE("suite submit --dry-run writes the array script, and without sbatch su
   expect_refused(run_gcstream("suite status " + (dir / "runs").string()), "not a planned suite");
   fs::remove_all(dir);
 }
+
+TEST_CASE("suite submit --runs: one array task per named run, in their order, and an unknown or repeated name writes nothing") {
+  const fs::path dir = fresh_dir("dry-pick");
+  REQUIRE(run_gcstream("suite plan " + kSmoke + " --out " + dir.string()).status == 0);
+  const std::string manifest = read_text(dir / "manifest.json");
+  expect_refused(run_gcstream("suite submit " + dir.string() + " --scheduler slurm --dry-run --runs SCo_rp0.5_vt10.8,SCo_rp9_vt0"),
+                 "--runs: no run SCo_rp9_vt0");
+  expect_refused(run_gcstream("suite submit " + dir.string() + " --scheduler slurm --dry-run --runs SCo_rp0.5_vt10.8,SCo_rp0.5_vt10.8"),
+                 "--runs names SCo_rp0.5_vt10.8 twice");
+  CHECK_FALSE(fs::exists(dir / "slurm"));
+  CHECK(read_text(dir / "manifest.json") == manifest);
+  const auto dry = run_gcstream("suite submit " + dir.string() + " --scheduler slurm --dry-run --runs SCo_rp0.5_vt10.8,SCu_rp0.5_vt-20.5");
+  REQUIRE(dry.status == 0);
+  CHECK(read_text(dir / "slurm" / "tasks-1.txt") == "SCo_rp0.5_vt10.8\nSCu_rp0.5_vt-20.5\n");
+  CHECK_THAT(read_text(dir / "slurm" / "array.sbatch"), Catch::Contains("#SBATCH --array=0-1\n"));
+  fs::remove_all(dir);
+}

@@ -61,7 +61,7 @@ int submit(const SuiteOptions& o) {
     if (!in) throw std::runtime_error("--setup-file " + o.setup_file + ": cannot read it");
     for (std::string line; std::getline(in, line);) slurm.setup.push_back(line);
   }
-  const auto r = suite::submit_suite(o.dir, slurm, o.dry_run, stdout);
+  const auto r = suite::submit_suite(o.dir, slurm, o.local.runs, o.dry_run, stdout);
   if (r.tasks == 0) {
     std::printf("nothing to submit: %zu runs done, %zu queued or running, %zu stale\n", r.skipped_done, r.skipped_active,
                 r.stale.size());
@@ -124,6 +124,9 @@ Action add_suite_command(CLI::App& app) {
       ->allow_extra_args(false);
   s->add_option("--setup-file", o->setup_file, "A file of such shell lines (a cluster's environment set-up)")
       ->check(CLI::ExistingFile);
+  s->add_option("--runs", o->local.runs,
+                "Only these runs (names as suite status lists them, comma-separated), one array task each in this order")
+      ->delimiter(',');
   s->add_flag("--dry-run", o->dry_run, "Write DIR/slurm/array.sbatch without submitting");
 
   auto* st = sub->add_subcommand("status", "One line per run: state, simulated time, wall time; counts and the time left");
