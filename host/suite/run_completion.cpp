@@ -17,19 +17,25 @@ namespace fs = std::filesystem;
 
 struct EndTime {
   double t_end_gyr = -1, dt_max_gyr = 0;
+  std::string problem;  // why t_end is missing: "missing", or the file's read error
 };
 
 // Integration:t_end and dt_max of a config file; t_end < 0 when it is missing or unreadable.
 EndTime end_time(const std::string& path) {
   EndTime e;
   std::error_code ec;
-  if (!fs::exists(path, ec)) return e;
+  if (!fs::exists(path, ec)) {
+    e.problem = "missing";
+    return e;
+  }
   try {
     const auto cfg = config::RunConfig::load(path);
     e.t_end_gyr = cfg.real("Integration", "t_end");
     e.dt_max_gyr = cfg.real("Integration", "dt_max") / 1000.0;
-  } catch (const std::exception&) {
+  } catch (const std::exception& x) {
+    // A run written by a newer gcstream holds keys this one does not know: say so.
     e.t_end_gyr = -1;
+    e.problem = x.what();
   }
   return e;
 }
@@ -48,7 +54,8 @@ RunCompletion verify_completion(const std::string& run_dir) {
   const EndTime used = end_time(rd.used_parameters());
   const EndTime planned = end_time((fs::path(run_dir) / "config.yaml").string());
   if (used.t_end_gyr < 0 && planned.t_end_gyr < 0) {
-    c.reason = "neither used_parameters.yaml nor config.yaml gives Integration:t_end";
+    c.reason = "neither used_parameters.yaml (" + used.problem + ") nor config.yaml (" + planned.problem +
+               ") gives Integration:t_end";
     return c;
   }
   c.t_end_gyr = std::max(used.t_end_gyr, planned.t_end_gyr);

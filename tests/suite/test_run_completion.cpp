@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "config/run_config.h"
 #include "io/run_directory.h"
@@ -66,6 +68,24 @@ TEST_CASE("A run is complete when its last snapshot by number is at t_end: 1002 
   // The planned config asks for more than the run was run to: incomplete.
   write_config((d.path / "config.yaml").string(), 1.0);
   CHECK(!suite::verify_completion(d.path.string()).complete);
+
+  // Configs this build cannot read (a newer gcstream's key): incomplete, and the reason
+  // names the key rather than only a missing t_end.
+  for (const std::string& f : {(d.path / "config.yaml").string(), rd.used_parameters()}) {
+    std::ifstream in(f);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto at = text.find("Gravity:\n");
+    REQUIRE(at != std::string::npos);
+    text.insert(at + 9, "  fmm_future_knob: 1\n");
+    std::ofstream(f) << text;
+  }
+  c = suite::verify_completion(d.path.string());
+  CHECK(!c.complete);
+  CHECK_THAT(c.reason, Catch::Contains("used_parameters.yaml (") && Catch::Contains("fmm_future_knob") &&
+                           Catch::Contains("gives Integration:t_end"));
+  std::filesystem::remove(rd.used_parameters());
+  std::filesystem::remove(d.path / "config.yaml");
+  CHECK_THAT(suite::verify_completion(d.path.string()).reason, Catch::Contains("used_parameters.yaml (missing)"));
 
   // No snapshot at all.
   const test::TempDir empty("completion-empty");
