@@ -18,9 +18,16 @@ RestartPlan plan_restart(const RunConfig& saved, const RunConfig& now, std::int6
   const auto before = saved.flat(), after = now.flat();
   for (const auto& [name, value] : after) {
     const std::string old = text_of(before, name);
-    if (old == value) continue;
     const auto colon = name.find(':');
-    const ParamSpec* spec = find_parameter(name.substr(0, colon), name.substr(colon + 1));
+    const std::string section = name.substr(0, colon), key = name.substr(colon + 1);
+    // A checkpoint's parameters hold every key its gcstream knew; one it lacks came later
+    // and reads its default, which the run never ran with knowingly: say so.
+    if (old == value) {
+      if (!saved.is_set_by_user(section, key))
+        plan.changes.push_back(name + " " + value + " (its default: the checkpoint's parameters, from an older gcstream, lack it)");
+      continue;
+    }
+    const ParamSpec* spec = find_parameter(section, key);
     const OnRestart rule = spec ? spec->on_restart : OnRestart::fixed;
     if (rule == OnRestart::relevel) plan.relevel = true;
     else if (rule != OnRestart::free)
